@@ -174,10 +174,16 @@ class Drill:
 
     @classmethod
     def from_thesis_units(cls, length_mm=96.0, pitch_mm=56.0, diameter_mm=13.0, web_mm=2.0,
-                          E_GPa=210.0, Izz_m4=8.0e-12, Iyy_m4=357.0e-12) -> "Drill":
-        """Build a Drill from the thesis's units (mm, GPa, m^4) as the notebooks' parameters give them."""
+                          E_GPa=210.0, Izz_m4=None, Iyy_m4=None) -> "Drill":
+        """Build a Drill from the thesis's units (mm, GPa, m^4) as the notebooks' parameters give them.
+
+        An inertia left as None follows from the section (:func:`section_inertias`): the thesis's stated
+        8.0e-12 / 357e-12 m^4 for its 13 x 2 mm section, the D x b strip's D b^3/12 / b D^3/12 for any
+        other, never the 13 mm drill's values for another drill.
+        """
+        Izz, Iyy, _ = section_inertias(diameter_mm, web_mm, Izz_m4, Iyy_m4)
         return cls(diameter=diameter_mm * MM, length=length_mm * MM, pitch=float(pitch_mm) * MM,
-                   web=web_mm * MM, E=E_GPa * GPA, Izz=Izz_m4, Iyy=Iyy_m4)
+                   web=web_mm * MM, E=E_GPa * GPA, Izz=Izz, Iyy=Iyy)
 
     def describe(self) -> str:
         """One line in thesis units, for notebooks."""
@@ -188,3 +194,27 @@ class Drill:
 
 
 THESIS_DRILL = Drill()
+
+#: the D x b section of the thesis drill [mm], whose stated inertias (section 2.3) apply to it alone
+THESIS_SECTION_MM = (13.0, 2.0)
+
+
+def section_inertias(diameter_mm, web_mm, Izz_m4=None, Iyy_m4=None) -> tuple[float, float, str]:
+    """(Izz, Iyy [m^4], where they come from) for a drill section given in mm.
+
+    A value given is used as it is. A value left None is the thesis's stated one (8.0e-12, 357e-12 m^4,
+    section 2.3) when the section is the thesis's 13 x 2 mm, else the full D x b rectangle's
+    (D b^3/12, b D^3/12): the same strip idealisation the thesis makes, at your drill's size.
+    """
+    D, b = require_positive("diameter_mm", diameter_mm), require_positive("web_mm", web_mm)
+    strip = (D * MM * (b * MM) ** 3 / 12.0, b * MM * (D * MM) ** 3 / 12.0)
+    thesis = (THESIS_DRILL.Izz, THESIS_DRILL.Iyy)
+    at_thesis = math.isclose(D, THESIS_SECTION_MM[0]) and math.isclose(b, THESIS_SECTION_MM[1])
+    base = thesis if at_thesis else strip
+    where = "the thesis's stated values (section 2.3)" if at_thesis else f"the {D:g} x {b:g} mm strip (D b^3/12, b D^3/12)"
+    out = [given if given is not None else dflt for given, dflt in zip((Izz_m4, Iyy_m4), base)]
+    if Izz_m4 is not None and Iyy_m4 is not None:
+        where = "given"
+    elif Izz_m4 is not None or Iyy_m4 is not None:
+        where = f"given / {where}"
+    return float(out[0]), float(out[1]), where

@@ -17,7 +17,7 @@ from pathlib import Path
 import matplotlib
 import matplotlib.pyplot as plt
 
-from . import thesis
+from . import runs, thesis
 from .report import figures_dir
 
 STYLE = {
@@ -101,6 +101,9 @@ def save(fig, number: str | None = None) -> None:
     fig.tight_layout()
     fig.savefig(path, metadata={"Software": None})
     _log_written(path)
+    run = runs.current()
+    if run is not None:
+        run.figure_written(path)
 
 
 def _log_written(path: Path):

@@ -11,28 +11,27 @@ from __future__ import annotations
 
 import json
 import math
-import os
 from pathlib import Path
 
 import numpy as np
 
-from . import thesis
-
-
-def project_root() -> Path:
-    """The checkout this package lives in (editable install), else the working directory."""
-    here = Path(__file__).resolve().parent.parent
-    return here if (here / "pyproject.toml").is_file() else Path.cwd()
+from . import runs, thesis
+from .runs import project_root  # noqa: F401  (re-exported: tools and tests use report.project_root)
 
 
 def figures_dir() -> Path:
-    """Where figures are written: $DRILLCORE_FIGURES, else <project>/figures."""
-    return Path(os.environ.get("DRILLCORE_FIGURES") or project_root() / "figures")
+    """Where figures are written: the current run's folder (:mod:`drillcore.runs`), else the thesis run's
+    (``$DRILLCORE_FIGURES``, else <project>/figures)."""
+    run = runs.current()
+    return run.figures_dir if run is not None else runs.thesis_figures_dir()
 
 
 def results_dir() -> Path:
-    """Where results records are written: $DRILLCORE_RESULTS, else <project>/build/results."""
-    return Path(os.environ.get("DRILLCORE_RESULTS") or project_root() / "build" / "results")
+    """Where results records are written: the current run's, else the thesis run's
+    (``$DRILLCORE_RESULTS``, else <project>/build/results). Readers (report, gallery, tests) call it
+    outside any run, so they read only the thesis run."""
+    run = runs.current()
+    return run.results_dir if run is not None else runs.thesis_results_dir()
 
 
 def _plain(value):
@@ -68,9 +67,16 @@ def fmt(value: float, digits: int = 5) -> str:
 class Record:
     """The numbers one notebook computed, for ``build/results/<stem>.json``."""
 
-    def __init__(self, stem: str, parameters: dict | None = None):
+    def __init__(self, stem: str, parameters: dict | None = None, run: "runs.Run | None" = None):
+        """``run`` (from :func:`drillcore.runs.start`) supplies the parameters and the folder, and switches
+        every thesis comparison off when its parameters are not the thesis's."""
         self.stem = stem
+        self.run = run
+        if parameters is None and run is not None:
+            parameters = run.values
         self.data = {"notebook": stem, "parameters": _plain(parameters or {}), "values": {}, "checks": {}}
+        if run is not None and not run.is_thesis:
+            self.data["run_name"] = run.name
 
     def set(self, key: str, value) -> None:
         """Store a computed value (number, array, dict) under ``key``.
@@ -93,14 +99,15 @@ class Record:
         tolerance means nothing (``rtol`` is then ignored; pass 0).
         """
         nid = number_id or key
+        if self.run is not None and not self.run.compare:
+            applies = False
         if ref is None:
             ref = thesis.value(nid)
         ours = float(ours)
         name = label or key
         if not applies:
             self.data["checks"][key] = {"ours": ours, "thesis": ref, "number_id": nid, "skipped": True}
-            print(f"{name:<44s} ours {fmt(ours, digits)} {unit:<6s} (thesis comparison skipped: "
-                  f"parameters differ from the thesis's)")
+            print(f"{name:<44s} ours {fmt(ours, digits)} {unit:<6s} (no thesis comparison at these parameters)")
             return True
         err = rel_err(ours, ref)
         ok = abs(ours - ref) <= atol if atol is not None else abs(err) <= rtol
@@ -120,25 +127,27 @@ class Record:
             print(f"{len(made)} thesis comparisons; differing (explained in REPRODUCTION.md): "
                   f"{', '.join(self.failed) or 'none'}")
         elif self.data["checks"]:
-            print("thesis comparisons skipped: the parameters differ from the thesis's")
+            why = self.run.differs_text() if self.run is not None and self.run.differs else "the parameters differ"
+            print(f"thesis comparisons skipped ({len(self.data['checks'])}): {why}")
 
     @property
     def failed(self) -> list[str]:
         return [k for k, c in self.data["checks"].items() if not c.get("skipped") and not c["ok"]]
 
     def write(self) -> None:
-        """Write ``<results_dir>/<stem>.json`` (sorted keys, stable formatting).
+        """Write ``<results_dir>/<stem>.json`` (sorted keys, stable formatting), atomically, and mark the
+        run finished: a notebook calls it as its last step, so a record exists only for a run that completed.
 
         Returns None so a notebook cell ending in ``rec.write()`` shows no machine-dependent path
         (:attr:`path` gives it)."""
-        path = self.path
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(json.dumps(self.data, indent=1, sort_keys=True) + "\n", encoding="utf-8")
+        runs.write_json_atomic(self.path, self.data)
+        if self.run is not None:
+            self.run.finished()
 
     @property
     def path(self) -> Path:
         """Where :meth:`write` puts the record."""
-        return results_dir() / f"{self.stem}.json"
+        return (self.run.results_dir if self.run is not None else results_dir()) / f"{self.stem}.json"
 
 
 def load(stem: str) -> dict:

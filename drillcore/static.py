@@ -26,6 +26,7 @@ unit load are negative, as the thesis prints them.
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -115,6 +116,28 @@ def tip_deflection(drill: Drill, phase=0.0, force=1.0, method="quad") -> float:
     if method == "bvp":
         return tip_deflection_bvp(drill, phase, force)
     return tip_deflection_quadrature(drill, phase, force)
+
+
+class LargeDeflectionWarning(UserWarning):
+    """A deflection outside small-deflection beam theory (the models of chapters 2-4 are linear)."""
+
+
+SMALL_DEFLECTION_LIMIT = 0.10   #: |tip deflection| / length above which small-deflection theory is not trusted
+
+
+def check_small_deflection(deflection: float, length: float, limit: float = SMALL_DEFLECTION_LIMIT) -> bool:
+    """Warn (:class:`LargeDeflectionWarning`) when |deflection| > ``limit`` x ``length``; True when within.
+
+    Eq 2.15 uses the linear curvature y'' and the undeformed geometry, so a tip deflection above about
+    10 % of the length is outside its validity: the numbers are still the linear model's, not the drill's.
+    """
+    ratio = abs(float(deflection)) / require_positive("length", length)
+    if ratio > limit:
+        warnings.warn(f"tip deflection {abs(deflection) * 1e3:.4g} mm is {100 * ratio:.3g} % of the length "
+                      f"{length * 1e3:.4g} mm: outside small-deflection theory (limit {100 * limit:g} %); "
+                      "the result is the linear model's, not the drill's", LargeDeflectionWarning, stacklevel=2)
+        return False
+    return True
 
 
 def tip_deflection_quadrature(drill: Drill, phase=0.0, force=1.0, n_panels=None, order=GL_ORDER) -> float:

@@ -119,6 +119,45 @@ def measured_kt(diameter_mm: float = 13.0, direction: str = "cutting") -> float:
     return measured_test(diameter_mm, direction).stiffness
 
 
+@dataclass(frozen=True)
+class DrillStiffness:
+    """The torsional stiffness a chapter uses for a drill, and where it comes from."""
+
+    kt: float            #: K_t [N m/rad]
+    source: str          #: 'given', 'measured' or 'fit'
+    note: str            #: one line for the notebook, saying which
+
+
+def drill_torsional_stiffness(diameter_mm: float, kt_Nm_per_rad: float | None = None,
+                              direction: str = "cutting") -> DrillStiffness:
+    """K_t of a drill of diameter ``diameter_mm`` for chapters 4, 6 and 8.
+
+    Given (``kt_Nm_per_rad``): used as it is. Otherwise, at a tested diameter (10.5, 11, 12, 13 mm) the
+    measured stiffness of section 5.2 in ``direction`` (the thesis's 13 mm, cutting direction, is eq 5.4);
+    at any other diameter the chapter-5 power law K_t = c D^n fitted (log-log least squares) to the four
+    measured stiffnesses in ``direction``, evaluated at D; outside the tested 10.5-13 mm the note says
+    it is an extrapolation. K_t is measured, not computed from the section, so it has no other route.
+    """
+    if kt_Nm_per_rad is not None:
+        kt = require_positive("kt_Nm_per_rad", kt_Nm_per_rad)
+        return DrillStiffness(kt, "given", f"K_t = {kt:.4g} N m/rad (given)")
+    D = require_positive("diameter_mm", diameter_mm)
+    tested = [t for t in TORSION_TESTS if t.direction == direction and math.isclose(t.diameter_mm, D)]
+    if tested:
+        t = tested[0]
+        return DrillStiffness(t.stiffness, "measured",
+                              f"K_t = {t.stiffness:.4f} N m/rad: measured, {D:g} mm drill, {direction} direction "
+                              f"(eq {t.equation})")
+    rows = [t for t in TORSION_TESTS if t.direction == direction]
+    fit = power_law_fit([t.diameter_mm for t in rows], [t.stiffness for t in rows])
+    kt = float(fit.predict(D))
+    lo, hi = min(t.diameter_mm for t in rows), max(t.diameter_mm for t in rows)
+    where = "within" if lo <= D <= hi else "an extrapolation beyond"
+    return DrillStiffness(kt, "fit", f"K_t = {kt:.4f} N m/rad: the chapter-5 fit K_t = c D^{fit.exponent:.3f} of the "
+                                     f"four measured drills ({direction} direction) at D = {D:g} mm, {where} the "
+                                     f"tested {lo:g}-{hi:g} mm")
+
+
 def direction_difference(k_cutting, k_opposite, base: str = "cutting"):
     """Percentage difference (K_opposite - K_cutting) / K_base x 100.
 

@@ -5,7 +5,9 @@ have run. Under `make test` (which runs it first and sets
 DRILLCORE_REQUIRE_RESULTS=1) a missing file is a failure; when pytest is run by
 hand without them, those tests are skipped with a message saying so.
 """
+import json
 import os
+from pathlib import Path
 
 import pytest
 
@@ -25,24 +27,54 @@ def results():
     return load
 
 
-@pytest.fixture
-def run_notebook(tmp_path, monkeypatch):
-    """run_notebook('ch02_static_bending', pitch_mm=64) executes the notebook with papermill
-    into tmp_path (figures and results there too) and returns its results record."""
-    import json
-    from pathlib import Path
+ROOT = Path(__file__).resolve().parent.parent
 
+
+def execute(stem, out_dir, **parameters):
+    """Execute notebooks/<stem>.ipynb with papermill at ``parameters``; the executed copy goes to ``out_dir``."""
     import papermill as pm
 
-    root = Path(__file__).resolve().parent.parent
+    out_dir.mkdir(parents=True, exist_ok=True)
+    pm.execute_notebook(str(ROOT / "notebooks" / f"{stem}.ipynb"), str(out_dir / f"{stem}.out.ipynb"),
+                        parameters=parameters, kernel_name="python3", cwd=str(ROOT / "notebooks"),
+                        progress_bar=False)
+
+
+@pytest.fixture
+def run_notebook(tmp_path, monkeypatch):
+    """run_notebook('ch02_static_bending', pitch_mm=64) executes the notebook with papermill as *your run*
+    (run_name 'test' unless given), with $DRILLCORE_RUNS in tmp_path, and returns its results record.
+    ``run_notebook.folder`` / ``.figures_dir`` are then that run's folder and figures.
+
+    The thesis run's own folders (figures/, build/results/) are not redirected: a notebook that wrote
+    there would change them, which tests/test_own_drill.py detects."""
+    monkeypatch.setenv("DRILLCORE_RUNS", str(tmp_path / "runs"))
 
     def run(stem, **parameters):
-        monkeypatch.setenv("DRILLCORE_FIGURES", str(tmp_path / "figures"))
-        monkeypatch.setenv("DRILLCORE_RESULTS", str(tmp_path / "results"))
-        pm.execute_notebook(str(root / "notebooks" / f"{stem}.ipynb"), str(tmp_path / f"{stem}.out.ipynb"),
-                            parameters=parameters, kernel_name="python3", cwd=str(root / "notebooks"),
-                            progress_bar=False)
-        return json.loads((tmp_path / "results" / f"{stem}.json").read_text())
+        parameters.setdefault("run_name", "test")
+        execute(stem, tmp_path, **parameters)
+        run.folder = tmp_path / "runs" / parameters["run_name"]
+        run.figures_dir = run.folder / "figures"
+        return json.loads((run.folder / "results" / f"{stem}.json").read_text())
+
+    run.tmp_path = tmp_path
+    return run
+
+
+@pytest.fixture
+def notebook_error(tmp_path, monkeypatch):
+    """notebook_error('ch02_static_bending', length_mm='abc') -> 'ValueError: length_mm must be ...': the
+    error the notebook stops with (the test fails if it runs through)."""
+    import papermill as pm
+
+    monkeypatch.setenv("DRILLCORE_RUNS", str(tmp_path / "runs"))
+
+    def run(stem, **parameters):
+        try:
+            execute(stem, tmp_path, **parameters)
+        except pm.PapermillExecutionError as e:
+            return f"{e.ename}: {e.evalue}"
+        raise AssertionError(f"{stem} ran through at {parameters}")
 
     run.tmp_path = tmp_path
     return run

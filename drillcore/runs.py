@@ -1,0 +1,640 @@
+"""Notebook runs: the papermill parameters checked once, by name, in your units, and where a run writes.
+
+Every chapter notebook starts with a ``parameters`` cell in the thesis's units and, right after it,
+``run = runs.start("<notebook>", globals())``. :func:`start`
+
+1. checks every parameter against the notebook's :data:`SPECS` entry *before any computation*: a
+   string for a number is ``ValueError: length_mm must be a number, got 'abc'``, a value out of range
+   ``length_mm must be > 0, got -80`` (in the units you typed), an unknown parameter name is
+   reported with the names the notebook takes;
+2. decides where the run writes. At the thesis's parameters (every parameter at its :data:`SPECS`
+   default) and without ``run_name`` it is **the thesis run**: figures to ``figures/`` and the record to
+   ``build/results/<notebook>.json`` (``$DRILLCORE_FIGURES`` / ``$DRILLCORE_RESULTS`` redirect them;
+   ``make figures`` uses that to build into a staging folder it swaps in only when every notebook
+   succeeded). Any other run is **your run**: ``build/runs/<run_name>/figures/``,
+   ``build/runs/<run_name>/results/<notebook>.json`` and ``build/runs/<run_name>/status.json``
+   (``$DRILLCORE_RUNS`` replaces ``build/runs``). Without ``run_name`` a run at other parameters is
+   named ``<notebook>-<8 hex digits of a hash of its parameters>``. Your runs never touch the thesis
+   run's files;
+3. prints that folder first, and at other parameters one line naming what differs from the thesis
+   (``thesis comparisons skipped: diameter_mm 10 (thesis 13), pitch_mm 45 (thesis 56)``): the run's
+   :class:`~drillcore.report.Record` then evaluates no thesis comparison and :attr:`Run.compare` is
+   False, so a notebook states no claim verdict;
+4. keeps ``status.json`` of your run: ``running`` at the start, ``ok`` when the record is written
+   (the notebook's last step, atomically), ``failed`` with the error when a cell raises.
+
+The parameters of one drill (``length_mm``, ``pitch_mm``, ``diameter_mm``, ``web_mm``, ``E_GPa``,
+``Izz_m4``, ``Iyy_m4``, ``density_kg_m3``, ``kt_Nm_per_rad``) have one meaning in every chapter
+(:data:`DRILL_PARAMETERS`), so one set of ``-p`` flags describes one drill everywhere.
+"""
+from __future__ import annotations
+
+import contextlib
+import dataclasses
+import hashlib
+import json
+import math
+import os
+import re
+import sys
+import types
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+__all__ = ["Param", "number", "integer", "flag", "choice", "text", "table", "SPECS", "DRILL_PARAMETERS",
+           "check_parameters", "Run", "start", "current", "project_root", "thesis_figures_dir",
+           "thesis_results_dir", "runs_dir", "write_json_atomic"]
+
+# --- the parameter specification ------------------------------------------------------------------
+
+_KINDS = ("number", "integer", "flag", "choice", "text", "table")
+
+
+@dataclass(frozen=True)
+class Param:
+    """One papermill parameter: its name (with its unit), thesis default and what values are allowed.
+
+    ``kind`` is one of number, integer, flag, choice, text, table (a list of rows of numbers).
+    A number is bounded by ``gt``/``ge``/``lt``/``le``; ``inf`` admits +-inf, ``none`` admits None
+    (with ``none_means`` saying what None stands for), ``nonzero`` excludes 0. ``neutral`` marks a
+    parameter that changes no output file or number (display only): it does not make a run "yours".
+    """
+
+    name: str
+    default: object
+    kind: str = "number"
+    gt: float | None = None
+    ge: float | None = None
+    lt: float | None = None
+    le: float | None = None
+    inf: bool = False
+    none: bool = False
+    nonzero: bool = False
+    choices: tuple = ()
+    neutral: bool = False
+    doc: str = ""
+
+    def __post_init__(self):
+        if self.kind not in _KINDS:
+            raise ValueError(f"kind must be one of {_KINDS}, got {self.kind!r}")
+
+    # -- checking one value -------------------------------------------------------------------
+    def allowed(self) -> str:
+        """What this parameter accepts, in words (used in the error messages)."""
+        if self.kind == "flag":
+            return "True or False"
+        if self.kind == "choice":
+            return "one of " + ", ".join(repr(c) for c in self.choices)
+        if self.kind == "text":
+            return "a text"
+        if self.kind == "table":
+            return "a list of rows of numbers"
+        parts = [f"> {_num(self.gt)}" if self.gt is not None else None,
+                 f">= {_num(self.ge)}" if self.ge is not None else None,
+                 f"< {_num(self.lt)}" if self.lt is not None else None,
+                 f"<= {_num(self.le)}" if self.le is not None else None,
+                 "not 0" if self.nonzero else None]
+        what = "an integer" if self.kind == "integer" else "a number"
+        bounds = " and ".join(p for p in parts if p)
+        extra = [e for e in ("inf" if self.inf else None, "None" if self.none else None) if e]
+        return what + (f" {bounds}" if bounds else "") + (f" (or {' or '.join(extra)})" if extra else "")
+
+    def check(self, value):
+        """``value`` as the checked Python value, or ValueError naming the parameter and what is allowed."""
+        n = self.name
+        if value is None:
+            if self.none:
+                return None
+            raise ValueError(f"{n} must be {self.allowed()}, got None")
+        if self.kind == "flag":
+            if isinstance(value, (bool, np.bool_)):
+                return bool(value)
+            raise ValueError(f"{n} must be True or False, got {value!r}")
+        if self.kind == "choice":
+            if isinstance(value, str) and value in self.choices:
+                return value
+            raise ValueError(f"{n} must be {self.allowed()}, got {value!r}")
+        if self.kind == "text":
+            if isinstance(value, str):
+                return value
+            raise ValueError(f"{n} must be a text, got {value!r}")
+        if self.kind == "table":
+            return self._check_table(value)
+        if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating)):
+            raise ValueError(f"{n} must be {'an integer' if self.kind == 'integer' else 'a number'}, got {value!r}")
+        v = float(value)
+        if math.isnan(v):
+            raise ValueError(f"{n} must be {self.allowed()}, got {value!r}")
+        if math.isinf(v) and not self.inf:
+            raise ValueError(f"{n} must be finite, got {value!r}")
+        if self.kind == "integer":
+            if not v.is_integer():
+                raise ValueError(f"{n} must be an integer, got {value!r}")
+        for bound, ok, op in ((self.gt, lambda b: v > b, ">"), (self.ge, lambda b: v >= b, ">="),
+                              (self.lt, lambda b: v < b, "<"), (self.le, lambda b: v <= b, "<=")):
+            if bound is not None and not ok(bound):
+                raise ValueError(f"{n} must be {op} {_num(bound)}, got {_num(value)}")
+        if self.nonzero and v == 0.0:
+            raise ValueError(f"{n} must be non-zero, got {_num(value)}")
+        return int(v) if self.kind == "integer" else v
+
+    def _check_table(self, value):
+        if not isinstance(value, (list, tuple)) or not value:
+            raise ValueError(f"{self.name} must be a non-empty list of rows of numbers, got {value!r}")
+        rows = []
+        for row in value:
+            if not isinstance(row, (list, tuple)) or not all(
+                    isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in row):
+                raise ValueError(f"{self.name} must be a list of rows of finite numbers, got the row {row!r}")
+            rows.append([float(x) for x in row])
+        return rows
+
+
+def _num(x) -> str:
+    """A number as the user typed it: 80 not 80.0, 0.04 not 4e-02."""
+    if isinstance(x, (int, np.integer)) and not isinstance(x, bool):
+        return str(int(x))
+    try:
+        v = float(x)
+    except (TypeError, ValueError):
+        return repr(x)
+    if math.isinf(v):
+        return "inf" if v > 0 else "-inf"
+    return f"{v:g}" if v.is_integer() or abs(v) >= 1e-3 else f"{v:.6g}"
+
+
+def number(name, default, **kw) -> Param:
+    """A real parameter (``gt``, ``ge``, ``lt``, ``le``, ``inf``, ``none``, ``nonzero``)."""
+    return Param(name, default, "number", **kw)
+
+
+def integer(name, default, **kw) -> Param:
+    """An integer parameter (a float with an integer value is accepted)."""
+    return Param(name, default, "integer", **kw)
+
+
+def flag(name, default, **kw) -> Param:
+    return Param(name, default, "flag", **kw)
+
+
+def choice(name, default, choices, **kw) -> Param:
+    return Param(name, default, "choice", choices=tuple(choices), **kw)
+
+
+def text(name, default, **kw) -> Param:
+    return Param(name, default, "text", **kw)
+
+
+def table(name, default, **kw) -> Param:
+    return Param(name, default, "table", **kw)
+
+
+RUN_NAME = text("run_name", "", doc="name of your run: outputs go to build/runs/<run_name>/ (empty: automatic)")
+
+# The one drill, the same names and meanings in every chapter (thesis section 2.3).
+DRILL_PARAMETERS = {
+    "length_mm": number("length_mm", 96.0, gt=0, doc="fluted length L [mm]"),
+    "pitch_mm": number("pitch_mm", 56.0, inf=True, nonzero=True,
+                       doc="flute pitch P [mm]; inf: untwisted strip, negative: left-hand twist"),
+    "diameter_mm": number("diameter_mm", 13.0, gt=0, doc="drill diameter D [mm] (strip width, lip radius D/2)"),
+    "web_mm": number("web_mm", 2.0, gt=0, doc="web thickness b [mm] (strip thickness); < diameter_mm"),
+    "E_GPa": number("E_GPa", 210.0, gt=0, doc="Young's modulus [GPa]"),
+    "Izz_m4": number("Izz_m4", None, gt=0, none=True,
+                     doc="weak principal second moment [m^4]; None: the thesis's 8.0e-12 for its 13 x 2 mm "
+                         "section, else the D x b strip's D b^3/12"),
+    "Iyy_m4": number("Iyy_m4", None, gt=0, none=True,
+                     doc="strong principal second moment [m^4]; None: the thesis's 357e-12 for its 13 x 2 mm "
+                         "section, else the D x b strip's b D^3/12"),
+    "density_kg_m3": number("density_kg_m3", 7850.0, gt=0, doc="steel density [kg/m^3] (mass per length: density D b)"),
+    "kt_Nm_per_rad": number("kt_Nm_per_rad", None, gt=0, none=True,
+                            doc="torsional stiffness K_t [N m/rad]; None: measured (chapter 5) at a tested "
+                                "diameter, the chapter-5 fit K_t = c D^n at any other"),
+}
+
+
+def _drill(*names, **changed) -> tuple[Param, ...]:
+    """The drill parameters ``names`` (with thesis defaults changed where a chapter's differ)."""
+    out = []
+    for n in names:
+        p = DRILL_PARAMETERS[n]
+        out.append(dataclasses.replace(p, default=changed[n]) if n in changed else p)
+    return tuple(out)
+
+
+_ALL_DRILL = ("length_mm", "pitch_mm", "diameter_mm", "web_mm", "E_GPa", "Izz_m4", "Iyy_m4")
+
+#: every chapter notebook's parameters, with the thesis's values as defaults (tests check that each
+#: notebook's parameters cell states the same defaults)
+SPECS: dict[str, tuple[Param, ...]] = {
+    "ch01_introduction": (
+        RUN_NAME, *_drill("length_mm", "pitch_mm", "diameter_mm", "web_mm"),
+        number("phase_deg", 30.0, doc="phase angle drawn [deg]"),
+        number("elev_deg", 28.0, doc="3-D view elevation [deg]"),
+        number("azim_deg", -64.0, doc="3-D view azimuth [deg]"),
+        integer("n_stations", 241, ge=2, doc="stations along the length for the 3-D surface"),
+    ),
+    "ch02_static_bending": (
+        RUN_NAME, *_drill(*_ALL_DRILL),
+        number("phase_deg", 0.0, doc="phase angle Phi at the fixed end [deg]"),
+        number("force_N", 1.0, gt=0, doc="tip load [N], downward"),
+    ),
+    "ch03_modal": (
+        RUN_NAME, *_drill(*_ALL_DRILL, "density_kg_m3", length_mm=100.0),
+        number("phase_deg", 0.0, doc="phase angle Phi at the fixed end [deg]"),
+        number("mass_per_length_kg_m", 0.0, ge=0, doc="mass per length [kg/m]; 0: the D x b strip at density_kg_m3"),
+        number("force_N", 1.0, gt=0, doc="tip force amplitude [N]"),
+        number("sweep_max_Hz", 3000.0, ge=0, doc="upper end of the fig 3.1 sweep [Hz]; 0: automatic"),
+        integer("sweep_points", 1201, ge=3, doc="forcing frequencies in the sweep"),
+    ),
+    "ch04_orbit": (
+        RUN_NAME,
+        choice("cases", "figures", ("figures", "single"),
+               doc="figures: the thesis's 102 figure cases; single: one orbit at rpm, force_N, lam"),
+        flag("show_inline", True, neutral=True, doc="show every figure inline too (display only)"),
+        number("xi", 0.07, ge=0, lt=1, doc="damping ratio (Table 4.1)"),
+        number("alpha", None, gt=0, none=True,
+               doc="stiffness ratio K_w/K_d; None: Table 4.1's 200 at the thesis drill, derived from the drill otherwise"),
+        number("k_N_mm", None, gt=0, none=True,
+               doc="equivalent stiffness k [N/mm]; None: Table 4.1's 129.9 at the thesis drill, derived otherwise"),
+        number("omega_n_rad_s", None, gt=0, none=True,
+               doc="time scale omega_n [rad/s]; None: Table 4.1's 2000 at the thesis drill, derived otherwise"),
+        number("delta_mm", 0.04, gt=0, doc="radial clearance [mm]"),
+        number("mu", 0.25, ge=0, doc="friction coefficient at the wall"),
+        number("phi_rad", 0.0, doc="phase of the rotating force [rad]"),
+        flag("use_derived", False, doc="True: alpha, k, omega_n derived from chapters 2, 3, 5 even at the thesis drill"),
+        number("rpm", 100.0, gt=0, doc="spindle speed [rev/min] of the force, lambda and combined sweeps and the single case"),
+        number("force_N", 1.0, gt=0, doc="imbalance force [N] of the speed sweep and the single case"),
+        number("lam", 1.0, ge=0, doc="force modulation lambda of the force and speed sweeps and the single case"),
+        number("tau_end", 2400.0, gt=0, doc="simulated span in tau = omega_n t"),
+        number("tol", 1e-11, ge=1e-14, lt=1, doc="local error tolerance of the contact steps"),
+        flag("check_convergence", True, doc="re-run every case at tol/10 and report the change"),
+        number("lip_angle_deg", 90.0, doc="lips relative to the imbalance direction [deg]"),
+        flag("true_scale", False, doc="lip loci at true scale instead of magnified deviation"),
+        *_drill(*_ALL_DRILL, "density_kg_m3", "kt_Nm_per_rad"),
+    ),
+    "ch05_torsion_tests": (
+        RUN_NAME,
+        number("torque_max_Nm", 10.0, gt=0, doc="torque range drawn [N m]"),
+        choice("difference_base", "cutting", ("cutting", "opposite", "mean"), doc="base of the direction difference"),
+        *_drill("length_mm", "pitch_mm", "diameter_mm", "web_mm", "E_GPa", "kt_Nm_per_rad"),
+        number("nu", 0.3, gt=0, lt=0.5, doc="Poisson's ratio (G = E / 2(1 + nu))"),
+        number("confidence", 0.95, gt=0, lt=1, doc="confidence level of the K_t ~ D^n exponent"),
+    ),
+    "ch06_torsional_vibration": (
+        RUN_NAME,
+        number("rpm", 100.0, gt=0, doc="spindle speed N [rev/min] of figs 6.2-6.14"),
+        number("revolutions", 3.0, gt=0, doc="time span of every time plot [spindle revolutions]"),
+        choice("stiffness_model", "half-sine", ("half-sine", "bilinear"), doc="nonlinear stiffness model"),
+        *_drill("kt_Nm_per_rad"),
+        number("Kc_Nm_rad", 100.0, ge=0, doc="stiffness added by the work in the cutting direction [N m/rad] (eq 6.1)"),
+        number("J_kg_m2", None, gt=0, none=True, doc="tip inertia [kg m^2]; None: the drill lumped at its tip"),
+        choice("inertia_section", "strip", ("strip", "cylinder"), doc="section for J"),
+        number("zeta", 0.07, ge=0, lt=1, doc="torsional damping ratio"),
+        number("torque_Nm", None, gt=0, none=True, doc="mean cutting torque [N m]; None: specific-cutting-force estimate"),
+        number("feed_mm_rev", 0.2, gt=0, doc="feed per revolution [mm]"),
+        number("kc1_N_mm2", 1350.0, gt=0, doc="specific cutting force at h = 1 mm [N/mm^2]"),
+        number("mc", 0.21, ge=0, lt=1, doc="chip-thickness exponent"),
+        number("point_angle_deg", 118.0, gt=0, lt=180, doc="drill point angle [deg]"),
+        number("rake_deg", 0.0, gt=-90, lt=90, doc="effective rake angle [deg]"),
+        number("catalogue_K", 2.22, gt=0, doc="material constant of the catalogue torque formula"),
+        number("lam_A", 0.5, ge=0, le=1, doc="torque type A fluctuation: T (1 - lam_A sin wt)"),
+        number("lam_B", 0.2, ge=0, le=1, doc="torque type B fluctuation"),
+        *_drill("diameter_mm", "web_mm", "length_mm", "pitch_mm", "E_GPa", "Izz_m4", "Iyy_m4", "density_kg_m3"),
+        number("force_N", 0.2, gt=0, doc="orbit imbalance force [N] of figs 6.10-6.14"),
+        number("lam_orbit", 1.0, ge=0, doc="orbit force modulation of figs 6.10-6.14"),
+        table("coupled_cases", [[200.0, 0.3, 1.5], [200.0, 0.2, 2.0], [200.0, 0.2, 3.0]],
+              doc="[rpm, F_N, lambda] rows of figs 6.15-6.17, 6.18-6.20, 6.21"),
+        integer("n_out", 4001, ge=2, doc="output samples per time plot"),
+    ),
+    "ch07_conclusions": (
+        RUN_NAME,
+        text("results_path", "", doc="folder of the results records (empty: the thesis run's, or your run's)"),
+        text("figures_path", "", doc="folder of the figures (empty: the thesis run's, or your run's)"),
+    ),
+    "ch08_two_plane": (
+        RUN_NAME, *_drill(*_ALL_DRILL, "density_kg_m3", "kt_Nm_per_rad"),
+        number("force_N", 1.0, gt=0, doc="tip load for the stiffness K_d = F / delta [N]"),
+        number("phase_deg", 0.0, doc="root phase for K_d and the single-plane omega_n [deg]"),
+        integer("n_modes", 4, ge=1, le=12, doc="two-plane modes shown"),
+        choice("model", "two-plane", ("two-plane", "single-plane"), doc="whose K_d, omega_n feed the chapter-4 rerun"),
+        number("orbit_rpm", 100.0, gt=0, doc="spindle speed [rev/min] of the orbit rerun"),
+        number("orbit_force_N", 0.2, gt=0, doc="imbalance force [N] of the orbit rerun"),
+        number("orbit_lambda", 1.0, ge=0, doc="force modulation of the orbit rerun"),
+        number("orbit_revs", 6.0, gt=0, doc="revolutions simulated"),
+    ),
+}
+
+
+def check_parameters(stem: str, values: dict) -> dict:
+    """Check ``values`` (name -> value, as papermill gives them) against ``SPECS[stem]``.
+
+    Returns name -> checked value for every parameter of the notebook (missing ones at their
+    defaults). Raises ValueError naming the first bad parameter, or listing the unknown names.
+    """
+    if stem not in SPECS:
+        raise ValueError(f"no parameter specification for notebook {stem!r}; known: {', '.join(sorted(SPECS))}")
+    spec = {p.name: p for p in SPECS[stem]}
+    unknown = sorted(set(values) - set(spec))
+    if unknown:
+        raise ValueError(f"unknown parameter{'s' if len(unknown) > 1 else ''} {', '.join(unknown)} for {stem}; "
+                         f"it takes: {', '.join(spec)}")
+    out = {name: p.check(values.get(name, p.default)) for name, p in spec.items()}
+    if "web_mm" in out and "diameter_mm" in out and not out["web_mm"] < out["diameter_mm"]:
+        raise ValueError(f"web_mm must be < diameter_mm ({_num(values.get('diameter_mm', 13.0))}), "
+                         f"got {_num(values.get('web_mm'))}")
+    if out.get("run_name"):
+        if not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9._-]{0,99}", out["run_name"]):
+            raise ValueError(f"run_name must be letters, digits, '.', '_' or '-' (a folder name, at most 100 "
+                             f"characters, not starting with '.' or '-'), got {out['run_name']!r}")
+    return out
+
+
+# --- where outputs go ---------------------------------------------------------------------------
+
+def project_root() -> Path:
+    """The checkout this package lives in (editable install), else the working directory."""
+    here = Path(__file__).resolve().parent.parent
+    return here if (here / "pyproject.toml").is_file() else Path.cwd()
+
+
+def thesis_figures_dir() -> Path:
+    """The thesis run's figures: $DRILLCORE_FIGURES, else <project>/figures."""
+    return Path(os.environ.get("DRILLCORE_FIGURES") or project_root() / "figures")
+
+
+def thesis_results_dir() -> Path:
+    """The thesis run's records: $DRILLCORE_RESULTS, else <project>/build/results."""
+    return Path(os.environ.get("DRILLCORE_RESULTS") or project_root() / "build" / "results")
+
+
+def runs_dir() -> Path:
+    """Where your runs go: $DRILLCORE_RUNS, else <project>/build/runs."""
+    return Path(os.environ.get("DRILLCORE_RUNS") or project_root() / "build" / "runs")
+
+
+def write_json_atomic(path: Path, data) -> None:
+    """Write ``data`` as JSON to ``path`` through a temporary file and a rename: readers never see half a file."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    tmp.write_text(json.dumps(data, indent=1, sort_keys=True) + "\n", encoding="utf-8")
+    os.replace(tmp, path)
+
+
+@contextlib.contextmanager
+def _locked(path: Path):
+    """An exclusive lock on ``path`` (several notebooks of one run may update its status.json at once)."""
+    import fcntl
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path, "a") as f:
+        fcntl.flock(f, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(f, fcntl.LOCK_UN)
+
+
+def _same(a, b) -> bool:
+    if isinstance(a, float) or isinstance(b, float):
+        try:
+            return float(a) == float(b)
+        except (TypeError, ValueError):
+            return False
+    return a == b
+
+
+def _hash(values: dict) -> str:
+    canon = json.dumps({k: _canon(v) for k, v in sorted(values.items()) if k != "run_name"}, sort_keys=True)
+    return hashlib.sha256(canon.encode()).hexdigest()[:8]
+
+
+def _canon(v):
+    if isinstance(v, float):
+        return repr(v)
+    if isinstance(v, list):
+        return [_canon(x) for x in v]
+    return v
+
+
+@dataclass(frozen=True)
+class Run:
+    """One execution of one notebook: its checked parameters and where it writes.
+
+    ``values`` holds every parameter as checked (thesis units); ``differs`` the (name, value, thesis
+    default) of those that differ from the thesis; ``compare`` is True only at the thesis's parameters
+    (thesis comparisons and claim verdicts apply); ``is_thesis`` True for the thesis run itself.
+    """
+
+    stem: str
+    values: dict
+    name: str
+    differs: tuple
+
+    @property
+    def compare(self) -> bool:
+        return not self.differs
+
+    @property
+    def is_thesis(self) -> bool:
+        return not self.name
+
+    @property
+    def folder(self) -> Path | None:
+        """``build/runs/<name>`` for your run; None for the thesis run."""
+        return None if self.is_thesis else runs_dir() / self.name
+
+    @property
+    def figures_dir(self) -> Path:
+        return thesis_figures_dir() if self.is_thesis else self.folder / "figures"
+
+    @property
+    def results_dir(self) -> Path:
+        return thesis_results_dir() if self.is_thesis else self.folder / "results"
+
+    @property
+    def record_path(self) -> Path:
+        return self.results_dir / f"{self.stem}.json"
+
+    def __getitem__(self, name):
+        return self.values[name]
+
+    def differs_text(self) -> str:
+        """'diameter_mm 10 (thesis 13), pitch_mm 45 (thesis 56)'; '' at the thesis's parameters."""
+        return ", ".join(f"{n} {_show(v)} (thesis {_show(d)})" for n, v, d in self.differs)
+
+    def where(self) -> str:
+        """The folder line a notebook prints first (paths relative to the project)."""
+        if self.is_thesis:
+            return (f"thesis run: figures -> figures/, record -> build/results/{self.stem}.json "
+                    "(your runs go to build/runs/<run_name>/)")
+        rel = _rel(self.folder)
+        return f"your run '{self.name}': figures -> {rel}/figures/, record -> {rel}/results/{self.stem}.json"
+
+    def banner(self) -> str:
+        lines = [self.where()]
+        lines.append("thesis comparisons apply (the thesis's parameters)" if self.compare
+                     else f"thesis comparisons skipped: {self.differs_text()}")
+        return "\n".join(lines)
+
+    # -- the drill of this run --------------------------------------------------------------------
+    def drill(self):
+        """The :class:`~drillcore.params.Drill` of this run's drill parameters (inertias per ``Izz_m4``'s rule)."""
+        from .params import Drill
+
+        names = ("length_mm", "pitch_mm", "diameter_mm", "web_mm", "E_GPa", "Izz_m4", "Iyy_m4")
+        return Drill.from_thesis_units(**{n: self.values[n] for n in names if n in self.values})
+
+    # -- status of your run ----------------------------------------------------------------------
+    def _update_status(self, **entry) -> None:
+        if self.is_thesis:
+            return
+        path = self.folder / "status.json"
+        with _locked(self.folder / ".status.lock"):
+            data = json.loads(path.read_text(encoding="utf-8")) if path.is_file() else {}
+            old = data.get(self.stem, {})
+            data[self.stem] = {**old, **entry}
+            write_json_atomic(path, data)
+
+    def status(self) -> dict:
+        """This notebook's entry of ``status.json`` ({} for the thesis run)."""
+        if self.is_thesis:
+            return {}
+        path = self.folder / "status.json"
+        return json.loads(path.read_text(encoding="utf-8")).get(self.stem, {}) if path.is_file() else {}
+
+    def figure_written(self, path: Path) -> None:
+        """Called by :func:`drillcore.plotting.save` for each figure file: your run lists them in status.json."""
+        if self.is_thesis:
+            return
+        figs = self.status().get("figures", [])
+        if path.name not in figs:
+            self._update_status(figures=sorted([*figs, path.name]))
+
+    def finished(self) -> None:
+        """The record was written: the run is complete."""
+        self._update_status(state="ok", error=None)
+
+    def failed(self, error: BaseException) -> None:
+        self._update_status(state="failed", error=f"{type(error).__name__}: {error}")
+
+
+def _show(v) -> str:
+    return _num(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else repr(v)
+
+
+def _rel(path: Path) -> str:
+    try:
+        return str(path.resolve().relative_to(project_root().resolve()))
+    except ValueError:
+        return str(path)
+
+
+_CURRENT: Run | None = None
+
+
+def current() -> Run | None:
+    """The run started in this process by :func:`start` (None outside a notebook run)."""
+    return _CURRENT
+
+
+_IPYTHON_NAMES = {"In", "Out", "get_ipython", "exit", "quit", "open"}
+
+
+def _parameters_in(namespace: dict, stem: str) -> dict:
+    """The notebook's parameters out of its global namespace.
+
+    Known names are taken wherever they are. On the first call in a kernel (papermill, or a fresh
+    JupyterLab kernel run top to bottom) every other plain-data global is a parameter papermill
+    injected: it is reported as unknown. On later calls (cells re-run by hand) that check is skipped,
+    since the notebook's own variables are in the namespace by then.
+    """
+    spec = {p.name for p in SPECS[stem]}
+    values = {k: v for k, v in namespace.items() if k in spec}
+    if not namespace.get("_drillcore_parameters_checked"):
+        for k, v in namespace.items():
+            if (k in spec or k.startswith("_") or k in _IPYTHON_NAMES
+                    or isinstance(v, (types.ModuleType, types.FunctionType, type))):
+                continue
+            if v is None or isinstance(v, (bool, int, float, str, list, tuple, dict)):
+                values[k] = v
+    return values
+
+
+def start(stem: str, namespace: dict | None = None, **values) -> Run:
+    """Check the parameters of notebook ``stem`` and start its run (see the module docstring).
+
+    ``namespace`` is the notebook's ``globals()``; keyword ``values`` are used instead (from Python or
+    tests). Prints the run's folder, and what differs from the thesis, first.
+    """
+    global _CURRENT
+    given = _parameters_in(namespace, stem) if namespace is not None else dict(values)
+    checked = check_parameters(stem, given)
+    if namespace is not None:
+        namespace["_drillcore_parameters_checked"] = True
+    spec = SPECS[stem]
+    differs = tuple((p.name, checked[p.name], p.default) for p in spec
+                    if p.name != "run_name" and not p.neutral and not _same(checked[p.name], p.default))
+    name = checked.get("run_name", "")
+    if not name and differs:
+        name = f"{stem}-{_hash(checked)}"
+    run = Run(stem, checked, name, differs)
+    if not run.is_thesis:
+        _clear_previous(run)
+        run._update_status(state="running", error=None, figures=[],
+                           parameters={k: _canon_json(v) for k, v in checked.items()})
+    _CURRENT = run
+    _hook_failures(run)
+    print(run.banner())
+    return run
+
+
+def _canon_json(v):
+    return repr(v) if isinstance(v, float) and not math.isfinite(v) else v
+
+
+def _clear_previous(run: Run) -> None:
+    """Remove what an earlier run of this notebook under the same name left (its figures and record)."""
+    old = run.status()
+    for f in old.get("figures", []):
+        (run.figures_dir / f).unlink(missing_ok=True)
+    run.record_path.unlink(missing_ok=True)
+
+
+def _hook_failures(run: Run) -> None:
+    """In IPython, mark the run failed (status.json) when a later cell raises."""
+    try:
+        ip = get_ipython()  # noqa: F821  (defined inside IPython only)
+    except NameError:
+        return
+    for cb in list(ip.events.callbacks.get("post_run_cell", [])):
+        if getattr(cb, "_drillcore", False):
+            ip.events.unregister("post_run_cell", cb)
+
+    def on_cell(result):
+        err = result.error_in_exec or result.error_before_exec
+        if err is not None and _CURRENT is run and run.status().get("state") == "running":
+            run.failed(err)
+
+    on_cell._drillcore = True
+    ip.events.register("post_run_cell", on_cell)
+
+
+def main(argv=None) -> int:  # pragma: no cover - a small command-line view of the specifications
+    """``python -m drillcore.runs [NOTEBOOK]``: list a notebook's parameters, defaults and allowed values."""
+    import argparse
+
+    ap = argparse.ArgumentParser(prog="python -m drillcore.runs", description=main.__doc__)
+    ap.add_argument("notebook", nargs="?", choices=sorted(SPECS))
+    a = ap.parse_args(argv)
+    for stem in [a.notebook] if a.notebook else sorted(SPECS):
+        print(stem)
+        for p in SPECS[stem]:
+            print(f"  {p.name:<22s} {_show(p.default):>12s}  {p.allowed()}; {p.doc}")
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())
