@@ -5,13 +5,20 @@ have run. Under `make test` (which runs it first and sets
 DRILLCORE_REQUIRE_RESULTS=1) a missing file is a failure; when pytest is run by
 hand without them, those tests are skipped with a message saying so.
 """
+import hashlib
 import json
 import os
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
 
-from drillcore import report
+from drillcore import report, runs
+
+
+def pytest_sessionstart(session):
+    """Hash the thesis run's outputs before any test (tests/test_zz_thesis_run_untouched.py compares)."""
+    session.config.thesis_outputs_at_start = thesis_outputs()
 
 
 @pytest.fixture
@@ -103,3 +110,60 @@ def chapter_ids(*prefixes):
     """The numbers.tsv ids whose section starts with one of ``prefixes`` ('2.', '4.')."""
     from drillcore import thesis
     return {k for k, row in thesis.numbers().items() if row["section"].startswith(prefixes)}
+
+
+# --- your own drill through every chapter (tests/test_own_drill.py and the chapters' own tests) ---
+
+OWN_DRILL = dict(diameter_mm=10.0, pitch_mm=45.0, length_mm=80.0, web_mm=1.5)
+CHAPTERS = ("ch01_introduction", "ch02_static_bending", "ch03_modal", "ch04_orbit", "ch05_torsion_tests",
+            "ch06_torsional_vibration", "ch08_two_plane")
+#: extra parameters that keep the runs short (chapter 4 at its single case; its figure cases run at 2 N below)
+EXTRA = {"ch04_orbit": dict(cases="single")}
+
+
+def tree_hash(*folders: Path) -> dict:
+    """name -> sha256 of every file under ``folders`` (missing folders hash as empty)."""
+    out = {}
+    for folder in folders:
+        for p in sorted(folder.rglob("*")) if folder.is_dir() else ():
+            if p.is_file():
+                out[str(p.relative_to(ROOT))] = hashlib.sha256(p.read_bytes()).hexdigest()
+    return out
+
+
+def thesis_outputs() -> dict:
+    return tree_hash(runs.thesis_figures_dir(), runs.thesis_results_dir())
+
+
+@pytest.fixture(scope="session")
+def own_drill_runs(tmp_path_factory):
+    """Run every chapter notebook at the 10 mm drill (two at a time) and ch04's figure cases at 2 N, then
+    ch07 on those records. Returns (hash before, hash after, {stem: (record, status, seconds)})."""
+    import time
+
+    tmp = tmp_path_factory.mktemp("own_drill")
+    before = thesis_outputs()
+    jobs = [(stem, "own10mm", {**OWN_DRILL, **EXTRA.get(stem, {})}) for stem in CHAPTERS]
+    jobs.append(("ch04_orbit", "force2N", dict(force_N=2.0, check_convergence=False)))
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("DRILLCORE_RUNS", str(tmp / "runs"))
+
+        def one(job):
+            stem, name, params = job
+            t0 = time.perf_counter()
+            execute(stem, tmp / name, run_name=name, **params)
+            return job, time.perf_counter() - t0
+
+        with ThreadPoolExecutor(max_workers=2) as pool:
+            done = list(pool.map(one, sorted(jobs, key=lambda j: j[0] != "ch04_orbit")))
+        t0 = time.perf_counter()
+        execute("ch07_conclusions", tmp / "own10mm", run_name="own10mm")
+        done.append((("ch07_conclusions", "own10mm", {}), time.perf_counter() - t0))
+    after = thesis_outputs()
+    out = {}
+    for (stem, name, _), seconds in done:
+        folder = tmp / "runs" / name
+        status = json.loads((folder / "status.json").read_text())[stem]
+        out[(stem, name)] = (json.loads((folder / "results" / f"{stem}.json").read_text()), status, seconds)
+        print(f"{stem} ({name}): {seconds:.1f} s")
+    return before, after, out

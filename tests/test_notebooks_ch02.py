@@ -32,7 +32,7 @@ def test_papermill_at_other_parameters(run_notebook):
     d = Drill(pitch=64 * MM, length=120 * MM)
     assert rec["values"]["tip_deflection_m"] == pytest.approx(static.tip_deflection(d, np.radians(30)), rel=1e-12, abs=0)
     assert all(c["skipped"] for c in rec["checks"].values())
-    written = sorted(p.name for p in (run_notebook.tmp_path / "figures").glob("*.png"))
+    written = sorted(p.name for p in run_notebook.figures_dir.glob("*.png"))
     assert len(written) == 27
 
 
@@ -40,3 +40,14 @@ def test_papermill_at_other_parameters(run_notebook):
 def test_papermill_untwisted(run_notebook):
     rec = run_notebook(STEM, pitch_mm=math.inf)
     assert rec["values"]["tip_deflection_m"] == pytest.approx(-0.096**3 / (3 * 210e9 * 8e-12), rel=1e-12, abs=0)
+
+
+@pytest.mark.notebook
+def test_papermill_at_your_drill(own_drill_runs):
+    """The 10 mm drill: the inertias follow its 10 x 1.5 mm strip, not the 13 mm drill's stated values."""
+    rec, status, _ = own_drill_runs[2][(STEM, "own10mm")]
+    assert len(status["figures"]) == 27
+    d = Drill.from_thesis_units(diameter_mm=10, pitch_mm=45, length_mm=80, web_mm=1.5)
+    assert d.Izz == pytest.approx(10e-3 * 1.5e-3**3 / 12, rel=1e-14, abs=0)
+    assert rec["values"]["tip_deflection_m"] == pytest.approx(static.tip_deflection(d), rel=1e-12, abs=0)
+    assert rec["checks"] and all(c["skipped"] for c in rec["checks"].values())

@@ -67,7 +67,15 @@ def summary() -> tuple[str, int]:
 
 
 def main(argv) -> int:
-    if "--list" in argv:
+    import argparse
+
+    ap = argparse.ArgumentParser(prog="tools/catalogue.py", description="Figures written per chapter against the "
+                                 "catalogue (thesis run, figures/); writes figures/catalogue.tsv.")
+    g = ap.add_mutually_exclusive_group()
+    g.add_argument("--strict", action="store_true", help="exit 1 if any expected figure is missing")
+    g.add_argument("--list", action="store_true", help="print the whole catalogue (tab-separated); write nothing")
+    args = ap.parse_args(argv)
+    if args.list:
         sys.stdout.write(table())
         return 0
     out = figures_dir()
@@ -75,7 +83,7 @@ def main(argv) -> int:
     (out / "catalogue.tsv").write_text(table(), encoding="utf-8")
     text, bad = summary()
     print(text)
-    return 1 if (bad and "--strict" in argv) else 0
+    return 1 if (bad and args.strict) else 0
 
 
 if __name__ == "__main__":

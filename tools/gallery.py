@@ -193,6 +193,10 @@ def render() -> str:
 
 
 def main(argv) -> int:
+    import argparse
+
+    argparse.ArgumentParser(prog="tools/gallery.py", description="Write figures/index.html: every catalogued "
+                            "figure of the thesis run on one page.").parse_args(argv)
     page, n_img = render()
     out = figures_dir()
     out.mkdir(parents=True, exist_ok=True)

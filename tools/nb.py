@@ -1,12 +1,18 @@
 """Notebook tooling: build notebooks from their text twins, run them headless, refresh them.
 
     python tools/nb.py build [NAMES...]   notebooks/src/<stem>.py -> notebooks/<stem>.ipynb (outputs dropped)
-    python tools/nb.py run [NAMES...]     execute each notebook with papermill into build/notebooks/
-                                          (figures -> figures/, results -> build/results/), two at a time
-                                          (--jobs=N to change), ch07 last; progress and wall time per notebook
+    python tools/nb.py run [NAMES...]     execute each notebook at the thesis's parameters with papermill into
+                                          build/notebooks/, two at a time (--jobs N to change), ch07 last;
+                                          progress and wall time per notebook
     python tools/nb.py refresh [NAMES...] build, then execute in place so the committed outputs are current,
                                           and strip papermill's timestamps
     python tools/nb.py check              fail if any notebook's cells differ from its text twin
+
+``run`` and ``refresh`` are the thesis run: the notebooks write into a staging folder
+(build/staging/figures, build/staging/results) that replaces figures/ and build/results/ only when
+every notebook succeeded. A failed notebook leaves the previous thesis outputs as they were (the
+failed run's stay in build/staging/ to look at). Runs at your own parameters never come here: they
+go to build/runs/<run_name>/ (drillcore.runs).
 
 The text twins are jupytext-style "percent" scripts: ``# %%`` starts a code cell
 (``# %% tags=["parameters"]`` the papermill parameters cell), ``# %% [markdown]``
@@ -109,21 +115,65 @@ def stems(names) -> list[str]:
     return sorted(p.stem for p in SRC_DIR.glob("ch*.py"))
 
 
+STAGING = ROOT / "build" / "staging"
+
+
 def _record_written(stem: str, log: Path) -> list[str]:
     """Add the figures ``stem`` wrote (drillcore.plotting.save logs each to $DRILLCORE_FIGURE_LOG) to
-    figures/manifest.json, which drillcore.catalogue reads."""
-    from drillcore.report import figures_dir
-
+    the staged figures/manifest.json, which drillcore.catalogue reads."""
     wrote = sorted(set(log.read_text(encoding="utf-8").split())) if log.is_file() else []
-    path = figures_dir() / "manifest.json"
+    path = STAGING / "figures" / "manifest.json"
     data = json.loads(path.read_text(encoding="utf-8")) if path.is_file() else {}
     data[stem] = wrote
+    _write_manifest(path, data)
+    return wrote
+
+
+def _write_manifest(path: Path, data: dict):
     data = {k: data[k] for k in sorted(data) if (SRC_DIR / f"{k}.py").is_file()}
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(f".{os.getpid()}.tmp")
     tmp.write_text(json.dumps(data, indent=1) + "\n", encoding="utf-8")
     os.replace(tmp, path)                                 # readers never see a half-written file
-    return wrote
+
+
+def _swap_in(todo: list[str], everything: bool):
+    """Move the staged thesis outputs into figures/ and build/results/ (every notebook succeeded).
+
+    A run of every notebook replaces both folders whole (nothing stale survives); a run of some
+    notebooks replaces those notebooks' figures and records and keeps the others'."""
+    import shutil
+
+    from drillcore import runs
+
+    figs, res = runs.thesis_figures_dir(), runs.thesis_results_dir()
+    new_figs, new_res = STAGING / "figures", STAGING / "results"
+    if everything:
+        for new, final in ((new_figs, figs), (new_res, res)):
+            old = STAGING / f"previous-{final.name}"
+            shutil.rmtree(old, ignore_errors=True)
+            final.parent.mkdir(parents=True, exist_ok=True)
+            if final.exists():
+                os.replace(final, old)
+            os.replace(new, final)
+            shutil.rmtree(old, ignore_errors=True)
+        return
+    man_path = figs / "manifest.json"
+    manifest = json.loads(man_path.read_text(encoding="utf-8")) if man_path.is_file() else {}
+    staged = json.loads((new_figs / "manifest.json").read_text(encoding="utf-8"))
+    figs.mkdir(parents=True, exist_ok=True)
+    res.mkdir(parents=True, exist_ok=True)
+    for stem in todo:
+        for name in manifest.get(stem, []):
+            if name not in staged.get(stem, []):
+                (figs / name).unlink(missing_ok=True)     # a figure this notebook no longer writes
+        for name in staged.get(stem, []):
+            os.replace(new_figs / name, figs / name)
+        manifest[stem] = staged.get(stem, [])
+        if (new_res / f"{stem}.json").is_file():
+            os.replace(new_res / f"{stem}.json", res / f"{stem}.json")
+    _write_manifest(man_path, manifest)
+    shutil.rmtree(STAGING, ignore_errors=True)
 
 
 #: notebooks that read the other notebooks' results records: they run after all the others
@@ -154,6 +204,21 @@ def cmd_run(names, inplace=False, jobs=None):
         sys.exit(f"notebooks missing for {', '.join(missing)}: build them from notebooks/src with `make notebooks`")
     jobs = jobs or max(1, min(2, os.cpu_count() or 1))
     BUILD.mkdir(parents=True, exist_ok=True)
+    import shutil
+
+    shutil.rmtree(STAGING, ignore_errors=True)
+    (STAGING / "figures").mkdir(parents=True)
+    (STAGING / "results").mkdir(parents=True)
+    if set(LAST) & set(todo):
+        # ch07 reads the other records: from the staged ones of this run, else the thesis run's present ones
+        from drillcore import runs
+
+        for p in sorted(runs.thesis_results_dir().glob("*.json")):
+            if p.stem not in todo:
+                shutil.copy2(p, STAGING / "results" / p.name)
+    # the thesis run writes into the staging folder; inherited by every kernel
+    os.environ["DRILLCORE_FIGURES"] = str(STAGING / "figures")
+    os.environ["DRILLCORE_RESULTS"] = str(STAGING / "results")
     # longest first (the text twin's size is a fair proxy), so the long chapter-4 run overlaps the others
     first = sorted((s for s in todo if s not in LAST), key=lambda s: -(SRC_DIR / f"{s}.py").stat().st_size)
     waves = [first, [s for s in todo if s in LAST]]
@@ -194,7 +259,11 @@ def cmd_run(names, inplace=False, jobs=None):
             print(f"  {stem:<28s} {times[stem]:7.1f} s  {figs[stem]:4d} figures")
     print(f"  {'total (wall)':<28s} {total:7.1f} s  {sum(figs.values()):4d} figures")
     if failed:
-        sys.exit(f"failed: {', '.join(failed)}")
+        sys.exit(f"failed: {', '.join(failed)}; figures/ and build/results/ are unchanged "
+                 f"(this run's outputs are in {STAGING.relative_to(ROOT)}/)")
+    del os.environ["DRILLCORE_FIGURES"], os.environ["DRILLCORE_RESULTS"]
+    _swap_in(todo, everything=set(todo) == set(stems(None)))
+    print("thesis outputs swapped in: figures/, build/results/")
 
 
 def cmd_check():
@@ -217,25 +286,37 @@ def cmd_check():
 def main(argv):
     if argv and argv[0] == "_one":
         return _one(argv[1], "--inplace" in argv)
-    if not argv or argv[0] not in {"build", "run", "refresh", "check"}:
-        print(__doc__)
-        return 2
-    cmd, names = argv[0], argv[1:]
-    jobs = None
-    for a in list(names):
-        if a.startswith("--jobs="):
-            jobs = int(a.split("=", 1)[1])
-            names.remove(a)
-    if cmd == "build":
+    import argparse
+
+    ap = argparse.ArgumentParser(prog="tools/nb.py", description=__doc__.split("\n")[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter,
+                                 epilog="\n".join(__doc__.split("\n")[1:]))
+    sub = ap.add_subparsers(dest="cmd", required=True, metavar="{build,run,refresh,check}")
+    for name, what in (("build", "notebooks/src/<stem>.py -> notebooks/<stem>.ipynb (outputs dropped)"),
+                       ("run", "execute the notebooks at the thesis's parameters (the thesis run)"),
+                       ("refresh", "build, then execute in place (the committed outputs)")):
+        p = sub.add_parser(name, help=what, description=what)
+        p.add_argument("names", nargs="*", help="notebook stems or paths (default: every chapter notebook)")
+        if name != "build":
+            p.add_argument("--jobs", type=int, default=None, help="notebooks at a time (default: 2)")
+    sub.add_parser("check", help="fail if any notebook's cells differ from its text twin")
+    args = ap.parse_args(argv)
+    names = getattr(args, "names", [])
+    unknown = [n for n in stems(names) if not (SRC_DIR / f"{n}.py").is_file()]
+    if unknown:
+        ap.error(f"no text twin notebooks/src/<stem>.py for: {', '.join(unknown)}")
+    if getattr(args, "jobs", None) is not None and args.jobs < 1:
+        ap.error(f"--jobs must be >= 1, got {args.jobs}")
+    if args.cmd == "build":
         for stem in stems(names):
             print("built", build(stem).relative_to(ROOT))
-    elif cmd == "run":
-        cmd_run(names, jobs=jobs)
-    elif cmd == "refresh":
+    elif args.cmd == "run":
+        cmd_run(names, jobs=args.jobs)
+    elif args.cmd == "refresh":
         for stem in stems(names):
             build(stem)
-        cmd_run(names, inplace=True, jobs=jobs)
-    elif cmd == "check":
+        cmd_run(names, inplace=True, jobs=args.jobs)
+    elif args.cmd == "check":
         return cmd_check()
     return 0
 

@@ -212,9 +212,15 @@ def build() -> str:
 
 
 def main(argv) -> int:
+    import argparse
+
+    ap = argparse.ArgumentParser(prog="tools/report.py", description="Regenerate REPRODUCTION.md from the thesis "
+                                 "run's records (build/results/*.json), the catalogue and discrepancies/*.md.")
+    ap.add_argument("--check", action="store_true", help="change nothing; exit 1 if REPRODUCTION.md is out of date")
+    args = ap.parse_args(argv)
     text = build()
     path = project_root() / OUT
-    if "--check" in argv:
+    if args.check:
         same = path.is_file() and path.read_text(encoding="utf-8") == text
         print(f"{OUT} is {'up to date' if same else 'out of date: run make report'}")
         return 0 if same else 1

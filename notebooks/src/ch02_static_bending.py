@@ -21,6 +21,7 @@
 # comparisons with the thesis apply only at the thesis's own values and say so when skipped.
 
 # %% tags=["parameters"]
+run_name = ""          # your run's name: outputs go to build/runs/<run_name>/ (empty: the thesis run, or automatic)
 # The drill, in the thesis's units (section 2.3)
 length_mm = 96.0       # fluted length L
 pitch_mm = 56.0        # flute pitch P; float("inf") for an untwisted strip, negative for a left-hand twist
@@ -28,9 +29,14 @@ phase_deg = 0.0        # phase angle Phi: section orientation at the fixed end
 diameter_mm = 13.0     # drill diameter D
 web_mm = 2.0           # web thickness b
 E_GPa = 210.0          # Young's modulus
-Izz_m4 = 8.0e-12       # weak principal second moment of area
-Iyy_m4 = 357.0e-12     # strong principal second moment of area
+Izz_m4 = None          # weak principal second moment; None: 8.0e-12 (thesis) at 13 x 2 mm, else the D x b strip's
+Iyy_m4 = None          # strong principal second moment; None: 357e-12 (thesis) at 13 x 2 mm, else the strip's
 force_N = 1.0          # tip load (positive: downward)
+
+# %%
+from drillcore import runs
+
+run = runs.start("ch02_static_bending", globals())   # checks every parameter above; prints where this run writes
 
 # %%
 import math
@@ -41,41 +47,36 @@ import scipy
 
 import drillcore
 from drillcore import Drill, plotting, report, section, static, thesis
-from drillcore.params import MM, to_deg
+from drillcore.params import MM, section_inertias, to_deg
 
 plotting.use_style()
 np.set_printoptions(precision=5)
 
-drill = Drill.from_thesis_units(length_mm=length_mm, pitch_mm=pitch_mm, diameter_mm=diameter_mm,
-                                web_mm=web_mm, E_GPa=E_GPa, Izz_m4=Izz_m4, Iyy_m4=Iyy_m4)
+drill = run.drill()
 phase = np.radians(phase_deg)
 F = float(force_N)
-if not (math.isfinite(F) and F != 0.0):
-    raise ValueError(f"force_N must be a non-zero finite tip load in N, got {force_N!r}")
 strip = drill.replace(pitch=math.inf)          # the same section, untwisted
-at_thesis = drill.is_close(Drill()) and F == 1.0      # thesis comparisons apply only here
-params = dict(length_mm=length_mm, pitch_mm=pitch_mm, phase_deg=phase_deg, diameter_mm=diameter_mm,
-              web_mm=web_mm, E_GPa=E_GPa, Izz_m4=Izz_m4, Iyy_m4=Iyy_m4, force_N=force_N)
-rec = report.Record("ch02_static_bending", params)
+at_thesis = run.compare                        # thesis comparisons apply only at the thesis's parameters
+rec = report.Record(run.stem, run=run)
+inertia_source = section_inertias(diameter_mm, web_mm, Izz_m4, Iyy_m4)[2]
 
 print(f"{'parameter':<14s} {'value':>12s}  source / reasoning")
 for name, val, why in (
         ("length_mm", length_mm, "fluted length L (section 2.3); the shank is a rigid fixed end"),
         ("pitch_mm", pitch_mm, "flute pitch P (section 2.3); beta = 2 pi / P (eq 2.13)"),
         ("phase_deg", phase_deg, "section orientation at the root relative to the load (eq 2.14 with Phi)"),
-        ("diameter_mm", diameter_mm, "D: enters only the schematics; the stiffness uses Izz, Iyy"),
-        ("web_mm", web_mm, "b: enters only the schematics; the stiffness uses Izz, Iyy"),
+        ("diameter_mm", diameter_mm, "D: the schematics, and the strip inertias when Izz_m4/Iyy_m4 are None"),
+        ("web_mm", web_mm, "b: the schematics, and the strip inertias when Izz_m4/Iyy_m4 are None"),
         ("E_GPa", E_GPa, "steel (section 2.3)"),
-        ("Izz_m4", Izz_m4, "weak principal second moment as the thesis states it (section 2.3)"),
-        ("Iyy_m4", Iyy_m4, "strong principal second moment as the thesis states it (section 2.3)"),
+        ("Izz_m4", drill.Izz, f"weak principal second moment: {inertia_source}"),
+        ("Iyy_m4", drill.Iyy, f"strong principal second moment: {inertia_source}"),
         ("force_N", force_N, "tip load, positive downward (section 2.3: 1 N)")):
     print(f"{name:<14s} {val:12.5g}  {why}")
 print(drill.describe())
 print(f"beta = 2 pi / P = {drill.beta:.4f} rad/m;  F = {F:.3f} N")
-print("thesis comparisons:", "apply (thesis drill and load)" if at_thesis else "skipped (parameters differ from the thesis's)")
 Izz_rect, Iyy_rect = drill.strip_inertias()
 print(f"for reference, a full {diameter_mm:.1f} x {web_mm:.1f} mm rectangle has Izz = {Izz_rect:.4e}, "
-      f"Iyy = {Iyy_rect:.4e} m^4 (the thesis states 8.0e-12 and 357e-12 m^4)")
+      f"Iyy = {Iyy_rect:.4e} m^4 (the thesis states 8.0e-12 and 357e-12 m^4 for its 13 x 2 mm drill)")
 
 # %% [markdown]
 # ### The drill of the parameters cell
@@ -84,6 +85,7 @@ print(f"for reference, a full {diameter_mm:.1f} x {web_mm:.1f} mm rectangle has 
 # %%
 tip_quad = static.tip_deflection(drill, phase, F, method="quad")
 tip_bvp = static.tip_deflection(drill, phase, F, method="bvp")
+static.check_small_deflection(tip_quad, drill.length)   # warns beyond 10 % of L (linear theory)
 rec.set("tip_deflection_m", tip_quad)
 rec.set("tip_deflection_bvp_m", tip_bvp)
 rec.set("lateral_stiffness_N_per_m", F / abs(tip_quad))

@@ -1,0 +1,172 @@
+"""drillcore.runs: the parameter check (errors in the units typed), thesis run vs your run, status.json."""
+import json
+import math
+
+import pytest
+
+from drillcore import Drill, plotting, report, runs
+from drillcore.params import section_inertias
+
+STEM = "ch02_static_bending"
+
+
+@pytest.fixture
+def isolated(tmp_path, monkeypatch):
+    """Thesis-run and your-run folders inside tmp_path; no run current before or after."""
+    monkeypatch.setenv("DRILLCORE_FIGURES", str(tmp_path / "thesis" / "figures"))
+    monkeypatch.setenv("DRILLCORE_RESULTS", str(tmp_path / "thesis" / "results"))
+    monkeypatch.setenv("DRILLCORE_RUNS", str(tmp_path / "runs"))
+    monkeypatch.setattr(runs, "_CURRENT", None)
+    yield tmp_path
+
+
+@pytest.mark.parametrize("given, message", [
+    (dict(length_mm="abc"), "length_mm must be a number, got 'abc'"),
+    (dict(length_mm=-80), "length_mm must be > 0, got -80"),
+    (dict(length_mm=0.0), "length_mm must be > 0, got 0"),
+    (dict(length_mm=math.nan), "length_mm must be a number > 0, got nan"),
+    (dict(length_mm=math.inf), "length_mm must be finite, got inf"),
+    (dict(force_N=0), "force_N must be > 0, got 0"),
+    (dict(pitch_mm=0), "pitch_mm must be non-zero, got 0"),
+    (dict(pitch_mm=True), "pitch_mm must be a number, got True"),
+    (dict(web_mm=13), "web_mm must be < diameter_mm (13), got 13"),
+    (dict(Izz_m4=-1e-12), "Izz_m4 must be > 0, got -1e-12"),
+    (dict(run_name="../elsewhere"), "run_name must be letters"),
+    (dict(lenght_mm=80), "unknown parameter lenght_mm for ch02_static_bending; it takes: run_name, length_mm"),
+])
+def test_bad_parameters_are_named_in_the_units_typed(given, message):
+    with pytest.raises(ValueError) as e:
+        runs.check_parameters(STEM, given)
+    assert str(e.value).startswith(message), str(e.value)
+
+
+def test_other_kinds_of_parameter():
+    spec = {p.name: p for p in runs.SPECS["ch04_orbit"]}
+    assert spec["cases"].check("single") == "single"
+    with pytest.raises(ValueError, match=r"cases must be one of 'figures', 'single', got 'all'"):
+        spec["cases"].check("all")
+    with pytest.raises(ValueError, match="check_convergence must be True or False, got 1"):
+        spec["check_convergence"].check(1)
+    assert spec["alpha"].check(None) is None
+    ints = {p.name: p for p in runs.SPECS["ch03_modal"]}["sweep_points"]
+    assert ints.check(11.0) == 11 and isinstance(ints.check(11.0), int)
+    with pytest.raises(ValueError, match="sweep_points must be an integer, got 10.5"):
+        ints.check(10.5)
+    rows = {p.name: p for p in runs.SPECS["ch06_torsional_vibration"]}["coupled_cases"]
+    assert rows.check([[200, 0.3, 1.5]]) == [[200.0, 0.3, 1.5]]
+    with pytest.raises(ValueError, match="coupled_cases must be a list of rows of finite numbers"):
+        rows.check([[200, "x", 1]])
+
+
+def test_every_notebook_has_a_spec_with_run_name_and_unique_names():
+    for stem, spec in runs.SPECS.items():
+        names = [p.name for p in spec]
+        assert names[0] == "run_name" and len(set(names)) == len(names), stem
+        checked = runs.check_parameters(stem, {})          # the defaults pass their own checks
+        assert set(checked) == set(names)
+
+
+def test_drill_parameters_mean_the_same_everywhere():
+    for stem, spec in runs.SPECS.items():
+        for p in spec:
+            if p.name in runs.DRILL_PARAMETERS:
+                ref = runs.DRILL_PARAMETERS[p.name]
+                assert (p.kind, p.gt, p.none, p.inf, p.doc) == (ref.kind, ref.gt, ref.none, ref.inf, ref.doc), (stem, p.name)
+
+
+def test_inertias_follow_the_section():
+    assert section_inertias(13, 2)[:2] == (8.0e-12, 357.0e-12)
+    Izz, Iyy, where = section_inertias(10, 1.5)
+    assert Izz == pytest.approx(10e-3 * 1.5e-3**3 / 12, rel=1e-14, abs=0)
+    assert Iyy == pytest.approx(1.5e-3 * 10e-3**3 / 12, rel=1e-14, abs=0)
+    assert "10 x 1.5 mm strip" in where
+    assert section_inertias(10, 1.5, 3e-12, None)[:2] == (3e-12, Iyy)
+    d = Drill.from_thesis_units(diameter_mm=10, web_mm=1.5)
+    assert (d.Izz, d.Iyy) == (Izz, Iyy)
+    assert Drill.from_thesis_units().is_close(Drill())
+
+
+def test_thesis_run_writes_the_thesis_folders(isolated, capsys):
+    run = runs.start(STEM)
+    assert run.is_thesis and run.compare and run.name == "" and run.folder is None
+    assert capsys.readouterr().out.startswith("thesis run: figures -> figures/")
+    assert report.figures_dir() == isolated / "thesis" / "figures"
+    rec = report.Record(STEM, run=run)
+    assert rec.check("x", 1.0, 1e-6, ref=1.0)
+    assert rec.data["checks"]["x"]["ok"] and not rec.data["checks"]["x"]["skipped"]
+    rec.write()
+    assert (isolated / "thesis" / "results" / f"{STEM}.json").is_file()
+    assert not (isolated / "runs").exists()
+
+
+def test_your_run_is_named_by_its_parameters_and_never_touches_the_thesis(isolated, capsys):
+    run = runs.start(STEM, diameter_mm=10, web_mm=1.5)
+    out = capsys.readouterr().out.splitlines()
+    assert not run.is_thesis and not run.compare
+    assert run.name.startswith(f"{STEM}-") and len(run.name) == len(STEM) + 9
+    assert runs.start(STEM, web_mm=1.5, diameter_mm=10.0).name == run.name       # same parameters, same name
+    assert runs.start(STEM, diameter_mm=10, web_mm=1.4).name != run.name
+    assert out[0].startswith(f"your run '{run.name}'")
+    assert out[1] == "thesis comparisons skipped: diameter_mm 10 (thesis 13), web_mm 1.5 (thesis 2)"
+    run = runs.start(STEM, diameter_mm=10, web_mm=1.5)
+    assert run.status()["state"] == "running"
+    fig, ax = plotting.figure("2.6")
+    plotting.save(fig)
+    rec = report.Record(STEM, run=run)
+    assert rec.check("x", 2.0, 1e-6, ref=1.0)                   # skipped, not failed
+    assert rec.data["checks"]["x"]["skipped"] and rec.failed == []
+    assert not (run.record_path).exists()
+    rec.write()
+    folder = isolated / "runs" / run.name
+    assert (folder / "figures" / "figure_2.6.png").is_file()
+    assert json.loads((folder / "results" / f"{STEM}.json").read_text())["run_name"] == run.name
+    status = json.loads((folder / "status.json").read_text())[STEM]
+    assert status["state"] == "ok" and status["figures"] == ["figure_2.6.png"]
+    assert not (isolated / "thesis").exists()
+
+
+def test_a_named_run_at_the_thesis_parameters_compares_but_writes_apart(isolated):
+    run = runs.start(STEM, run_name="mine")
+    assert run.compare and not run.is_thesis and run.folder == isolated / "runs" / "mine"
+
+
+def test_neutral_parameters_do_not_make_a_run_yours(isolated):
+    assert runs.start("ch04_orbit", show_inline=False).is_thesis
+    assert not runs.start("ch04_orbit", check_convergence=False).is_thesis
+
+
+def test_a_rerun_clears_what_the_previous_run_of_the_notebook_wrote(isolated):
+    run = runs.start(STEM, run_name="again", force_N=2.0)
+    fig, _ = plotting.figure("2.6")
+    plotting.save(fig)
+    report.Record(STEM, run=run).write()
+    runs.start(STEM, run_name="again", force_N=3.0)
+    assert not (isolated / "runs" / "again" / "figures" / "figure_2.6.png").exists()
+    assert not (isolated / "runs" / "again" / "results" / f"{STEM}.json").exists()
+
+
+def test_failed_state(isolated):
+    run = runs.start(STEM, run_name="broken", force_N=2.0)
+    run.failed(ValueError("tau must lie in [0, 18.15]"))
+    assert run.status()["state"] == "failed"
+    assert run.status()["error"] == "ValueError: tau must lie in [0, 18.15]"
+
+
+def test_unknown_names_from_a_notebook_namespace():
+    import types
+
+    ns = {"__name__": "__main__", "In": [], "_": None, "np": types, "run_name": "", "length_mm": 80.0,
+          "lenght_mm": 70.0}
+    with pytest.raises(ValueError, match="unknown parameter lenght_mm"):
+        runs.start(STEM, ns)
+    ns.pop("lenght_mm")
+    ns["_drillcore_parameters_checked"] = True       # a re-run by hand: the notebook's own variables are there
+    ns["drill"] = 1.0
+    assert runs.start(STEM, ns).values["length_mm"] == 80.0
+
+
+def test_atomic_json(tmp_path):
+    path = tmp_path / "a" / "b.json"
+    runs.write_json_atomic(path, {"x": 1})
+    assert json.loads(path.read_text()) == {"x": 1}
+    assert [p.name for p in path.parent.iterdir()] == ["b.json"]
