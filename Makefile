@@ -26,7 +26,7 @@ $(STAMP): pyproject.toml
 
 venv: $(STAMP)  ## create .venv and install drillcore with its notebook/test tools
 
-figures: $(STAMP)  ## run every notebook headless (build/notebooks); write figures/ (+ index.html gallery), build/results/, REPRODUCTION.md
+figures: $(STAMP)  ## the thesis run: every notebook headless at the thesis's parameters (staged, swapped in when all succeed); figures/ (+ gallery), build/results/, REPRODUCTION.md
 	$(PY) tools/nb.py run
 	$(PY) tools/catalogue.py
 	$(PY) tools/gallery.py

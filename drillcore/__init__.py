@@ -8,6 +8,7 @@ Subjected to Cutting Loads", one module per physical model, in SI units.
     torsion   torsional stiffness data and vibration, coupling (ch. 5, 6)
     twisted   the coupled two-plane model of the pre-twisted drill (beyond the thesis)
     params    the Drill, units and validation
+    runs      every notebook's parameters checked once; the thesis run vs your run (build/runs/)
     plotting  the one style and the one figure-saving path
     report    results records (build/results/*.json) and thesis checks
     thesis    the thesis's figure list and stated numbers (package data)
@@ -19,7 +20,7 @@ from .params import Drill, THESIS_DRILL  # noqa: F401
 __version__ = "0.1.0"
 
 _SUBMODULES = ("section", "static", "modal", "orbit", "torsion", "twisted",
-               "params", "plotting", "report", "thesis")
+               "params", "plotting", "report", "runs", "thesis")
 __all__ = ["Drill", "THESIS_DRILL", *_SUBMODULES]
 
 
