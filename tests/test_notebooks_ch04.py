@@ -1,11 +1,13 @@
-"""Chapter 4 notebook: the numbers it records, and a papermill run at other parameters."""
+"""Chapter 4 notebook: the numbers it records, and papermill runs at other parameters (your runs)."""
+import ast
 import math
 
 import pytest
 
-from conftest import chapter_ids
-from drillcore import orbit
+from conftest import OWN_DRILL, ROOT, chapter_ids
+from drillcore import orbit, runs, torsion
 from drillcore.orbit import OrbitParams
+from drillcore.params import Drill
 
 STEM = "ch04_orbit"
 # Thesis numbers our computation does not reproduce, each explained in discrepancies/ch04.md
@@ -52,6 +54,7 @@ def test_hole_metrics_of_every_case_recorded(results):
             # the minimum zone is never wider than the least-squares zone, and both are > 0 (lobed holes)
             assert 0.0 < row["ron_mz_um"] <= row["ron_lsc_um"] * (1 + 1e-12)
     assert cases["whirl_9000"]["bounded"] is False
+    assert 0 < cases["whirl_9000"]["tau_stop"] < 2400.0      # reported with the tau it stopped at
 
 
 def test_claims_verdicts(results):
@@ -86,15 +89,84 @@ def test_model_frequency_recorded(results):
     assert mf["resonance_rpm"]["rho"] == pytest.approx(10225, rel=1e-3)
 
 
+def test_parameters_cell_states_the_spec():
+    """The parameters cell of the notebook: exactly the names and defaults of runs.SPECS["ch04_orbit"]."""
+    import papermill as pm
+
+    cell = pm.inspect_notebook(str(ROOT / "notebooks" / f"{STEM}.ipynb"))
+    spec = {p.name: p.default for p in runs.SPECS[STEM]}
+    assert sorted(cell) == sorted(spec)
+    for name, info in cell.items():
+        assert ast.literal_eval(info["default"]) == spec[name], name
+    # the renamed parameters, and the None defaults that follow the drill
+    assert {"kt_Nm_per_rad", "omega_n_rad_s"} <= set(spec) and not {"kt_slope_Nm_per_deg", "omega_n"} & set(spec)
+    assert spec["alpha"] is spec["k_N_mm"] is spec["omega_n_rad_s"] is spec["kt_Nm_per_rad"] is None
+
+
 @pytest.mark.notebook
-def test_papermill_with_derived_parameters(run_notebook):
-    rec = run_notebook(STEM, use_derived=True, tau_end=1300.0, check_convergence=False, lip_angle_deg=0.0)
+@pytest.mark.parametrize("params, message", [
+    (dict(rpm="fast"), "ValueError: rpm must be a number, got 'fast'"),
+    (dict(delta_mm=-0.04), "ValueError: delta_mm must be > 0, got -0.04"),
+    (dict(kt_slope_Nm_per_deg=5.7), "ValueError: unknown parameter kt_slope_Nm_per_deg for ch04_orbit"),
+])
+def test_bad_input_names_the_parameter(notebook_error, params, message):
+    err = notebook_error(STEM, **params)
+    assert err.startswith(message), err
+    assert not (notebook_error.tmp_path / "runs").exists()       # stopped before any output
+
+
+@pytest.mark.notebook
+def test_single_case_with_derived_parameters_at_the_thesis_drill(run_notebook):
+    """cases = "single" with use_derived: one orbit with alpha, k, omega_n of section 4.5, no figure files."""
+    rec = run_notebook(STEM, cases="single", use_derived=True, tau_end=600.0, rpm=3000.0, lip_angle_deg=0.0)
     d = orbit.derived_parameters()
-    assert rec["parameters"]["use_derived"] is True
-    assert all(c["skipped"] for k, c in rec["checks"].items() if k.startswith("T4.1-Fn"))
-    # the simulated cases used the derived alpha, k, omega_n: the model frequency says so
-    mf = rec["values"]["model_frequencies"]
+    single = rec["values"]["single"]
+    assert single["source"] == {"alpha": "derived", "k_N_mm": "derived", "omega_n_rad_s": "derived"}
+    assert single["alpha"] == pytest.approx(d.alpha, rel=1e-12)
+    assert single["omega_n_rad_s"] == pytest.approx(d.omega_n, rel=1e-12)
     a = (1 + math.sqrt(d.alpha)) ** 2 / (4 * d.alpha)
-    assert mf["free_rad_s"] == pytest.approx(math.sqrt(a) * d.omega_n, rel=1e-12)
-    written = sorted(p.name for p in (run_notebook.tmp_path / "figures").glob("*.png"))
-    assert len(written) == 103
+    assert rec["values"]["model_frequencies"]["free_rad_s"] == pytest.approx(math.sqrt(a) * d.omega_n, rel=1e-12)
+    assert single["rpm"] == 3000.0 and single["lip_radius_mm"] == 6.5 and single["revolutions"] >= 1
+    assert "claims" not in rec["values"] and "cases" not in rec["values"]
+    assert all(c["skipped"] for c in rec["checks"].values())
+    assert not list(run_notebook.figures_dir.glob("*.png"))
+
+
+@pytest.mark.notebook
+def test_single_case_at_your_drill(own_drill_runs):
+    """The 10 mm drill in cases = "single": alpha, k, omega_n derived from that drill (K_t from the chapter-5
+    fit at D = 10 mm), the lip radius 5 mm, every thesis check skipped, no claim verdicts."""
+    rec, status, seconds = own_drill_runs[2][(STEM, "own10mm")]
+    assert status["state"] == "ok" and status["figures"] == []
+    drill = Drill.from_thesis_units(**OWN_DRILL)
+    kt = torsion.drill_torsional_stiffness(10.0)
+    assert kt.source == "fit"
+    d = orbit.derived_parameters(drill, kt=kt.kt)
+    assert d == orbit.derived_parameters(drill)
+    for k in ("Kt", "Kd", "Kw", "alpha", "k", "omega_n"):
+        assert rec["values"]["derived"][k] == pytest.approx(getattr(d, k), rel=1e-12), k
+    single = rec["values"]["single"]
+    assert single["source"] == {"alpha": "derived", "k_N_mm": "derived", "omega_n_rad_s": "derived"}
+    assert single["alpha"] == pytest.approx(d.alpha, rel=1e-12)
+    assert single["k_N_mm"] == pytest.approx(d.k / 1e3, rel=1e-12)
+    assert single["omega_n_rad_s"] == pytest.approx(d.omega_n, rel=1e-12)
+    assert single["lip_radius_mm"] == pytest.approx(5.0, rel=1e-12)
+    assert (single["rpm"], single["force_N"], single["lam"]) == (100.0, 1.0, 1.0)
+    assert rec["checks"] and all(c["skipped"] for c in rec["checks"].values())
+    assert "claims" not in rec["values"]
+
+
+@pytest.mark.notebook
+def test_force_2N_runs_every_figure_case(own_drill_runs):
+    """F = 2 N: the 14000 rpm case leaves the hole; it is reported unbounded with its tau, its windows are drawn
+    with a note (what exists of them), and every later case and figure still runs."""
+    rec, status, seconds = own_drill_runs[2][(STEM, "force2N")]
+    assert status["state"] == "ok"
+    assert len(status["figures"]) == 103          # 102 thesis figures and B4.1
+    v = rec["values"]
+    by_rpm = {row["rpm"]: row for row in v["cases"]["speed_sweep"]}
+    assert by_rpm[14000.0]["bounded"] is False and 0 < by_rpm[14000.0]["tau_stop"] < 50.0
+    w = v["windows"]
+    assert w["4.85.6"]["shape"] is None and w["4.85.6"]["tau_stop"] == by_rpm[14000.0]["tau_stop"]
+    assert "claims" not in v
+    assert all(c["skipped"] for c in rec["checks"].values())

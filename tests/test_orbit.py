@@ -69,6 +69,56 @@ def test_derived_parameters_follow_section_4_5():
     assert d.k == pytest.approx(129.9006e3, rel=5e-4)
 
 
+def test_derived_parameters_kt_routes():
+    """K_t: given in N m/rad (kt), from the slope in N m/deg, or from the drill's diameter (torsion module);
+    at the 13 mm drill all three are eq 4.42's value."""
+    from drillcore import torsion
+    ref = orbit.derived_parameters(Drill())
+    for d in (orbit.derived_parameters(Drill(), 5.6992), orbit.derived_parameters(Drill(), kt=5.6992 * 180 / math.pi)):
+        assert d == ref
+    small = Drill.from_thesis_units(diameter_mm=10.0, pitch_mm=45.0, length_mm=80.0, web_mm=1.5)
+    d10 = orbit.derived_parameters(small)
+    assert d10.Kt == torsion.drill_torsional_stiffness(10.0).kt
+    assert d10.Kw == pytest.approx(d10.Kt / 5e-3**2 - d10.Kd, rel=1e-14)
+    assert orbit.derived_parameters(small, kt=200.0).Kt == 200.0
+    with pytest.raises(ValueError, match="not both"):
+        orbit.derived_parameters(Drill(), 5.6992, kt=300.0)
+    with pytest.raises(ValueError, match="kt"):
+        orbit.derived_parameters(Drill(), kt=-1.0)
+    # a torsional stiffness too small for eq 4.6 (K_t / r^2 < K_d): no work stiffness, and the error says what to do
+    with pytest.raises(ValueError, match="K_w .* not positive.*alpha, k_N_mm"):
+        orbit.derived_parameters(Drill(), kt=1.0)
+
+
+def test_lip_radius_is_required_and_follows_the_drill():
+    """No silent 6.5 mm: the lip radius is given, or D/2 of the drill given."""
+    res = simulate(OrbitParams(force=0.2, lam=0.0, rpm=6000.0), 200.0, n_out=11)
+    small = Drill.from_thesis_units(diameter_mm=10.0, web_mm=1.5)
+    loc = orbit.lip_locus(res, drill=small)
+    assert loc.radius == 5e-3 and np.allclose(np.hypot(loc.x, loc.y), 5e-3, rtol=1e-2)
+    assert orbit.hole_profile(res, 0.0, drill=small).radius == 5e-3
+    assert orbit.lip_radius(4e-3) == 4e-3
+    for f in (lambda: orbit.lip_locus(res), lambda: orbit.hole_profile(res, 0.0), lambda: orbit.hole_history(res)):
+        with pytest.raises(ValueError, match="radius=D/2"):
+            f()
+    with pytest.raises(ValueError, match="contradicts"):
+        orbit.lip_locus(res, radius=6.5e-3, drill=small)
+
+
+def test_unbounded_orbit_errors_name_the_window():
+    """An orbit that leaves the hole ends at tau_stop; asking for later times names the parameter and says why."""
+    p = OrbitParams(rpm=9000.0, force=1.0, lam=1.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UnboundedOrbitWarning)
+        res = simulate(p, 2400.0, n_out=2)
+    assert not res.bounded and res.tau_stop < 2400.0
+    with pytest.raises(ValueError, match=r"tau0, tau1 must satisfy .* got tau0 = 0, tau1 = 2400 .*unbounded.*stopped at tau"):
+        orbit.orbit_shape(res, 0.0, 2400.0)
+    with pytest.raises(ValueError, match=r"tau must lie in \[0, tau_stop = .*unbounded"):
+        res.evaluate([0.0, 2400.0])
+    assert orbit.orbit_shape(res, 0.0, 0.5 * res.tau_stop)["mean_radius"] > 0
+
+
 def test_model_frequency_is_not_omega_n():
     """Eq 4.36 scales by k, not M omega_n^2: the free drill oscillates at sqrt(K_d/k), not 1."""
     p = OrbitParams()
@@ -225,7 +275,7 @@ def test_hole_metrics_of_a_synthetic_profile():
 def test_lip_locus_geometry():
     p = OrbitParams(force=0.0)
     res = simulate(p, 100.0, n_out=11)
-    loc = orbit.lip_locus(res)
+    loc = orbit.lip_locus(res, radius=6.5e-3)
     assert np.all(loc.deviation == 0.0)
     assert np.allclose(np.hypot(loc.x, loc.y), 6.5e-3, rtol=1e-15, atol=0)
     # lips opposite each other, at 90 degrees from the force direction rho tau + phi
@@ -240,7 +290,7 @@ def test_circular_orbit_cuts_a_round_hole_of_the_expected_size():
     90 deg from the force then reaches R + delta A sin(psi) (+ (delta A)^2 / 2R), the same at every angle."""
     p = OrbitParams(force=0.2, lam=0.0, rpm=6000.0)
     res = simulate(p, 600.0, n_out=2)
-    prof = orbit.hole_profile(res, 600.0 - p.tau_per_rev, 600.0)
+    prof = orbit.hole_profile(res, 600.0 - p.tau_per_rev, 600.0, drill=Drill())
     m = orbit.hole_metrics(prof)
     A = p.f0 / math.hypot(p.a - p.rho**2, 2 * p.xi * p.rho) * p.delta
     psi = math.atan2(2 * p.xi * p.rho, p.a - p.rho**2)
@@ -249,20 +299,20 @@ def test_circular_orbit_cuts_a_round_hole_of_the_expected_size():
     assert m["mean_deviation"] == pytest.approx(expected, rel=1e-6)
     assert m["ron_lsc"] < 1e-6 * expected and m["offset"] < 1e-6 * expected
     # lips along the force (lip_angle = 0): R + A cos(psi)-ish
-    m0 = orbit.hole_metrics(orbit.hole_profile(res, 600.0 - p.tau_per_rev, 600.0, lip_angle=0.0))
+    m0 = orbit.hole_metrics(orbit.hole_profile(res, 600.0 - p.tau_per_rev, 600.0, radius=R, lip_angle=0.0))
     assert m0["mean_deviation"] == pytest.approx(math.hypot(R + A * math.cos(psi), A * math.sin(psi)) - R, rel=1e-6)
 
 
 def test_modulated_force_cuts_three_lobes_and_history_per_revolution():
     p = OrbitParams(rpm=100.0, force=1.0, lam=1.0)
     res = simulate(p, 2400.0, n_out=2)
-    h = orbit.hole_history(res)
+    h = orbit.hole_history(res, radius=6.5e-3)
     assert h["lobes"].size == 2 and np.all(h["lobes"] == 3)
     assert h["last"]["ron_mz"] <= h["last"]["ron_lsc"] + 1e-15
     # a 3-fold symmetric hole is centred on the spindle axis
     assert h["last"]["offset"] < 1e-3 * h["last"]["ron_lsc"]
     with pytest.raises(ValueError, match="tau0"):
-        orbit.hole_profile(res, 2000.0, 3000.0)
+        orbit.hole_profile(res, 2000.0, 3000.0, radius=6.5e-3)
 
 
 def test_window_shape_classifier():

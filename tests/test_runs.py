@@ -170,3 +170,32 @@ def test_atomic_json(tmp_path):
     runs.write_json_atomic(path, {"x": 1})
     assert json.loads(path.read_text()) == {"x": 1}
     assert [p.name for p in path.parent.iterdir()] == ["b.json"]
+
+
+@pytest.mark.notebook
+def test_a_failing_cell_marks_the_run_failed_and_writes_no_record(tmp_path, monkeypatch):
+    """In a kernel, a cell that raises after runs.start leaves status.json 'failed' with the error."""
+    import nbformat
+    import papermill as pm
+
+    monkeypatch.setenv("DRILLCORE_RUNS", str(tmp_path / "runs"))
+    nb = nbformat.v4.new_notebook()
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    nb.metadata["language_info"] = {"name": "python"}
+    params = nbformat.v4.new_code_cell('run_name = ""\nforce_N = 1.0')
+    params.metadata["tags"] = ["parameters"]
+    nb.cells = [params,
+                nbformat.v4.new_code_cell('from drillcore import report, runs\n'
+                                          'run = runs.start("ch02_static_bending", globals())\n'
+                                          'rec = report.Record(run.stem, run=run)'),
+                nbformat.v4.new_code_cell('raise RuntimeError("boom at tau 18.15")'),
+                nbformat.v4.new_code_cell('rec.write()')]
+    src = tmp_path / "fails.ipynb"
+    nbformat.write(nb, src)
+    with pytest.raises(pm.PapermillExecutionError):
+        pm.execute_notebook(str(src), str(tmp_path / "out.ipynb"), parameters={"run_name": "doomed", "force_N": 2.0},
+                            kernel_name="python3", progress_bar=False)
+    folder = tmp_path / "runs" / "doomed"
+    status = json.loads((folder / "status.json").read_text())["ch02_static_bending"]
+    assert status["state"] == "failed" and status["error"] == "RuntimeError: boom at tau 18.15"
+    assert not (folder / "results" / "ch02_static_bending.json").exists()

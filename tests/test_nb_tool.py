@@ -1,0 +1,75 @@
+"""tools/nb.py: the thesis run is staged and swapped in whole only when every notebook succeeded."""
+import importlib.util
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture
+def nb(tmp_path, monkeypatch):
+    spec = importlib.util.spec_from_file_location("nb_tool", ROOT / "tools" / "nb.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    monkeypatch.setattr(mod, "STAGING", tmp_path / "staging")
+    monkeypatch.setenv("DRILLCORE_FIGURES", str(tmp_path / "figures"))
+    monkeypatch.setenv("DRILLCORE_RESULTS", str(tmp_path / "results"))
+    return mod
+
+
+def _stage(tmp_path, manifest, files, records):
+    (tmp_path / "staging" / "figures").mkdir(parents=True)
+    (tmp_path / "staging" / "results").mkdir(parents=True)
+    for f in files:
+        (tmp_path / "staging" / "figures" / f).write_text("new " + f)
+    (tmp_path / "staging" / "figures" / "manifest.json").write_text(json.dumps(manifest))
+    for r in records:
+        (tmp_path / "staging" / "results" / f"{r}.json").write_text("{}")
+
+
+def test_full_run_replaces_both_folders(nb, tmp_path):
+    (tmp_path / "figures").mkdir()
+    (tmp_path / "figures" / "stale.png").write_text("old")
+    _stage(tmp_path, {"ch02_static_bending": ["figure_2.1.png"]}, ["figure_2.1.png"], ["ch02_static_bending"])
+    nb._swap_in(["ch02_static_bending"], everything=True)
+    assert sorted(p.name for p in (tmp_path / "figures").iterdir()) == ["figure_2.1.png", "manifest.json"]
+    assert (tmp_path / "results" / "ch02_static_bending.json").is_file()
+
+
+def test_partial_run_replaces_only_its_notebooks(nb, tmp_path):
+    figs = tmp_path / "figures"
+    figs.mkdir()
+    for f in ("figure_2.1.png", "figure_2.99.png", "figure_3.1.png"):
+        (figs / f).write_text("old " + f)
+    (figs / "manifest.json").write_text(json.dumps({"ch02_static_bending": ["figure_2.1.png", "figure_2.99.png"],
+                                                    "ch03_modal": ["figure_3.1.png"]}))
+    _stage(tmp_path, {"ch02_static_bending": ["figure_2.1.png"]}, ["figure_2.1.png"], ["ch02_static_bending"])
+    nb._swap_in(["ch02_static_bending"], everything=False)
+    assert (figs / "figure_2.1.png").read_text() == "new figure_2.1.png"
+    assert not (figs / "figure_2.99.png").exists()                 # no longer written by ch02
+    assert (figs / "figure_3.1.png").read_text() == "old figure_3.1.png"
+    man = json.loads((figs / "manifest.json").read_text())
+    assert man == {"ch02_static_bending": ["figure_2.1.png"], "ch03_modal": ["figure_3.1.png"]}
+
+
+@pytest.mark.parametrize("args", [["--help"], ["run", "--help"]])
+def test_help_changes_nothing(args):
+    before = (ROOT / "REPRODUCTION.md").read_bytes()
+    out = subprocess.run([sys.executable, str(ROOT / "tools" / "nb.py"), *args], capture_output=True, text=True)
+    assert out.returncode == 0 and out.stdout.startswith("usage:")
+    assert (ROOT / "REPRODUCTION.md").read_bytes() == before
+
+
+@pytest.mark.parametrize("tool", ["nb.py", "report.py", "catalogue.py", "gallery.py"])
+def test_tools_reject_unknown_flags(tool):
+    before = (ROOT / "REPRODUCTION.md").read_bytes()
+    out = subprocess.run([sys.executable, str(ROOT / "tools" / tool), "--no-such-flag"], capture_output=True, text=True)
+    assert out.returncode == 2 and "error:" in out.stderr, out.stderr
+    assert (ROOT / "REPRODUCTION.md").read_bytes() == before
+    helped = subprocess.run([sys.executable, str(ROOT / "tools" / tool), "--help"], capture_output=True, text=True)
+    assert helped.returncode == 0 and helped.stdout.startswith("usage:")
+    assert (ROOT / "REPRODUCTION.md").read_bytes() == before
