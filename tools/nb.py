@@ -14,16 +14,15 @@ every notebook succeeded. A failed notebook leaves the previous thesis outputs a
 failed run's stay in build/staging/ to look at). Runs at your own parameters never come here: they
 go to build/runs/<run_name>/ (drillcore.runs).
 
-The text twins are jupytext-style "percent" scripts: ``# %%`` starts a code cell
-(``# %% tags=["parameters"]`` the papermill parameters cell), ``# %% [markdown]``
-a markdown cell whose lines are written as ``# text``. Edit the twin, then
-``make notebooks``.
+The text twins are jupytext "percent" scripts, read with jupytext and paired with the notebooks by
+notebooks/jupytext.toml: ``# %%`` starts a code cell (``# %% tags=["parameters"]`` the papermill
+parameters cell), ``# %% [markdown]`` a markdown cell whose lines are written as ``# text``. Edit the
+twin (or the notebook in JupyterLab with jupytext), then ``make notebooks``.
 """
 from __future__ import annotations
 
 import json
 import os
-import re
 import sys
 import time
 from pathlib import Path
@@ -35,37 +34,27 @@ NB_DIR = ROOT / "notebooks"
 SRC_DIR = NB_DIR / "src"
 BUILD = ROOT / "build" / "notebooks"
 KERNEL = {"name": "python3", "display_name": "Python 3", "language": "python"}
-_CELL = re.compile(r"^# %%(?P<md> \[markdown\])?(?:\s+tags=\[(?P<tags>[^\]]*)\])?\s*$")
 
 
 def parse_percent(text: str) -> list:
-    """Cells of a percent-format script (header lines before the first marker are dropped)."""
-    cells, kind, tags, buf = [], None, [], []
+    """Cells of a percent-format text twin, read by jupytext (paired by notebooks/jupytext.toml)."""
+    import jupytext
 
-    def flush():
-        if kind is None:
-            return
-        body = "\n".join(buf).strip("\n")
-        if kind == "markdown":
-            body = "\n".join(re.sub(r"^# ?", "", ln) for ln in body.splitlines())
-            cells.append(nbformat.v4.new_markdown_cell(body))
+    cells = []
+    for c in jupytext.reads(text, fmt="py:percent").cells:
+        tags = list(c.metadata.get("tags", []))
+        if c.cell_type == "markdown":
+            cell = nbformat.v4.new_markdown_cell(c.source)
         else:
-            cell = nbformat.v4.new_code_cell(body)
+            cell = nbformat.v4.new_code_cell(c.source)
             if tags:
                 cell.metadata["tags"] = tags
-            cells.append(cell)
-
-    for line in text.splitlines():
-        m = _CELL.match(line)
-        if m:
-            flush()
-            kind = "markdown" if m.group("md") else "code"
-            tags = [t.strip().strip("'\"") for t in (m.group("tags") or "").split(",") if t.strip()]
-            buf = []
-        else:
-            buf.append(line)
-    flush()
+        cells.append(cell)
     return cells
+
+
+def _twin_cells(cells) -> list:
+    return [(c.cell_type, c.source, list(c.metadata.get("tags", []))) for c in cells]
 
 
 def _stable_ids(nb):
@@ -269,13 +258,13 @@ def cmd_run(names, inplace=False, jobs=None):
 def cmd_check():
     bad = []
     for stem in stems(None):
-        want = [(c.cell_type, c.source) for c in parse_percent((SRC_DIR / f"{stem}.py").read_text(encoding="utf-8"))]
+        want = _twin_cells(parse_percent((SRC_DIR / f"{stem}.py").read_text(encoding="utf-8")))
         path = NB_DIR / f"{stem}.ipynb"
         if not path.exists():
             bad.append(f"{path.name} is missing (run make notebooks)")
             continue
         nb = nbformat.read(path, as_version=4)
-        have = [(c.cell_type, c.source) for c in nb.cells]
+        have = _twin_cells(nb.cells)
         if have != want:
             bad.append(f"{path.name} differs from src/{stem}.py (run make notebooks)")
     for b in bad:
