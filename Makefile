@@ -13,7 +13,7 @@ export MKL_NUM_THREADS := 1
 
 NBVAL  := --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg
 
-.PHONY: help venv figures notebooks report test unit nbval bench clean
+.PHONY: help venv figures notebooks report test unit nbval bench lab clean
 
 help:           ## list the targets
 	@grep -E '^[a-z]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/:.*## /\t/' | expand -t 12
@@ -48,6 +48,12 @@ unit: $(STAMP)  ## unit tests of drillcore only (fast; tests needing `make figur
 
 bench: $(STAMP)  ## benchmarks (timings live here, never in tests)
 	@for b in benchmarks/bench_*.py; do echo "== $$b"; $(PY) $$b || exit 1; done
+
+LAB_PORT ?= 8888
+lab: $(STAMP)  ## JupyterLab on notebooks/ (one BLAS thread; text twins open as notebooks via jupytext); prints the URL
+	@echo "JupyterLab on notebooks/ at http://127.0.0.1:$(LAB_PORT)/lab (the token is in the URL printed below; Ctrl-C stops it)"
+	$(VENV)/bin/jupyter lab --no-browser --ip 127.0.0.1 --port $(LAB_PORT) --notebook-dir notebooks \
+	    $$( [ "$$(id -u)" = 0 ] && echo --allow-root )
 
 clean:  ## remove generated output (build/, figures/); keeps .venv
 	rm -rf build figures .pytest_cache

@@ -127,7 +127,7 @@ def tree_hash(*folders: Path) -> dict:
     for folder in folders:
         for p in sorted(folder.rglob("*")) if folder.is_dir() else ():
             if p.is_file():
-                out[str(p.relative_to(ROOT))] = hashlib.sha256(p.read_bytes()).hexdigest()
+                out[str(p)] = hashlib.sha256(p.read_bytes()).hexdigest()
     return out
 
 

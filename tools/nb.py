@@ -74,8 +74,32 @@ def build(stem: str) -> Path:
     return out
 
 
+#: colours of the inline images of the committed notebooks (figures/ keeps the full-colour files)
+INLINE_COLOURS = 64
+
+
+def lighten_png(data: str) -> str:
+    """A base64 PNG re-encoded with a 64-colour palette (no dithering): 3-4x smaller, the same picture
+    to the eye. Deterministic (the same input gives the same bytes); kept only when it is smaller."""
+    import base64
+    import io
+
+    from PIL import Image
+
+    raw = base64.b64decode(data)
+    img = Image.open(io.BytesIO(raw))
+    if img.mode == "P":
+        return data                                        # already a palette image (lightened before)
+    out = io.BytesIO()
+    img.convert("RGB").quantize(colors=INLINE_COLOURS, method=Image.Quantize.FASTOCTREE,
+                                dither=Image.Dither.NONE).save(out, "PNG", optimize=True)
+    small = out.getvalue()
+    return base64.b64encode(small).decode("ascii") + "\n" if len(small) < len(raw) else data
+
+
 def strip_metadata(path: Path):
-    """Drop papermill's timestamps and execution metadata so committed notebooks are stable."""
+    """Drop papermill's timestamps and execution metadata so committed notebooks are stable, and
+    store the inline figures as palette PNGs (:func:`lighten_png`) so the notebooks stay light."""
     nb = nbformat.read(path, as_version=4)
     nb.metadata.pop("papermill", None)
     nb.metadata["kernelspec"] = KERNEL
@@ -85,6 +109,8 @@ def strip_metadata(path: Path):
         if cell.cell_type == "code":
             for out in cell.get("outputs", []):
                 out.get("metadata", {}).pop("papermill", None)
+                if "image/png" in out.get("data", {}):
+                    out["data"]["image/png"] = lighten_png(out["data"]["image/png"])
     _stable_ids(nb)
     nbformat.write(nb, path)
 
