@@ -258,13 +258,33 @@ class DerivedParameters:
         return dataclasses.asdict(self)
 
 
-def derived_parameters(drill: Drill | None = None, kt_slope_Nm_per_deg: float = KT_SLOPE_NM_PER_DEG,
-                       density: float = STEEL_DENSITY, phase: float = 0.0) -> DerivedParameters:
-    """K_t (eq 4.42), K_d (eq 4.43), K_w (eq 4.6), alpha (eq 4.26), k (eq 4.27) and omega_n (ch. 3)."""
+def derived_parameters(drill: Drill | None = None, kt_slope_Nm_per_deg: float | None = None,
+                       density: float = STEEL_DENSITY, phase: float = 0.0, *,
+                       kt: float | None = None) -> DerivedParameters:
+    """K_t (eq 4.42), K_d (eq 4.43), K_w (eq 4.6), alpha (eq 4.26), k (eq 4.27) and omega_n (ch. 3).
+
+    K_t comes from ``kt`` [N m/rad] when given, else from the torsion-test slope ``kt_slope_Nm_per_deg``
+    [N m/degree] (eq 4.42) when given, else from the drill's diameter by
+    :func:`drillcore.torsion.drill_torsional_stiffness` (measured at a tested diameter - the 13 mm drill's
+    is eq 4.42's 5.6992 N m/deg - the chapter-5 fit K_t = c D^n at any other). Give at most one of the two.
+    """
     drill = drill or Drill()
-    Kt = torsional_stiffness(kt_slope_Nm_per_deg)
+    if kt is not None and kt_slope_Nm_per_deg is not None:
+        raise ValueError("give kt [N m/rad] or kt_slope_Nm_per_deg [N m/degree], not both "
+                         f"(got kt = {kt!r}, kt_slope_Nm_per_deg = {kt_slope_Nm_per_deg!r})")
+    if kt is not None:
+        Kt = require_positive("kt", kt)
+    elif kt_slope_Nm_per_deg is not None:
+        Kt = torsional_stiffness(kt_slope_Nm_per_deg)
+    else:
+        from .torsion import drill_torsional_stiffness
+        Kt = drill_torsional_stiffness(drill.diameter / MM).kt
     Kd = lateral_stiffness(drill, phase)
     Kw = work_stiffness(Kt, Kd, drill.diameter / 2.0)
+    if not Kw > 0.0:
+        raise ValueError(f"K_w = K_t/r^2 - K_d = {Kw:.4g} N/m is not positive for this drill (K_t = {Kt:.4g} N m/rad, "
+                         f"r = D/2 = {drill.diameter / 2 / MM:.4g} mm, K_d = {Kd:.4g} N/m): eq 4.6 gives no work "
+                         "stiffness; give alpha, k_N_mm and omega_n_rad_s instead of deriving them")
     try:
         wn, note = natural_frequency(drill, density, phase), "drillcore.modal, first mode"
     except RuntimeError as e:
@@ -765,10 +785,27 @@ def _pack_chunks(chunks):
     return tuple(np.concatenate([c[i] for c in chunks]) for i in range(7))
 
 
+def _stopped(res: OrbitResult) -> str:
+    """' (the orbit ..., unbounded, stopped at tau = ...)' for an unbounded result, '' otherwise."""
+    if res.bounded:
+        return ""
+    return (f" (the orbit {res.params.label()} is unbounded: it left the hole and stopped at "
+            f"tau = {res.tau_stop:.6g}; check result.bounded and result.tau_stop)")
+
+
+def _check_window(res: OrbitResult, tau0, tau1) -> None:
+    """ValueError naming tau0/tau1 unless 0 <= tau0 < tau1 <= tau_stop."""
+    tau0, tau1 = require_finite("tau0", tau0), require_finite("tau1", tau1)
+    if not (0.0 <= tau0 < tau1 <= res.tau_stop * (1 + 1e-12)):
+        raise ValueError(f"tau0, tau1 must satisfy 0 <= tau0 < tau1 <= tau_stop = {res.tau_stop:.6g}, "
+                         f"got tau0 = {tau0:g}, tau1 = {tau1:g}{_stopped(res)}")
+
+
 def _evaluate(res: OrbitResult, tau: np.ndarray):
     tau = np.atleast_1d(np.asarray(tau, dtype=float))
     if tau.size and (tau.min() < 0 or tau.max() > res.tau_stop * (1 + 1e-12) + 1e-12):
-        raise ValueError(f"tau must lie in [0, {res.tau_stop}]")
+        raise ValueError(f"tau must lie in [0, tau_stop = {res.tau_stop:.6g}], got tau from {tau.min():g} to "
+                         f"{tau.max():g}{_stopped(res)}")
     m = _Model(res.params)
     f_t0 = np.array([s.t0 for s in res._free])
     nf = f_t0.size
@@ -908,13 +945,28 @@ class LipLocus:
     lip_angle: float
 
 
-def lip_locus(result: OrbitResult, tau=None, *, radius: float = 6.5e-3, lip_angle: float = LIP_ANGLE) -> LipLocus:
+def lip_radius(radius: float | None = None, drill: Drill | None = None) -> float:
+    """The lip radius R [m]: ``radius`` when given, else D/2 of ``drill``; one of them is required (there is
+    no default drill here: a 10 mm drill must not be cut with the 13 mm drill's 6.5 mm lips)."""
+    if radius is not None:
+        if drill is not None and not math.isclose(radius, drill.diameter / 2.0, rel_tol=1e-12):
+            raise ValueError(f"radius = {radius!r} m contradicts drill.diameter / 2 = {drill.diameter / 2.0!r} m: "
+                             "give one of them")
+        return require_positive("radius", radius)
+    if drill is not None:
+        return require_positive("drill.diameter", drill.diameter) / 2.0
+    raise ValueError("give the lip radius: radius=D/2 [m] or drill=<the Drill> (e.g. radius=6.5e-3 for the "
+                     "thesis's 13 mm drill)")
+
+
+def lip_locus(result: OrbitResult, tau=None, *, radius: float | None = None, drill: Drill | None = None,
+              lip_angle: float = LIP_ANGLE) -> LipLocus:
     """Lip-corner positions over ``tau`` (default: the result's output points).
 
-    radius : lip radius R = D/2 [m] (6.5 mm for the thesis drill).
+    radius : lip radius R = D/2 [m]; or ``drill``, whose D/2 it is (one of the two is required).
     lip_angle : angle of the lips from the imbalance direction R [rad] (default pi/2, section 4.2).
     """
-    radius = require_positive("radius", radius)
+    radius = lip_radius(radius, drill)
     lip_angle = require_finite("lip_angle", lip_angle)
     p = result.params
     if tau is None:
@@ -950,14 +1002,18 @@ class HoleProfile:
 
 
 def hole_profile(result: OrbitResult, tau0: float, tau1: float | None = None, *, n_theta: int = 720,
-                 samples_per_bin: int = 6, radius: float = 6.5e-3, lip_angle: float = LIP_ANGLE) -> HoleProfile:
-    """Hole profile cut by both lips between ``tau0`` and ``tau1`` (default: one revolution later)."""
+                 samples_per_bin: int = 6, radius: float | None = None, drill: Drill | None = None,
+                 lip_angle: float = LIP_ANGLE) -> HoleProfile:
+    """Hole profile cut by both lips between ``tau0`` and ``tau1`` (default: one revolution later).
+
+    radius : lip radius R = D/2 [m]; or ``drill``, whose D/2 it is (one of the two is required).
+    """
     p = result.params
+    radius = lip_radius(radius, drill)
     tau1 = tau0 + p.tau_per_rev if tau1 is None else tau1
     n_theta = require_int("n_theta", n_theta, minimum=8)
     spb = require_int("samples_per_bin", samples_per_bin, minimum=1)
-    if not (0.0 <= tau0 < tau1 <= result.tau_stop * (1 + 1e-12)):
-        raise ValueError(f"tau0, tau1 must satisfy 0 <= tau0 < tau1 <= tau_stop = {result.tau_stop}")
+    _check_window(result, tau0, tau1)
     n = int(math.ceil(n_theta * spb * (tau1 - tau0) / p.tau_per_rev)) + 1
     loc = lip_locus(result, np.linspace(tau0, tau1, n), radius=radius, lip_angle=lip_angle)
     bins = (np.floor((loc.angle.ravel() % (2 * math.pi)) / (2 * math.pi) * n_theta).astype(int)) % n_theta
@@ -1037,13 +1093,16 @@ def hole_metrics(profile: HoleProfile, minimum_zone_fit: bool = True) -> dict:
     return out
 
 
-def hole_history(result: OrbitResult, *, n_theta: int = 720, radius: float = 6.5e-3,
-                 lip_angle: float = LIP_ANGLE, max_revolutions: int | None = None) -> dict:
+def hole_history(result: OrbitResult, *, n_theta: int = 720, radius: float | None = None,
+                 drill: Drill | None = None, lip_angle: float = LIP_ANGLE,
+                 max_revolutions: int | None = None) -> dict:
     """Per-revolution hole metrics over the whole orbit (minimum zone only for the last revolution).
 
     Returns arrays ``lobes``, ``ron_lsc``, ``lobe_amplitude``, ``a3``, ``offset``, ``centre`` (m) and
     ``polygonality`` over revolutions, and ``last`` (the full :func:`hole_metrics` of the last one).
+    ``radius`` (the lip radius D/2 [m]) or ``drill`` is required, as for :func:`hole_profile`.
     """
+    radius = lip_radius(radius, drill)
     revs = revolutions(result)
     if not revs:
         raise ValueError(f"the orbit ({result.params.label()}) spans less than one revolution "
@@ -1074,8 +1133,10 @@ def orbit_shape(result: OrbitResult, tau0: float, tau1: float, n_bins: int = 90)
 
     Returns the centroid (x, y) [clearances], mean radius, the envelope harmonics 1..4 relative to
     the mean radius, and ``shape``: 'circular' (no harmonic above 0.1), else 'elliptical' (2 largest)
-    or 'three-lobed' (3 largest) or 'n-lobed'.
+    or 'three-lobed' (3 largest) or 'n-lobed'. The window must lie within the orbit (an unbounded
+    orbit ends at ``result.tau_stop``).
     """
+    _check_window(result, tau0, tau1)
     t = np.linspace(tau0, tau1, 4000)
     z, _ = result.evaluate(t)
     c = z.mean()
