@@ -75,6 +75,8 @@ class Param:
     choices: tuple = ()
     neutral: bool = False
     doc: str = ""
+    columns: tuple = ()          #: a table's columns: one Param per entry of a row (names like "rpm")
+    rows: int | None = None      #: a table's number of rows, when fixed
 
     def __post_init__(self):
         if self.kind not in _KINDS:
@@ -141,14 +143,25 @@ class Param:
         return int(v) if self.kind == "integer" else v
 
     def _check_table(self, value):
-        if not isinstance(value, (list, tuple)) or not value:
-            raise ValueError(f"{self.name} must be a non-empty list of rows of numbers, got {value!r}")
+        shape = f"{self.rows} " if self.rows else ""
+        cols = ", ".join(c.name for c in self.columns) if self.columns else "numbers"
+        what = f"a list of {shape}[{cols}] rows"
+        if not isinstance(value, (list, tuple)) or not value or (self.rows and len(value) != self.rows):
+            raise ValueError(f"{self.name} must be {what}, got {value!r}")
         rows = []
         for row in value:
-            if not isinstance(row, (list, tuple)) or not all(
-                    isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in row):
+            if not isinstance(row, (list, tuple)) or (self.columns and len(row) != len(self.columns)):
+                raise ValueError(f"{self.name} must be {what}, got the row {row!r}")
+            if not self.columns and not all(isinstance(x, (int, float)) and not isinstance(x, bool)
+                                            and math.isfinite(x) for x in row):
                 raise ValueError(f"{self.name} must be a list of rows of finite numbers, got the row {row!r}")
-            rows.append([float(x) for x in row])
+            out = []
+            for col, x in zip(self.columns, row) if self.columns else ():
+                try:
+                    out.append(col.check(x))
+                except ValueError as e:
+                    raise ValueError(f"{self.name} {e} in the row {row!r}") from None
+            rows.append(out if self.columns else [float(x) for x in row])
         return rows
 
 
@@ -246,7 +259,7 @@ SPECS: dict[str, tuple[Param, ...]] = {
         number("mass_per_length_kg_m", 0.0, ge=0, doc="mass per length [kg/m]; 0: the D x b strip at density_kg_m3"),
         number("force_N", 1.0, gt=0, doc="tip force amplitude [N]"),
         number("sweep_max_Hz", 3000.0, ge=0, doc="upper end of the fig 3.1 sweep [Hz]; 0: automatic"),
-        integer("sweep_points", 1201, ge=3, doc="forcing frequencies in the sweep"),
+        integer("sweep_points", 1201, ge=11, doc="forcing frequencies in the sweep (>= 11: the grid brackets the peaks)"),
     ),
     "ch04_orbit": (
         RUN_NAME,
@@ -304,7 +317,8 @@ SPECS: dict[str, tuple[Param, ...]] = {
         *_drill("diameter_mm", "web_mm", "length_mm", "pitch_mm", "E_GPa", "Izz_m4", "Iyy_m4", "density_kg_m3"),
         number("force_N", 0.2, gt=0, doc="orbit imbalance force [N] of figs 6.10-6.14"),
         number("lam_orbit", 1.0, ge=0, doc="orbit force modulation of figs 6.10-6.14"),
-        table("coupled_cases", [[200.0, 0.3, 1.5], [200.0, 0.2, 2.0], [200.0, 0.2, 3.0]],
+        table("coupled_cases", [[200.0, 0.3, 1.5], [200.0, 0.2, 2.0], [200.0, 0.2, 3.0]], rows=3,
+              columns=(number("rpm", None, gt=0), number("F_N", None, gt=0), number("lambda", None, ge=0)),
               doc="[rpm, F_N, lambda] rows of figs 6.15-6.17, 6.18-6.20, 6.21"),
         integer("n_out", 4001, ge=2, doc="output samples per time plot"),
     ),
@@ -344,6 +358,9 @@ def check_parameters(stem: str, values: dict) -> dict:
     if "web_mm" in out and "diameter_mm" in out and not out["web_mm"] < out["diameter_mm"]:
         raise ValueError(f"web_mm must be < diameter_mm ({_num(values.get('diameter_mm', 13.0))}), "
                          f"got {_num(values.get('web_mm'))}")
+    if "lam_A" in out and "lam_B" in out and not out["lam_A"] > out["lam_B"]:
+        raise ValueError(f"lam_A must be > lam_B ({_num(values.get('lam_B', 0.2))}): type A fluctuates more than "
+                         f"type B, got {_num(values.get('lam_A'))}")
     if out.get("run_name"):
         if not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9._-]{0,99}", out["run_name"]):
             raise ValueError(f"run_name must be letters, digits, '.', '_' or '-' (a folder name, at most 100 "

@@ -6,7 +6,6 @@ tests skip and say why. A chapter whose notebook has not landed yet fails under 
 unless it is listed in DRILLCORE_PENDING_CHAPTERS (e.g. "3,4"), which turns its checks into
 skips that name it.
 """
-import json
 import math
 import os
 import re

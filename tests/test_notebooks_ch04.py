@@ -1,10 +1,9 @@
 """Chapter 4 notebook: the numbers it records, and papermill runs at other parameters (your runs)."""
-import ast
 import math
 
 import pytest
 
-from conftest import OWN_DRILL, ROOT, chapter_ids
+from conftest import OWN_DRILL, chapter_ids
 from drillcore import orbit, runs, torsion
 from drillcore.orbit import OrbitParams
 from drillcore.params import Drill
@@ -89,30 +88,24 @@ def test_model_frequency_recorded(results):
     assert mf["resonance_rpm"]["rho"] == pytest.approx(10225, rel=1e-3)
 
 
-def test_parameters_cell_states_the_spec():
-    """The parameters cell of the notebook: exactly the names and defaults of runs.SPECS["ch04_orbit"]."""
-    import papermill as pm
-
-    cell = pm.inspect_notebook(str(ROOT / "notebooks" / f"{STEM}.ipynb"))
+def test_renamed_parameters_and_drill_following_defaults():
+    """(tests/test_own_drill.py checks that the notebook's parameters cell states exactly runs.SPECS.)"""
     spec = {p.name: p.default for p in runs.SPECS[STEM]}
-    assert sorted(cell) == sorted(spec)
-    for name, info in cell.items():
-        assert ast.literal_eval(info["default"]) == spec[name], name
     # the renamed parameters, and the None defaults that follow the drill
     assert {"kt_Nm_per_rad", "omega_n_rad_s"} <= set(spec) and not {"kt_slope_Nm_per_deg", "omega_n"} & set(spec)
     assert spec["alpha"] is spec["k_N_mm"] is spec["omega_n_rad_s"] is spec["kt_Nm_per_rad"] is None
 
 
-@pytest.mark.notebook
 @pytest.mark.parametrize("params, message", [
-    (dict(rpm="fast"), "ValueError: rpm must be a number, got 'fast'"),
-    (dict(delta_mm=-0.04), "ValueError: delta_mm must be > 0, got -0.04"),
-    (dict(kt_slope_Nm_per_deg=5.7), "ValueError: unknown parameter kt_slope_Nm_per_deg for ch04_orbit"),
+    (dict(rpm="fast"), "rpm must be a number, got 'fast'"),
+    (dict(delta_mm=-0.04), "delta_mm must be > 0, got -0.04"),
+    (dict(kt_slope_Nm_per_deg=5.7), "unknown parameter kt_slope_Nm_per_deg for ch04_orbit"),
 ])
-def test_bad_input_names_the_parameter(notebook_error, params, message):
-    err = notebook_error(STEM, **params)
-    assert err.startswith(message), err
-    assert not (notebook_error.tmp_path / "runs").exists()       # stopped before any output
+def test_bad_input_names_the_parameter(params, message):
+    """What the notebook's runs.start raises (a kernel run of a bad input is in tests/test_own_drill.py)."""
+    with pytest.raises(ValueError) as e:
+        runs.check_parameters(STEM, params)
+    assert str(e.value).startswith(message), str(e.value)
 
 
 @pytest.mark.notebook

@@ -4,8 +4,9 @@ import math
 import numpy as np
 import pytest
 
+from conftest import OWN_DRILL as DRILL10  # the 10 mm drill of issue 10
 from conftest import chapter_ids
-from drillcore import torsion
+from drillcore import Drill, orbit, runs, torsion
 
 CH5 = "ch05_torsion_tests"
 CH6 = "ch06_torsional_vibration"
@@ -77,17 +78,47 @@ def test_ch05_papermill_at_other_parameters(run_notebook):
     rec = run_notebook(CH5, torque_max_Nm=20.0, web_mm=2.5, difference_base="mean")
     assert rec["values"]["strip_stiffness_Nm_rad"]["strip, Saint-Venant G J/L"] == pytest.approx(
         torsion.strip_torsional_stiffness(torsion.THESIS_DRILL.replace(web=2.5e-3)), rel=1e-12, abs=0)
-    assert all(c["skipped"] for k, c in rec["checks"].items() if "difference" in k or "summary" in k)
-    written = sorted(p.name for p in (run_notebook.tmp_path / "figures").glob("*.png"))
+    assert all(c["skipped"] for c in rec["checks"].values())
+    # a 13 mm drill: the reference K_t is still the measured one (eq 5.4)
+    assert rec["values"]["drill_kt"]["source"] == "measured"
+    assert rec["values"]["drill_kt"]["kt_Nm_per_rad"] == torsion.measured_kt(13.0)
+    written = sorted(p.name for p in run_notebook.figures_dir.glob("*.png"))
     assert len(written) == 10 and "figure_5.5.png" in written and "figure_B5.2.png" in written
 
 
 @pytest.mark.notebook
+def test_ch05_at_the_10mm_drill(own_drill_runs):
+    """Your drill: its K_t is the chapter-5 fit at D = 10 mm (said so), its strip is compared with that K_t; the
+    measured drills' data and figures are unchanged; every thesis check is skipped."""
+    rec, status, _ = own_drill_runs[2][(CH5, "own10mm")]
+    fit = torsion.drill_torsional_stiffness(10.0)
+    v = rec["values"]
+    assert fit.source == "fit"
+    assert v["drill_kt"]["kt_Nm_per_rad"] == pytest.approx(fit.kt, rel=1e-14, abs=0)
+    assert v["drill_kt"]["source"] == "fit" and v["drill_kt"]["note"] == fit.note
+    drill = Drill.from_thesis_units(**DRILL10)
+    assert v["strip_stiffness_Nm_rad"]["strip, Saint-Venant G J/L"] == pytest.approx(
+        torsion.strip_torsional_stiffness(drill), rel=1e-12, abs=0)
+    assert v["equivalent_strip_thickness_mm"] == pytest.approx(
+        1e3 * torsion.equivalent_strip_thickness(fit.kt, drill), rel=1e-9, abs=0)
+    assert v["measured_over_solid_bar"] == pytest.approx(fit.kt / torsion.solid_shaft_stiffness(drill), rel=1e-12, abs=0)
+    assert v["stiffness_Nm_rad"]["13mm_cutting"] == torsion.measured_kt(13.0)      # the measured data stay
+    assert rec["checks"] and all(c["skipped"] for c in rec["checks"].values())
+    assert len(status["figures"]) == 10
+
+
+def test_ch05_rejects_a_confidence_out_of_range():
+    with pytest.raises(ValueError, match="^confidence must be < 1, got 2$"):
+        runs.check_parameters(CH5, {"confidence": 2})
+
+
+@pytest.mark.notebook
 def test_ch06_papermill_at_other_parameters(run_notebook):
-    rec = run_notebook(CH6, rpm=300.0, stiffness_model="bilinear", torque_Nm=15.0, Kt_Nm_rad=300.0, Kc_Nm_rad=80.0,
+    rec = run_notebook(CH6, rpm=300.0, stiffness_model="bilinear", torque_Nm=15.0, kt_Nm_per_rad=300.0, Kc_Nm_rad=80.0,
                        J_kg_m2=2e-7, zeta=0.05, lam_A=0.6, lam_B=0.1, revolutions=2.0,
                        coupled_cases=[[300.0, 0.2, 1.0], [400.0, 0.2, 1.0], [2000.0, 3.0, 5.0]])
     d = rec["values"]["derived"]
+    assert d["Kt_Nm_rad"] == 300.0 and rec["values"]["drill"]["kt_source"] == "given"
     assert d["torque_Nm"] == 15.0 and d["J_kg_m2"] == 2e-7
     assert d["C_Nms_rad"] == pytest.approx(2 * 0.05 * math.sqrt(300.0 * 2e-7), rel=1e-12, abs=0)
     assert all(c["skipped"] for c in rec["checks"].values())
@@ -96,24 +127,50 @@ def test_ch06_papermill_at_other_parameters(run_notebook):
     assert not cpl["6.21"]["bounded"]                       # friction-driven whirl: skipped, not a crash
     for fig in ("6.14", "6.17"):
         assert cpl[fig]["bounded"] and cpl[fig]["bound_rad"] < 1e-3 * 1e-3 * cpl[fig]["max_theta_c_mrad"]
-    written = sorted(p.name for p in (run_notebook.tmp_path / "figures").glob("*.png"))
+    written = sorted(p.name for p in run_notebook.figures_dir.glob("*.png"))
     assert len(written) == 22 and "figure_6.21.png" not in written
 
 
 @pytest.mark.notebook
-def test_ch06_rejects_a_bad_stiffness_model(run_notebook):
-    import papermill as pm
+def test_ch06_at_the_10mm_drill(own_drill_runs):
+    """Your drill: K_t from the chapter-5 fit, J of its strip, and the orbits with the chapter-4 parameters derived
+    from it (not Table 4.1) and its lip radius D/2; every thesis check skipped."""
+    rec, status, _ = own_drill_runs[2][(CH6, "own10mm")]
+    fit = torsion.drill_torsional_stiffness(10.0)
+    v = rec["values"]
+    assert v["derived"]["Kt_Nm_rad"] == pytest.approx(fit.kt, rel=1e-14, abs=0)
+    assert v["drill"]["kt_source"] == "fit" and v["drill"]["kt_note"] == fit.note
+    drill = Drill.from_thesis_units(**DRILL10)
+    assert v["derived"]["J_kg_m2"] == pytest.approx(torsion.tip_inertia(drill), rel=1e-12, abs=0)
+    der = orbit.derived_parameters(drill, kt=fit.kt)
+    assert v["drill"]["orbit"] == "derived"
+    assert v["drill"]["orbit_alpha"] == pytest.approx(der.alpha, rel=1e-12, abs=0)
+    assert v["drill"]["orbit_k_N_per_m"] == pytest.approx(der.k, rel=1e-12, abs=0)
+    assert v["drill"]["orbit_omega_n_rad_s"] == pytest.approx(der.omega_n, rel=1e-9, abs=0)
+    assert v["drill"]["lip_radius_m"] == pytest.approx(5e-3, rel=1e-15, abs=0)
+    assert rec["checks"] and all(c["skipped"] for c in rec["checks"].values())
+    assert all(c["bounded"] for c in v["coupling"].values())
+    assert len(status["figures"]) == 23
 
-    with pytest.raises(pm.PapermillExecutionError, match="stiffness_model"):
-        run_notebook(CH6, stiffness_model="cubic")
+
+def test_ch06_rejects_a_bad_stiffness_model():
+    with pytest.raises(ValueError, match="^stiffness_model must be one of 'half-sine', 'bilinear', got 'cubic'$"):
+        runs.check_parameters(CH6, {"stiffness_model": "cubic"})
 
 
-@pytest.mark.notebook
-@pytest.mark.parametrize("change, name", [({"torque_Nm": 0.0}, "torque_Nm"), ({"Kc_Nm_rad": -1.0}, "Kc_Nm_rad"),
-                                          ({"feed_mm_rev": 0.0}, "feed_mm_rev"),
-                                          ({"coupled_cases": [[200.0, 0.2]]}, "coupled_cases")])
-def test_ch06_rejects_bad_parameters_by_name(run_notebook, change, name):
-    import papermill as pm
+@pytest.mark.parametrize("change, message", [
+    ({"rpm": "abc"}, "rpm must be a number, got 'abc'"),
+    ({"torque_Nm": 0.0}, "torque_Nm must be > 0, got 0"),
+    ({"Kc_Nm_rad": -1.0}, "Kc_Nm_rad must be >= 0, got -1"),
+    ({"feed_mm_rev": 0.0}, "feed_mm_rev must be > 0, got 0"),
+    ({"coupled_cases": [[200.0, 0.2]]}, "coupled_cases must be a list of 3 [rpm, F_N, lambda] rows"),
+    ({"coupled_cases": [[200, 0.2, 1], [200, -0.2, 1], [200, 0.2, 1]]}, "coupled_cases F_N must be > 0, got -0.2"),
+    ({"lam_A": 0.1}, "lam_A must be > lam_B (0.2)"),
+])
+def test_ch06_rejects_bad_parameters_by_name(change, message):
+    """The notebook's runs.start applies exactly these checks (a kernel run of one is in test_own_drill.py)."""
+    from drillcore import runs
 
-    with pytest.raises(pm.PapermillExecutionError, match=name):
-        run_notebook(CH6, **change)
+    with pytest.raises(ValueError) as e:
+        runs.check_parameters(CH6, change)
+    assert str(e.value).startswith(message), str(e.value)

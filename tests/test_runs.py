@@ -53,9 +53,11 @@ def test_other_kinds_of_parameter():
     with pytest.raises(ValueError, match="sweep_points must be an integer, got 10.5"):
         ints.check(10.5)
     rows = {p.name: p for p in runs.SPECS["ch06_torsional_vibration"]}["coupled_cases"]
-    assert rows.check([[200, 0.3, 1.5]]) == [[200.0, 0.3, 1.5]]
-    with pytest.raises(ValueError, match="coupled_cases must be a list of rows of finite numbers"):
-        rows.check([[200, "x", 1]])
+    assert rows.check([[200, 0.3, 1.5]] * 3) == [[200.0, 0.3, 1.5]] * 3
+    with pytest.raises(ValueError, match=r"coupled_cases F_N must be a number, got 'x' in the row \[200, 'x', 1\]"):
+        rows.check([[200, "x", 1]] * 3)
+    with pytest.raises(ValueError, match=r"coupled_cases must be a list of 3 \[rpm, F_N, lambda\] rows"):
+        rows.check([[200, 0.3, 1.5]])
 
 
 def test_every_notebook_has_a_spec_with_run_name_and_unique_names():

@@ -35,6 +35,26 @@ def test_conversion_to_nm_per_rad():
     assert abs(k - thesis.value("4.42", 1)) / k > 3e-5
 
 
+def test_drill_torsional_stiffness_given_measured_or_fitted():
+    """K_t of a drill (chapters 4, 5, 6, 8): given as it is; measured at a tested diameter; else the chapter-5
+    power law of the four measured drills at D, said to be an extrapolation outside 10.5-13 mm."""
+    given = torsion.drill_torsional_stiffness(10.0, 250.0)
+    assert (given.kt, given.source) == (250.0, "given") and "given" in given.note
+    m = torsion.drill_torsional_stiffness(13.0)
+    assert m.source == "measured" and m.kt == torsion.measured_kt(13.0, "cutting") and "eq 5.4" in m.note
+    assert torsion.drill_torsional_stiffness(12.0, direction="opposite").kt == torsion.measured_kt(12.0, "opposite")
+    rows = [t for t in torsion.TORSION_TESTS if t.direction == "cutting"]
+    fit = torsion.power_law_fit([t.diameter_mm for t in rows], [t.stiffness for t in rows])
+    for D, where in ((10.0, "an extrapolation beyond"), (11.5, "within")):
+        f = torsion.drill_torsional_stiffness(D)
+        assert f.source == "fit" and f.kt == pytest.approx(float(fit.predict(D)), rel=1e-14, abs=0)
+        assert where in f.note and f"D = {D:g} mm" in f.note
+    # the fit passes between the measured neighbours
+    assert torsion.measured_kt(11.0) < torsion.drill_torsional_stiffness(11.5).kt < torsion.measured_kt(12.0)
+    with pytest.raises(ValueError, match="kt_Nm_per_rad"):
+        torsion.drill_torsional_stiffness(10.0, 0.0)
+
+
 def test_direction_differences_on_their_bases():
     kc = np.array([torsion.measured_kt(d, "cutting") for d in (10.5, 11.0, 12.0, 13.0)])
     ko = np.array([torsion.measured_kt(d, "opposite") for d in (10.5, 11.0, 12.0, 13.0)])

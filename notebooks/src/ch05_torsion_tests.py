@@ -23,20 +23,31 @@
 #
 # All physics lives in `drillcore.torsion`. Run headless with other parameters, e.g.
 # `papermill -k python3 notebooks/ch05_torsion_tests.ipynb out.ipynb -p torque_max_Nm 20 -p web_mm 2.5`;
-# thesis comparisons apply only at the thesis's own values.
+# thesis comparisons apply only at the thesis's own values. **Your own drill** (`-p diameter_mm 10 -p web_mm 1.5
+# ...`): the measured data and their figures stay those of the four tested drills; the notebook adds your drill's
+# K_t — given (`kt_Nm_per_rad`), measured when D is a tested diameter, else the chapter-5 fit K_t = c Dⁿ at its D
+# (`torsion.drill_torsional_stiffness`, the K_t chapters 4, 6 and 8 use) — and compares its strip idealisation
+# with that K_t.
 
 # %% tags=["parameters"]
+run_name = ""             # your run's name: outputs go to build/runs/<run_name>/ (empty: the thesis run, or automatic)
 # Reconstructed torque-twist lines (figures 5.5-5.12)
 torque_max_Nm = 10.0      # torque range drawn: 0 .. this (the order of a 13 mm drill's cutting torque, ch. 6)
 difference_base = "cutting"   # base of the cutting/opposite difference: cutting, opposite or mean
 # The strip idealisation of chapters 2-4 (beyond-the-thesis comparison)
 length_mm = 96.0          # fluted length L
 pitch_mm = 56.0           # flute pitch P
-diameter_mm = 13.0        # strip width = drill diameter D
+diameter_mm = 13.0        # drill diameter D (the strip's width)
 web_mm = 2.0              # strip thickness b
 E_GPa = 210.0             # Young's modulus
-nu = 0.3                  # Poisson's ratio of tool steel (G = E / 2(1 + nu))
+kt_Nm_per_rad = None      # your drill's K_t; None: measured at a tested diameter, else the chapter-5 fit c D^n
+nu = 0.3                  # Poisson's ratio of tool steel (shear modulus G: E / 2(1 + nu))
 confidence = 0.95         # confidence level of the K_t ~ D^n exponent
+
+# %%
+from drillcore import runs
+
+run = runs.start("ch05_torsion_tests", globals())   # checks every parameter above; prints where this run writes
 
 # %%
 import math
@@ -47,20 +58,20 @@ import numpy as np
 
 import drillcore
 from drillcore import Drill, plotting, report, thesis, torsion
-from drillcore.params import GPA, MM, require_positive
+from drillcore.params import GPA, MM
 
 plotting.use_style()
 
-drill = Drill.from_thesis_units(length_mm=length_mm, pitch_mm=pitch_mm, diameter_mm=diameter_mm, web_mm=web_mm,
-                                E_GPa=E_GPa)
-params = dict(torque_max_Nm=torque_max_Nm, difference_base=difference_base, length_mm=length_mm, pitch_mm=pitch_mm,
-              diameter_mm=diameter_mm, web_mm=web_mm, E_GPa=E_GPa, nu=nu, confidence=confidence)
-rec = report.Record("ch05_torsion_tests", params)
-torque_max = require_positive("torque_max_Nm", torque_max_Nm)
-if difference_base not in torsion.DIFFERENCE_BASES:
-    raise ValueError(f"difference_base must be one of {torsion.DIFFERENCE_BASES}, got {difference_base!r}")
+drill = run.drill()
+rec = report.Record(run.stem, run=run)
+torque_max = float(torque_max_Nm)
+# your drill's K_t (given, measured at a tested diameter, or the chapter-5 fit at its D); at the thesis's
+# parameters the measured 13 mm, cutting direction (eq 5.4)
+own = torsion.drill_torsional_stiffness(diameter_mm, kt_Nm_per_rad)
+own_drill = any(name in runs.DRILL_PARAMETERS for name, _, _ in run.differs)   # the drill is not the thesis's
 print(drill.describe())
 print(f"G = E / 2(1 + nu) = {torsion.shear_modulus(drill.E, nu) / GPA:.2f} GPa (nu = {nu:.2f})")
+print(f"this run's drill: {own.note}")
 
 
 def stated(number_id):
@@ -178,6 +189,19 @@ for name, f in (("all eight tests", fit8), ("per drill (mean of directions)", fi
                            "prefactor": f.prefactor, "t_vs_4": f.t_statistic(4.0)})
 print("D^4 inside the per-drill interval:", fit4.ci[0] <= 4.0 <= fit4.ci[1],
       "| inside the eight-test interval:", fit8.ci[0] <= 4.0 <= fit8.ci[1])
+gm, Km = math.exp(np.mean(np.log(D_drill))), math.exp(np.mean(np.log(K_drill)))
+if own_drill:
+    # your drill beside the measured four (the figure below stays the measured drills)
+    D_own = drill.diameter
+    pred = float(fit4.predict(D_own))
+    band = sorted(Km * (D_own / gm) ** n for n in fit4.ci)
+    inside = D_drill.min() <= D_own <= D_drill.max()
+    print(f"your drill, D = {diameter_mm:g} mm: the per-drill fit predicts K_t = {pred:.2f} Nm/rad (exponent at the ends "
+          f"of its {100 * confidence:.0f} % interval: {band[0]:.2f}-{band[1]:.2f} Nm/rad), "
+          f"{'within' if inside else 'an EXTRAPOLATION beyond'} the tested {D_drill.min() / MM:g}-{D_drill.max() / MM:g} mm")
+    print(f"the K_t this run (and chapters 4, 6, 8) uses for it: {own.note}")
+    rec.set("drill_kt", {"diameter_mm": diameter_mm, "kt_Nm_per_rad": own.kt, "source": own.source, "note": own.note,
+                         "fit_per_drill_Nm_per_rad": pred, "fit_per_drill_band_Nm_per_rad": band})
 
 fig, ax = plotting.figure("B5.1", note=f"n = {fit4.exponent:.2f}, {100 * confidence:.0f} % interval "
                           f"[{fit4.ci[0]:.2f}, {fit4.ci[1]:.2f}] (per drill)")
@@ -185,7 +209,6 @@ Dg = np.linspace(10.0, 13.5, 100) * MM
 ax.loglog(D_drill / MM, kc, "v", color="tab:blue", label="cutting direction (measured slope)")
 ax.loglog(D_drill / MM, ko, "^", color="tab:orange", label="opposite direction")
 ax.loglog(Dg / MM, fit4.predict(Dg), color="k", label=f"fit K = c Dⁿ, n = {fit4.exponent:.2f}")
-gm, Km = math.exp(np.mean(np.log(D_drill))), math.exp(np.mean(np.log(K_drill)))
 for i, lim in enumerate(fit4.ci):
     ax.loglog(Dg / MM, Km * (Dg / gm) ** lim, ":", color="0.5", lw=0.8,
               label=f"exponent at the ends of its {100 * confidence:.0f} % interval" if i == 0 else None)
@@ -209,7 +232,9 @@ plotting.save(fig)
 # along the helix, weights cos⁴ψ) indicates how much it may overstate — our own uncited heuristic, not a published
 # result. A solid round bar of the drill's diameter bounds from above. **Assumption:** the twisted span of the test
 # is the fluted length L = `length_mm` (96 mm); the thesis does not state the span between the fixture's grips, and
-# every stiffness here scales as 1/L.
+# every stiffness here scales as 1/L. At another drill (the parameters cell) the strip is that drill's, and the
+# reference is its K_t as `torsion.drill_torsional_stiffness` gives it (printed above: given, measured at a tested
+# diameter, or the chapter-5 fit), not the 13 mm measurement.
 
 # %%
 G = torsion.shear_modulus(drill.E, nu)
@@ -225,26 +250,36 @@ k_models = {
     "strip + pre-twist (small twist)": torsion.strip_torsional_stiffness(drill, nu, "small-twist"),
     "solid round bar, D": torsion.solid_shaft_stiffness(drill, nu),
 }
-b_eq = torsion.equivalent_strip_thickness(kt13, drill, nu)
-print(f"{'model':<36s} {'K_t [Nm/rad]':>13s} {'/ measured':>11s}")
+# the reference K_t: the measured one at the thesis drill (eq 5.4), else this drill's (given / measured / fit)
+kt_ref = own.kt
+if own.source == "measured":
+    what, ref_row, ref_bar = "measured", (f"measured, {diameter_mm:g} mm, cutting (eq "
+                                          f"{torsion.measured_test(diameter_mm).equation})"), \
+        f"measured (eq {torsion.measured_test(diameter_mm).equation})"
+elif own.source == "fit":
+    what, ref_row, ref_bar = "fitted", f"chapter-5 fit c D^n at {diameter_mm:g} mm", f"chapter-5 fit at D = {diameter_mm:g} mm"
+else:
+    what, ref_row, ref_bar = "given", "given (kt_Nm_per_rad)", "given K_t"
+b_eq = torsion.equivalent_strip_thickness(kt_ref, drill, nu)
+print(f"{'model':<36s} {'K_t [Nm/rad]':>13s} {'/ ' + what:>11s}")
 for name, k in k_models.items():
-    print(f"{name:<36s} {k:13.3f} {k / kt13:11.4f}")
-print(f"{'measured, 13 mm, cutting (eq 5.4)':<36s} {kt13:13.3f} {1.0:11.4f}")
-print(f"a straight D-wide strip needs b = {b_eq / MM:.3f} mm (not {drill.web / MM:g} mm) to match the measured K_t; "
-      f"the measured K_t is {kt13 / k_models['solid round bar, D']:.3f} of the solid bar's")
+    print(f"{name:<36s} {k:13.3f} {k / kt_ref:11.4f}")
+print(f"{ref_row:<36s} {kt_ref:13.3f} {1.0:11.4f}")
+print(f"a straight D-wide strip needs b = {b_eq / MM:.3f} mm (not {drill.web / MM:g} mm) to match the {what} K_t; "
+      f"the {what} K_t is {kt_ref / k_models['solid round bar, D']:.3f} of the solid bar's")
 k_sv = k_models["strip, Saint-Venant G J/L"]
 k_pt = max(k_models["strip + pre-twist (helical fibre)"], k_models["strip + pre-twist (small twist)"])
-print(f"the strip's Saint-Venant stiffness is 1/{kt13 / k_sv:.1f} of the measured one; with the pre-twist stiffening "
-      f"at most {k_pt / kt13:.2f} of it; the measured K_t is a straight strip {b_eq / MM:.2f} mm thick, or "
-      f"{100 * kt13 / k_models['solid round bar, D']:.1f} % of a solid round bar")
+print(f"the strip's Saint-Venant stiffness is 1/{kt_ref / k_sv:.1f} of the {what} one; with the pre-twist stiffening "
+      f"at most {k_pt / kt_ref:.2f} of it; the {what} K_t is a straight strip {b_eq / MM:.2f} mm thick, or "
+      f"{100 * kt_ref / k_models['solid round bar, D']:.1f} % of a solid round bar")
 rec.set("strip_stiffness_Nm_rad", k_models)
 rec.set("equivalent_strip_thickness_mm", b_eq / MM)
-rec.set("measured_over_solid_bar", kt13 / k_models["solid round bar, D"])
+rec.set("measured_over_solid_bar", kt_ref / k_models["solid round bar, D"])   # the reference K_t (drill_kt at your drill)
 
 fig, ax = plotting.figure("B5.2", note=f"strip {drill.diameter / MM:g} x {drill.web / MM:g} mm, L = {drill.length / MM:g} mm, "
                           f"P = {drill.pitch / MM:g} mm, G = {G / GPA:.1f} GPa")
-names = list(k_models) + ["measured (eq 5.4)"]
-vals = list(k_models.values()) + [kt13]
+names = list(k_models) + [ref_bar]
+vals = list(k_models.values()) + [kt_ref]
 colors = ["tab:blue", "tab:cyan", "tab:purple", "0.6", "tab:red"]
 ax.barh(range(len(vals)), vals, color=colors)
 for i, v in enumerate(vals):
@@ -261,7 +296,8 @@ plotting.save(fig)
 # in torsion: its Saint-Venant stiffness is a small fraction of the measured one, and even with the pre-twist
 # stiffening it stays well below it (the ratios, the equivalent strip thickness and the fraction of a solid bar are
 # printed above, at the parameters of this run). The real section's lands and thick flute walls carry the torque.
-# The strip is a
+# (At another drill the comparison is with that drill's K_t, whose source is printed: a fitted K_t is a
+# prediction from four drills, not a measurement.) The strip is a
 # bending idealisation (its I_zz, I_yy are what chapter 2 needs); it must not be used for torsion, which is
 # presumably why the thesis takes K_t from the test (eq 4.42) rather than from the model. Note also that the
 # work stiffness of eq 4.6, K_w = K_t/r² − K_d, therefore mixes a measured torsional stiffness with a modelled

@@ -32,34 +32,48 @@
 #
 # Run headless with other parameters, e.g.
 # `papermill -k python3 notebooks/ch06_torsional_vibration.ipynb out.ipynb -p rpm 300 -p stiffness_model bilinear -p torque_Nm 15`;
-# comparisons with the thesis apply only at the thesis's own values.
+# comparisons with the thesis apply only at the thesis's own values. **Your own drill** (`-p diameter_mm 10 -p web_mm 1.5
+# -p pitch_mm 45 -p length_mm 80`): K_t is `kt_Nm_per_rad` if given, else measured at a tested diameter, else the
+# chapter-5 fit K_t = c Dⁿ at its D (printed); J follows its section; the orbits of figs 6.10–6.21 use the
+# chapter-4 parameters derived from it (`orbit.derived_parameters`: K_d of chapter 2, ω_n of chapter 3, K_w of eq 4.6)
+# instead of Table 4.1, and its lip radius D/2.
 
 # %% tags=["parameters"]
+run_name = ""             # your run's name: outputs go to build/runs/<run_name>/ (empty: the thesis run, or automatic)
 rpm = 100.0               # spindle speed N of figures 6.2-6.14
 revolutions = 3.0         # time span of every time plot, in spindle revolutions (the thesis does not state it)
 stiffness_model = "half-sine"   # the nonlinear model of figs 6.7, 6.9, 6.12-6.21: half-sine or bilinear
-Kt_Nm_rad = None          # drill torsional stiffness; None: measured, 13 mm drill, cutting direction (eq 5.4)
+kt_Nm_per_rad = None      # drill torsional stiffness; None: measured at a tested D (13 mm: eq 5.4), else the ch-5 fit c D^n
 Kc_Nm_rad = 100.0         # stiffness added by the work in the cutting direction (eq 6.1, the thesis's choice)
 J_kg_m2 = None            # tip inertia; None: the drill lumped at its tip (inertia_section below)
 inertia_section = "strip" # section for J: strip (D x b, as chapters 2-4) or cylinder (solid bar, upper bound)
 zeta = 0.07               # torsional damping ratio (Table 4.1's lateral value, reused)
 torque_Nm = None          # mean cutting torque T; None: the specific-cutting-force estimate below
 feed_mm_rev = 0.2         # feed per revolution of the 13 mm drill
-kc1_N_mm2 = 1350.0        # specific cutting force at h = 1 mm (ISCAR's material group 1, DIN/ISO 513 and VDI 3323: non-alloy steel < 0.25 % C)
+kc1_N_mm2 = 1350.0        # specific cutting force at a 1 mm chip thickness (ISCAR's material group 1, DIN/ISO 513 and VDI 3323: non-alloy steel < 0.25 % C)
 mc = 0.21                 # its chip-thickness exponent (same ISCAR table)
 point_angle_deg = 118.0   # drill point angle
 rake_deg = 0.0            # effective rake angle for the (1 - gamma/100) correction
 catalogue_K = 2.22        # material constant of the catalogue formula (low-carbon steel S20C), cross-check
 lam_A = 0.5               # torque type A: higher fluctuation, T (1 - 0.5 sin wt)
 lam_B = 0.2               # torque type B: lower fluctuation
-diameter_mm = 13.0        # drill diameter D (lip radius R = D/2)
+diameter_mm = 13.0        # drill diameter D (lip radius R: D/2)
 web_mm = 2.0              # web thickness b
 length_mm = 96.0          # fluted length L
+pitch_mm = 56.0           # flute pitch P (K_d and omega_n of the orbit at another drill)
+E_GPa = 210.0             # Young's modulus (ditto)
+Izz_m4 = None             # weak principal second moment; None: 8.0e-12 (thesis) at 13 x 2 mm, else the D x b strip's
+Iyy_m4 = None             # strong principal second moment; None: 357e-12 (thesis) at 13 x 2 mm, else the strip's
 density_kg_m3 = 7850.0    # steel
 force_N = 0.2             # orbit imbalance force of figs 6.10-6.14
 lam_orbit = 1.0           # orbit force modulation of figs 6.10-6.14
 coupled_cases = [[200.0, 0.3, 1.5], [200.0, 0.2, 2.0], [200.0, 0.2, 3.0]]   # [rpm, F_N, lambda]: 6.15-17, 6.18-20, 6.21
 n_out = 4001              # output samples per time plot
+
+# %%
+from drillcore import runs
+
+run = runs.start("ch06_torsional_vibration", globals())   # checks every parameter above; prints where this run writes
 
 # %%
 import math
@@ -70,61 +84,53 @@ import numpy as np
 
 import drillcore
 from drillcore import Drill, orbit, plotting, report, thesis, torsion
-from drillcore.params import MM, require_nonnegative, require_positive, rpm_to_rad_s
+from drillcore.params import MM, rpm_to_rad_s, section_inertias
 
 plotting.use_style()
 
-drill = Drill().replace(diameter=diameter_mm * MM, web=web_mm * MM, length=length_mm * MM)
-omega = float(rpm_to_rad_s(require_positive("rpm", rpm)))
-revs = require_positive("revolutions", revolutions)
+drill = run.drill()
+at_thesis = run.compare                        # thesis comparisons apply only at the thesis's parameters
+own_drill = any(name in runs.DRILL_PARAMETERS for name, _, _ in run.differs)   # the drill is not the thesis's
+omega = float(rpm_to_rad_s(rpm))
+revs = float(revolutions)
 t_end = revs * 2 * math.pi / omega
-if stiffness_model not in ("half-sine", "bilinear"):
-    raise ValueError(f"stiffness_model must be 'half-sine' or 'bilinear' (the nonlinear models), got {stiffness_model!r}")
-kt = torsion.measured_kt(13.0, "cutting") if Kt_Nm_rad is None else require_positive("Kt_Nm_rad", Kt_Nm_rad)
-kc = require_nonnegative("Kc_Nm_rad", Kc_Nm_rad)
-feed = require_positive("feed_mm_rev", feed_mm_rev) * MM
-if torque_Nm is not None:
-    require_positive("torque_Nm", torque_Nm)      # 0 would make every relative measure NaN; < 0 inverts the twist
-cases_in = coupled_cases
-if (not isinstance(cases_in, (list, tuple)) or len(cases_in) != 3
-        or any(not isinstance(c, (list, tuple)) or len(c) != 3 for c in cases_in)):
-    raise ValueError("coupled_cases must be three [rpm, F_N, lambda] triples (figs 6.15-17, 6.18-20, 6.21), "
-                     f"got {coupled_cases!r}")
-for c in cases_in:
-    require_positive("coupled_cases rpm", c[0])
-    require_positive("coupled_cases F_N", c[1])
-    require_nonnegative("coupled_cases lambda", c[2])
-require_positive("force_N", force_N)
-require_nonnegative("lam_orbit", lam_orbit)
-J = (torsion.tip_inertia(drill, density_kg_m3, inertia_section) if J_kg_m2 is None
-     else require_positive("J_kg_m2", J_kg_m2))
+stiff = torsion.drill_torsional_stiffness(diameter_mm, kt_Nm_per_rad)   # given, measured at a tested D, or the fit
+kt = stiff.kt
+kc = float(Kc_Nm_rad)
+feed = feed_mm_rev * MM
+J = torsion.tip_inertia(drill, density_kg_m3, inertia_section) if J_kg_m2 is None else float(J_kg_m2)
 C = torsion.damping_coefficient(zeta, kt, J)
-T_sandvik = torsion.drilling_torque(drill.diameter, feed, require_positive("kc1_N_mm2", kc1_N_mm2) * 1e6,
-                                    require_nonnegative("mc", mc), math.radians(point_angle_deg), math.radians(rake_deg))
-T_catalogue = torsion.drilling_torque_catalogue(drill.diameter, feed, require_positive("catalogue_K", catalogue_K))
+T_sandvik = torsion.drilling_torque(drill.diameter, feed, kc1_N_mm2 * 1e6, mc, math.radians(point_angle_deg),
+                                    math.radians(rake_deg))
+T_catalogue = torsion.drilling_torque_catalogue(drill.diameter, feed, catalogue_K)
 T = T_sandvik if torque_Nm is None else float(torque_Nm)
 R = drill.diameter / 2
 wt = torsion.natural_frequency(kt, J)
 J_other = torsion.tip_inertia(drill, density_kg_m3, "cylinder" if inertia_section == "strip" else "strip")
-params = dict(rpm=rpm, revolutions=revolutions, stiffness_model=stiffness_model, Kt_Nm_rad=Kt_Nm_rad, Kc_Nm_rad=Kc_Nm_rad,
-              J_kg_m2=J_kg_m2, inertia_section=inertia_section, zeta=zeta, torque_Nm=torque_Nm, feed_mm_rev=feed_mm_rev,
-              kc1_N_mm2=kc1_N_mm2, mc=mc, point_angle_deg=point_angle_deg, rake_deg=rake_deg, catalogue_K=catalogue_K,
-              lam_A=lam_A, lam_B=lam_B, diameter_mm=diameter_mm, web_mm=web_mm, length_mm=length_mm,
-              density_kg_m3=density_kg_m3, force_N=force_N, lam_orbit=lam_orbit, coupled_cases=coupled_cases, n_out=n_out)
-rec = report.Record("ch06_torsional_vibration", params)
-at_thesis = Kt_Nm_rad is None and kc == 100.0 and rpm == 100.0     # thesis comparisons apply only here
+rec = report.Record(run.stem, run=run)
 lam = {"A": float(lam_A), "B": float(lam_B)}
-if not lam["A"] > lam["B"] >= 0:
-    raise ValueError(f"type A must fluctuate more than type B: need lam_A > lam_B >= 0, got {lam_A!r}, {lam_B!r}")
+# the chapter-4 orbit of figs 6.10-6.21: Table 4.1 at the thesis drill, else derived from this drill and its K_t
+if own_drill:
+    der = orbit.derived_parameters(drill, density=density_kg_m3, kt=kt)
+    if der.omega_n is None:
+        raise RuntimeError("the orbit at this drill needs omega_n from chapter 3: " + der.omega_n_note)
+    orbit_base = orbit.OrbitParams(alpha=der.alpha, k=der.k, omega_n=der.omega_n)
+    orbit_src = (f"derived from this drill (eqs 4.6, 4.26, 4.27, ch. 3): alpha = {der.alpha:.4g}, "
+                 f"k = {der.k / 1e3:.4g} N/mm, omega_n = {der.omega_n:.4g} rad/s; xi, delta, mu of Table 4.1")
+    orbit_name = "derived"
+else:
+    orbit_base = orbit.OrbitParams()
+    orbit_src = "xi, alpha, k, delta, mu, omega_n of chapter 4 (drillcore.orbit.OrbitParams defaults)"
+    orbit_name = "Table 4.1"
 
 rows = [
-    ("K_t", f"{kt:.3f} Nm/rad", "measured: 13 mm drill, cutting direction, 5.6992 Nm/deg x 180/pi (eq 5.4)"
-     if Kt_Nm_rad is None else "parameter"),
-    ("K_c", f"{kc:.3f} Nm/rad", "the thesis's choice (eq 6.1)"),
+    ("K_t", f"{kt:.3f} Nm/rad", ("measured: 13 mm drill, cutting direction, 5.6992 Nm/deg x 180/pi (eq 5.4)"
+                                 if at_thesis else stiff.note)),
+    ("K_c", f"{kc:.3f} Nm/rad", "the thesis's choice (eq 6.1)" if Kc_Nm_rad == 100.0 else "parameter"),
     ("J", f"{J:.4e} kg m^2", (f"{inertia_section} section, rho = {density_kg_m3:g} kg/m^3, lumped at the tip: "
                               f"rho I_p L / 3 (Rayleigh, static twist shape); the {'cylinder' if inertia_section == 'strip' else 'strip'} "
                               f"would give {J_other:.3e}") if J_kg_m2 is None else "parameter"),
-    ("zeta", f"{zeta:.3f}", "Table 4.1's damping ratio (lateral), reused for torsion"),
+    ("zeta", f"{zeta:.3f}", "Table 4.1's damping ratio (lateral), reused for torsion" if zeta == 0.07 else "parameter"),
     ("C_d", f"{C:.4e} N m s/rad", "2 zeta sqrt(K_t J)"),
     ("omega_t", f"{wt:.1f} rad/s = {wt / 2 / math.pi:.1f} Hz", f"sqrt(K_t/J): {wt / omega:.0f} x the spindle speed"),
     ("T", f"{T:.3f} N m", (f"M_c = k_c f D^2/8, k_c = k_c1 h_m^-mc (1 - gamma/100), h_m = (f/2) sin(point/2) "
@@ -135,9 +141,10 @@ rows = [
                                                   "(Tungaloy, S20C): includes the chisel edge; an upper estimate"),
     ("lambda, type A", f"{lam['A']:.2f}", f"higher fluctuation: torque {1 - lam['A']:.2f} T .. {1 + lam['A']:.2f} T"),
     ("lambda, type B", f"{lam['B']:.2f}", f"lower fluctuation: torque {1 - lam['B']:.2f} T .. {1 + lam['B']:.2f} T"),
-    ("N, omega", f"{rpm:g} rpm = {omega:.4f} rad/s", "the thesis's speed for figs 6.2-6.14"),
+    ("N, omega", f"{rpm:g} rpm = {omega:.4f} rad/s", ("the thesis's speed for figs 6.2-6.14" if at_thesis
+                                                      else "the speed of figs 6.2-6.14 (parameter rpm)")),
     ("R", f"{R / MM:.2f} mm", "lip radius D/2 in theta_c = S/R (eqs 6.9-6.10)"),
-    ("orbit", "Table 4.1", "xi, alpha, k, delta, mu, omega_n of chapter 4 (drillcore.orbit.OrbitParams defaults)"),
+    ("orbit", orbit_name, orbit_src),
 ]
 print(f"{'parameter':<16s} {'value':<32s} source / reasoning")
 for name, value, src in rows:
@@ -145,12 +152,15 @@ for name, value, src in rows:
 rec.set("derived", {"Kt_Nm_rad": kt, "Kc_Nm_rad": kc, "J_kg_m2": J, "J_other_section_kg_m2": J_other, "C_Nms_rad": C,
                     "omega_t_rad_s": wt, "omega_rad_s": omega, "omega_t_over_omega": wt / omega, "torque_Nm": T,
                     "torque_sandvik_Nm": T_sandvik, "torque_catalogue_Nm": T_catalogue, "t_end_s": t_end})
-print("thesis comparisons:", "apply" if at_thesis else "skipped (parameters differ from the thesis's)")
-rec.check("5.4a", kt, 5e-6, ref=thesis.value("5.4a", 1), label="K_snc = K_t (eqs 6.1, 6.2)", unit="Nm/rad",
-          applies=at_thesis, digits=6)
+if own_drill:
+    print(f"this run's drill: {drill.describe()}; section inertias: {section_inertias(diameter_mm, web_mm, Izz_m4, Iyy_m4)[2]}")
+    rec.set("drill", {"kt_source": stiff.source, "kt_note": stiff.note, "orbit": orbit_name,
+                      "orbit_alpha": orbit_base.alpha, "orbit_k_N_per_m": orbit_base.k,
+                      "orbit_omega_n_rad_s": orbit_base.omega_n, "lip_radius_m": R})
+rec.check("5.4a", kt, 5e-6, ref=thesis.value("5.4a", 1), label="K_snc = K_t (eqs 6.1, 6.2)", unit="Nm/rad", digits=6)
 rec.check("6.1", kc, 1e-12, label="K_c: an input taken from eq 6.1 (recorded, not a reproduction)", unit="Nm/rad",
-          applies=at_thesis, digits=6)
-rec.check("6.3", kt + kc, 5e-6, label="K_sc = K_t + K_c (eq 6.3)", unit="Nm/rad", applies=at_thesis, digits=6)
+          digits=6)
+rec.check("6.3", kt + kc, 5e-6, label="K_sc = K_t + K_c (eq 6.3)", unit="Nm/rad", digits=6)
 
 
 def mrad(x):
@@ -243,18 +253,18 @@ for number, typ in (("6.4", "A"), ("6.5", "B")):
 # thin for comparison.
 
 # %%
-runs = {}
+responses = {}
 for typ in ("A", "B"):
     for model in ("linear", stiffness_model):
-        runs[typ, model] = torsion.simulate(t_end, T, lam[typ], omega, kt, kc, J, C, model, n_out=n_out)
+        responses[typ, model] = torsion.simulate(t_end, T, lam[typ], omega, kt, kc, J, C, model, n_out=n_out)
 
 
 def response_figure(number, typ, model, note=""):
-    r = runs[typ, model]
+    r = responses[typ, model]
     fig, ax = plotting.figure(number, note=f"torque type {typ} (λ = {lam[typ]:.2f}), {model} stiffness, N = {rpm:g} rpm"
                               + (f"; {note}" if note else ""))
     if model != "linear":
-        ax.plot(r.t, mrad(runs[typ, "linear"].theta), color="0.7", lw=0.9, label="linear stiffness (for comparison)")
+        ax.plot(r.t, mrad(responses[typ, "linear"].theta), color="0.7", lw=0.9, label="linear stiffness (for comparison)")
     ax.plot(r.t, mrad(r.theta), color="tab:blue", label="θ(t), eq 6.6")
     ax.plot(r.t, mrad(r.quasi_static), "--", color="tab:orange", lw=1, label="quasi-static T(1 − λ sin ωt)/K_s(t)")
     ax.axhline(mrad(T / kt), color="0.5", ls=":", lw=1, label="static twist T/K_t")
@@ -288,12 +298,12 @@ response_figure("6.9", "B", stiffness_model)
 # %%
 decay = 1.0 / (zeta * wt) if zeta > 0 else t_end
 claims = {}
-ext = {key: torsion.response_extremes(t_end, T, lam[key[0]], omega, kt, kc, J, C, key[1], n_out=n_out) for key in runs}
+ext = {key: torsion.response_extremes(t_end, T, lam[key[0]], omega, kt, kc, J, C, key[1], n_out=n_out) for key in responses}
 print(f"{'type':>4s} {'model':>9s} {'max θ [mrad]':>13s} {'min θ [mrad]':>13s} {'mean θ [mrad]':>14s} "
       f"{'peak cut':>9s} {'expected':>9s} {'max |θ-θqs|/θ':>14s} {'θ̇-reading qs':>14s}")
 for typ in ("A", "B"):
     for model in ("linear", stiffness_model):
-        r, e = runs[typ, model], ext[typ, model]
+        r, e = responses[typ, model], ext[typ, model]
         late = r.t > min(20 * decay, 0.1 * t_end)
         if model == "bilinear":
             late &= np.mod(r.t, math.pi / omega) > min(20 * decay, 0.05 * t_end)
@@ -356,8 +366,8 @@ print(f"quasi-static jump at the switch {mrad(jump):.4f} mrad; overshoot below t
 
 # %% [markdown]
 # ## The coupled model (section 6.5): the orbit of chapter 4 and θ_c = S/R
-# Each case runs the chapter-4 orbit (`drillcore.orbit.simulate`, Table 4.1 parameters, drill at rest at the hole
-# centre), takes θ_c(t) = δ √(x² + y²)/R on t = τ/ω_n, and integrates eq 6.11 (eq 6.13 as intended) with torque
+# Each case runs the chapter-4 orbit (`drillcore.orbit.simulate`, Table 4.1 parameters — at another drill the
+# parameters derived from it, see the parameter table — drill at rest at the hole centre), takes θ_c(t) = δ √(x² + y²)/R on t = τ/ω_n, and integrates eq 6.11 (eq 6.13 as intended) with torque
 # type A and the nonlinear stiffness, beside the same run without θ_c. The captions' λ is the orbit's force
 # modulation; the torque is type A throughout (the text names no other type for figs 6.14–6.21) — a reading, logged.
 # Since the coupling is one-way, the orbits are those of chapter 4.
@@ -368,7 +378,7 @@ for number, case in zip(("6.17", "6.20", "6.21"), coupled_cases):
     cases[number] = tuple(float(v) for v in case)
 coupled = {}
 for number, (n_rpm, F, lo) in cases.items():
-    p = orbit.OrbitParams(rpm=n_rpm, force=F, lam=lo)
+    p = orbit_base.replace(rpm=n_rpm, force=F, lam=lo)
     te = revs * 60.0 / n_rpm
     coupled[number] = (p, torsion.simulate_coupled(p, te, T, lam["A"], kt, kc, J, C, stiffness_model, radius=R,
                                                    n_out=n_out, warn=False))
@@ -407,7 +417,8 @@ def trajectory_figure(number, p, cr):
 
 @bounded_only
 def locus_figure(number, p, cr):
-    """As in chapter 4: the lips' radial deviation from the nominal circle R, magnified (R/delta = 162.5)."""
+    """As in chapter 4: the lips' radial deviation from the nominal circle R = D/2, magnified (R/delta = 162.5 at the
+    thesis drill)."""
     tau_cut = 14.0 / p.xi                                        # 14 decay times of the start-up transient
     loc = orbit.lip_locus(cr.orbit, cr.orbit.tau[cr.orbit.tau > tau_cut], radius=R)
     mag = 0.25 * R / np.max(np.abs(loc.deviation))
@@ -461,7 +472,7 @@ def overlap_figure(number, p, cr):
 # ## Figures 6.10–6.14 — N = 100 rpm, F = 0.2 N, λ = 1
 # 6.10: the drill-centre trajectory (x, y) of chapter 4, from rest at the centre; 6.11: the locus of the outermost
 # points of both lips (`drillcore.orbit.lip_locus`), after the start-up transient (14 decay times 1/(ξω_n), t > 0.1 s). The lips are normal to
-# the imbalance force (section 4.2), so the centre's displacement barely moves them radially: since R/δ = 162.5 the
+# the imbalance force (section 4.2), so the centre's displacement barely moves them radially: since R/δ = 162.5 (thesis drill) the
 # locus is drawn as the radial deviation from the nominal circle, magnified by the factor on the figure. 6.12/6.13: θ without and with the coupling; 6.14: both
 # overlapped, with their difference against −θ_c below.
 

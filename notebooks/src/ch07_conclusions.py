@@ -17,12 +17,25 @@
 # where they are computed (each chapter's own notebook, nbval and tests), and `tests/test_catalogue.py` checks
 # the scorecard against the catalogue; comparing them again here would tie this notebook's stored output to
 # every other notebook's last digit.
+#
+# **Your run.** With `run_name` set (`-p run_name mydrill`) the notebook reads the records your chapter runs of that
+# name wrote, `build/runs/<run_name>/results/` (and counts the figures in `build/runs/<run_name>/figures/`), and
+# writes its own record there. A conclusion of the thesis is evaluated only on evidence computed at the thesis's
+# parameters: a record at other parameters (another drill, another load) has its numbers shown, but no verdict —
+# whether a conclusion holds for your drill is yours to judge from them.
 
 # %% tags=["parameters"]
-results_path = ""      # folder of the results records (empty: build/results of this project)
-figures_path = ""      # folder of the figures (empty: figures/ of this project)
+run_name = ""          # your run's name: read build/runs/<run_name>/results/ and write there (empty: the thesis run)
+results_path = ""      # folder of the results records (empty: the thesis run's build/results, or your run's)
+figures_path = ""      # folder of the figures (empty: the thesis run's figures/, or your run's)
 
 # %%
+from drillcore import runs
+
+run = runs.start("ch07_conclusions", globals())   # checks every parameter above; prints where this run writes
+
+# %%
+import json
 import math
 from pathlib import Path
 
@@ -30,11 +43,29 @@ import numpy as np
 
 from drillcore import catalogue, report
 
-resdir = Path(results_path) if results_path else report.results_dir()
-figdir = Path(figures_path) if figures_path else report.figures_dir()
-params = dict(results_path=results_path, figures_path=figures_path)
-rec = report.Record("ch07_conclusions", params)
+if results_path:
+    resdir = Path(results_path)
+elif run_name:
+    resdir = runs.runs_dir() / run_name / "results"
+else:
+    resdir = runs.thesis_results_dir()
+if figures_path:
+    figdir = Path(figures_path)
+elif run_name:
+    figdir = runs.runs_dir() / run_name / "figures"
+else:
+    figdir = runs.thesis_figures_dir()
+rec = report.Record(run.stem, run=run)
 THESIS_CHAPTERS = range(1, 7)
+if run_name and not results_path:
+    print(f"reading the records of your run '{run_name}': {resdir}")
+    status_file = resdir.parent / "status.json"
+    status = json.loads(status_file.read_text(encoding="utf-8")) if status_file.is_file() else {}
+    for stem_, st in sorted(status.items()):
+        if stem_ != run.stem:
+            print(f"  {stem_:<28s} {st.get('state', '?')}" + (f" ({st['error']})" if st.get("error") else ""))
+elif results_path:
+    print(f"reading the records in {resdir}")
 
 # %% tags=["nbval-ignore-output"]
 results = catalogue.load_results(resdir)
@@ -51,13 +82,46 @@ for ch, stem in stems.items():
 print("chapters without results:", ", ".join(map(str, missing)) if missing else "none")
 
 
+def differs_from_thesis(rec_):
+    """'diameter_mm 10 (thesis 13), ...' for a record made at other parameters than the thesis's; '' at the thesis's."""
+    spec = runs.SPECS.get(rec_.get("notebook"), ())
+    given = rec_.get("parameters", {})
+    out = []
+    for p in spec:
+        if p.name == "run_name" or p.neutral or p.name not in given:
+            continue
+        v = given[p.name]
+        same = (v == p.default) if not isinstance(p.default, float) else (
+            isinstance(v, (int, float)) and not isinstance(v, bool) and float(v) == p.default)
+        if not same:
+            show = (lambda x: f"{x:g}" if isinstance(x, (int, float)) and not isinstance(x, bool) else repr(x))
+            out.append(f"{p.name} {show(v)} (thesis {show(p.default)})")
+    return ", ".join(out)
+
+
 def record(ch):
-    """The results record of chapter ``ch``'s notebook, or None (and say so)."""
+    """The results record of chapter ``ch``'s notebook, or None (and say so). A record made at other parameters
+    than the thesis's is returned too, and said to be so: its ``thesis_evidence`` is then False."""
     stem = stems.get(ch) or catalogue.chapter_notebook(ch)
     if stem in results:
-        return results[stem]
+        r = results[stem]
+        other = differs_from_thesis(r)
+        r["thesis_evidence"] = not other
+        if other:
+            print(f"  [chapter {ch}: this record is at other parameters than the thesis's ({other}): its numbers are "
+                  "shown, but the thesis's conclusion is not evaluated on them]")
+        return r
     print(f"  [chapter {ch}: no results record yet — its notebook has not run; evidence below is incomplete]")
     return None
+
+
+def thesis_evidence(rec_):
+    """True when ``rec_`` was computed at the thesis's parameters (a verdict on the thesis's conclusion applies)."""
+    return rec_ is not None and rec_.get("thesis_evidence", True)
+
+
+def not_evaluated(ch):
+    print(f"verdict: not evaluated — the chapter-{ch} evidence is not at the thesis's parameters")
 
 
 def value(rec_, key):
@@ -117,7 +181,8 @@ r2 = record(2)
 print("chapter-2 numbers:", status_line([i for i in by_id if by_id[i].chapter == 2]))
 tip, kd = value(r2, "tip_deflection_m"), value(r2, "lateral_stiffness_N_per_m")
 if tip is not None:
-    print(f"tip deflection of the thesis drill at phase 0: {tip:.5e} m; lateral stiffness Kd = {kd / 1e3:.4f} N/mm")
+    who = "the thesis drill" if thesis_evidence(r2) else "the run's drill"
+    print(f"tip deflection of {who} at phase 0: {tip:.5e} m; lateral stiffness Kd = {kd / 1e3:.4f} N/mm")
 ext = value(r2, "phase_extreme_deflections_m")
 if isinstance(ext, dict) and ext:
     print(f"\n{'pitch P [mm]':>12s} {'largest |d| [um]':>17s} {'smallest |d| [um]':>18s} {'ratio':>7s}")
@@ -138,12 +203,15 @@ mono = value(r2, "characteristic_monotonic")
 if isinstance(mono, dict):
     print("end deflection at the characteristic phase strictly increasing with length:",
           ", ".join(f"{k} reading: {'yes' if v else 'no'}" for k, v in sorted(mono.items())))
-    if mono.get("physical") and not mono.get("thesis"):
+    if not thesis_evidence(r2):
+        not_evaluated(2)
+    elif mono.get("physical") and not mono.get("thesis"):
         print("verdict: SUPPORTED that stiffness depends on pitch and length; QUALIFIED on length: with the load fixed to "
               "the lips (physical reading) a shorter drill is always stiffer — the 'critical lengths' of section 2.6 "
               "come from the thesis's reading of the characteristic phase (discrepancies/ch02.md)")
 elif r2 is not None:
-    print("verdict: SUPPORTED on pitch; the length evidence is not recorded")
+    print("verdict: SUPPORTED on pitch; the length evidence is not recorded" if thesis_evidence(r2) else
+          "verdict: not evaluated — the chapter-2 evidence is not at the thesis's parameters")
 
 # %% [markdown]
 # ## Conclusion II — natural frequencies and mode shapes
@@ -173,10 +241,13 @@ if f1 is not None and f2 is not None:
           f"{60 * f1_run / 4:.0f} rpm and {60 * f1_run / 2:.0f} rpm")
     print(f"f2 as a spindle speed: {60 * f2:.0f} rpm (4x component: {60 * f2 / 4:.0f} rpm)")
     spindle = 40000.0      # rpm, upper end of common high-speed machining spindles (our assumption)
-    print(f"verdict: {'SUPPORTED' if 60 * f1_run < spindle < 60 * f2 / 4 else 'QUALIFIED'} — f1 ({60 * f1_run:.0f} rpm) "
-          f"{'is' if 60 * f1_run < spindle else 'is not'} within reach of a high-speed spindle (up to ~{spindle:.0f} rpm) "
-          f"and its 4x resonance ({60 * f1_run / 4:.0f} rpm) is an ordinary drilling speed; f2 "
-          f"{'is out of reach even for the 4x component' if 60 * f2 / 4 > spindle else 'is reachable by the 4x component'}")
+    if not thesis_evidence(r3):
+        not_evaluated(3)
+    else:
+        print(f"verdict: {'SUPPORTED' if 60 * f1_run < spindle < 60 * f2 / 4 else 'QUALIFIED'} — f1 ({60 * f1_run:.0f} rpm) "
+              f"{'is' if 60 * f1_run < spindle else 'is not'} within reach of a high-speed spindle (up to ~{spindle:.0f} rpm) "
+              f"and its 4x resonance ({60 * f1_run / 4:.0f} rpm) is an ordinary drilling speed; f2 "
+              f"{'is out of reach even for the 4x component' if 60 * f2 / 4 > spindle else 'is reachable by the 4x component'}")
 
 # %% [markdown]
 # ## Conclusion III — orbits in the clearance hole: lobed holes, wandering
@@ -225,6 +296,9 @@ if diffs:
     print(f"differences {100 * min(diffs):+.2f} % to {100 * max(diffs):+.2f} %, mean {100 * np.mean(diffs):+.2f} %, "
           f"spread (std) {100 * np.std(diffs, ddof=1) if len(diffs) > 1 else math.nan:.2f} %")
     same_sign = all(d > 0 for d in diffs) or all(d < 0 for d in diffs)
+    if r5 is not None and not thesis_evidence(r5):
+        print("(the eight stiffnesses are the measured data of the four tested drills, the same in every run: the "
+              "verdict is about those drills, not about the drill of this run)")
     print(f"verdict: QUALIFIED — the two directions agree within {100 * max(abs(d) for d in diffs):.2f} %"
           f"{', always the same sign' if same_sign else ', with no consistent sign'}; 'equal' is the reading within "
           "this scatter (one test per direction, no repeatability reported), not a measured equality")
@@ -258,7 +332,9 @@ if coupling:
         c = coupling[fig_]
         print(f"{fig_:>6s} {c['rpm']:8.0f} {c['force_N']:6.2f} {c['lam_orbit']:6.1f} {str(c['always_smaller']):>37s} "
               f"{100 * c['mean_shift_relative']:10.2f}% {-c['diff_min_mrad']:21.3f}")
-if claims and coupling:
+if (claims or coupling) and not thesis_evidence(r6):
+    not_evaluated(6)
+elif claims and coupling:
     cuts = [c["peak_suppression"] for k, c in claims.items() if not k.endswith("_linear")]
     always = all(c["always_smaller"] for c in coupling.values())
     print(f"verdict: {'SUPPORTED' if always and min(cuts) > 0 else 'QUALIFIED'} — the nonlinear stiffness lowers the peak "
@@ -300,6 +376,10 @@ print(f"numbers: {tot['ok']} of {tot['n']} reproduced within tolerance, {tot['ex
       f"{tot['nr']} not reproducible (reason logged), {tot['op']} open, {tot['pe']} pending")
 if missing:
     print("incomplete: no results yet for chapter(s)", ", ".join(map(str, missing)))
+other = [ch for ch in THESIS_CHAPTERS if stems.get(ch) in results and differs_from_thesis(results[stems[ch]])]
+if other:
+    print("at other parameters than the thesis's (their checks skipped, their numbers 'not compared', their figures "
+          "your drill's): chapter(s)", ", ".join(map(str, other)))
 card["total"] = tot
 rec.set("scorecard", card)
 rec.set("chapters_missing_results", missing)
