@@ -1,0 +1,204 @@
+"""drillcore.fluted: the two-flute section by FE against closed forms, its limits, the K_t table, the Drill."""
+import math
+
+import numpy as np
+import pytest
+import shapely
+import shapely.affinity
+
+from drillcore import Drill, fluted, torsion
+from drillcore.params import MM, THESIS_DRILL
+
+D, B = 13.0e-3, 2.0e-3
+
+
+@pytest.fixture(scope="module")
+def circ():
+    return fluted.section_properties(D, B)
+
+
+@pytest.fixture(scope="module")
+def lip():
+    return fluted.section_properties(D, B, "straight-lip", point_angle=math.radians(118.0),
+                                     helix_angle=fluted.THESIS_HELIX_ANGLE)
+
+
+@pytest.fixture(scope="module")
+def rect():
+    # a finer mesh (elements <= 0.02 D = 0.26 mm, 8 across the 2 mm) than the sections' default
+    return fluted.polygon_properties(shapely.box(-D / 2, -B / 2, D / 2, B / 2), mesh_size=0.02)
+
+
+# --- the FE path against closed forms ------------------------------------------------------------
+
+def test_rectangle_inertias_and_torsion_constant(rect):
+    assert rect.area == pytest.approx(D * B, rel=1e-12)
+    assert rect.I_min == pytest.approx(D * B**3 / 12, rel=1e-4)
+    assert rect.I_max == pytest.approx(B * D**3 / 12, rel=1e-4)
+    assert rect.principal_angle == pytest.approx(0.0, abs=1e-9)
+    assert rect.J == pytest.approx(torsion.rect_torsion_constant(D, B), rel=1e-4)
+
+
+def test_pretwist_on_the_rectangle_is_the_strips(rect):
+    for model in ("small-twist", "helical-fibre"):
+        assert fluted.pretwist_stiffening(rect, THESIS_DRILL.pitch, THESIS_DRILL.E, model) == pytest.approx(
+            torsion.pretwist_stiffening(THESIS_DRILL, model), rel=1e-8)
+    assert fluted.pretwist_stiffening(rect, math.inf, 210e9) == 0.0
+    assert fluted.pretwist_stiffening(rect, 56e-3, 210e9, "none") == 0.0
+    with pytest.raises(ValueError, match="model"):
+        fluted.pretwist_stiffening(rect, 56e-3, 210e9, "exact")
+
+
+def test_disc_torsion_constant():
+    # a 4 x 80-gon; the FE is exact to the polygon, whose J is below the circle's by ~ 2 x its area deficit
+    disc = shapely.Point(0, 0).buffer(D / 2, quad_segs=80)
+    r = fluted.polygon_properties(disc)
+    deficit = 1.0 - disc.area / (math.pi * D**2 / 4)
+    assert r.J == pytest.approx(math.pi * D**4 / 32, rel=3 * deficit)
+    assert r.J == pytest.approx(math.pi * D**4 / 32, rel=2e-4)
+    assert r.I_min == pytest.approx(math.pi * D**4 / 64, rel=2e-4)
+    assert r.I_max == pytest.approx(r.I_min, rel=1e-9)
+
+
+@pytest.mark.parametrize("flute", fluted.FLUTES)
+def test_mesh_convergence(flute, circ, lip):
+    coarse = {"circular": circ, "straight-lip": lip}[flute]
+    fine = fluted.section_properties(D, B, flute, mesh_size=0.7 * fluted.DEFAULT_MESH_SIZE)
+    assert fine.n_elements > coarse.n_elements
+    assert fine.J == pytest.approx(coarse.J, rel=1e-3)
+    assert fine.I_min == pytest.approx(coarse.I_min, rel=1e-3)
+    assert fine.area == pytest.approx(coarse.area, rel=1e-3)
+
+
+# --- the sections -------------------------------------------------------------------------------
+
+def test_thirteen_by_two_values(circ, lip):
+    # the issue's rough estimate for the circular flutes: I ~ 2e-10, 1.1e-9, J ~ 2.5e-10 m^4
+    assert 2.0e-10 < circ.I_min < 3.0e-10 and 1.0e-9 < circ.I_max < 1.25e-9 and 2.0e-10 < circ.J < 2.8e-10
+    strip = Drill()
+    for s in (circ, lip):
+        assert s.I_min > 10 * strip.Izz and s.I_max > 2 * strip.Iyy
+        assert s.J > 4 * torsion.rect_torsion_constant(D, B)
+        assert s.area < math.pi * D**2 / 4 and s.I_max < math.pi * D**4 / 64 and s.I_polar < math.pi * D**4 / 32
+    assert lip.area < circ.area and lip.J < circ.J
+
+
+def test_semicircular_rule():
+    rf, c = fluted.semicircular_flute(D, B)
+    assert c - rf == pytest.approx(B / 2, rel=1e-12)          # tangent to the web line
+    assert c**2 + rf**2 == pytest.approx((D / 2) ** 2, rel=1e-12)  # meets the rim at the ends of a diameter
+    assert rf == pytest.approx(4.069e-3, rel=1e-3)
+
+
+@pytest.mark.parametrize("flute", fluted.FLUTES)
+def test_point_symmetry(flute, circ, lip):
+    s = {"circular": circ, "straight-lip": lip}[flute]
+    turned = shapely.affinity.rotate(s.polygon, 180.0, origin=(0, 0))
+    assert s.polygon.symmetric_difference(turned).area < 1e-9 * s.area
+    assert np.hypot(*s.centroid) < 1e-9 * D
+    # product of inertia vanishes in the principal axes
+    a = s.principal_angle
+    c, si = math.cos(a), math.sin(a)
+    ixy_p = (s.Iyy - s.Ixx) * si * c - s.Ixy * (c * c - si * si)
+    assert abs(ixy_p) < 1e-9 * s.I_max
+    I_u = s.Ixx * c * c - 2 * s.Ixy * si * c + s.Iyy * si * si
+    assert I_u == pytest.approx(s.I_min, rel=1e-9)
+
+
+def test_principal_angles(circ, lip):
+    assert circ.principal_angle == pytest.approx(0.0, abs=1e-9)
+    assert abs(circ.Ixy) < 1e-9 * circ.I_max
+    # the straight-lip section is symmetric about the flute bisector: angle = k x_o (module docstring, step 4)
+    R, w = D / 2, B / 2
+    k = math.tan(fluted.THESIS_HELIX_ANGLE) / (R * math.tan(math.radians(59.0)))
+    assert lip.principal_angle == pytest.approx(k * math.sqrt(R**2 - w**2), rel=1e-6)
+
+
+def test_web_to_diameter_limit():
+    disc_J = math.pi * D**4 / 32
+    for flute in fluted.FLUTES:
+        s = fluted.section_properties(D, 0.999 * D, flute)
+        assert s.J == pytest.approx(disc_J, rel=5e-4)
+        assert s.I_min == pytest.approx(math.pi * D**4 / 64, rel=5e-4)
+    Js = [fluted.section_properties(D, r * D).J for r in (0.3, 0.6)]
+    assert B / D < 0.3 and fluted.section_properties(D, B).J < Js[0] < Js[1] < disc_J
+
+
+def test_zero_helix_is_the_strip():
+    s = fluted.section_properties(D, B, "straight-lip", helix_angle=0.0)
+    assert s.principal_angle == pytest.approx(0.0, abs=1e-9)
+    # the D x b strip with ends rounded to the rim
+    assert s.I_min == pytest.approx(D * B**3 / 12, rel=0.01)
+    assert s.J == pytest.approx(torsion.rect_torsion_constant(D, B), rel=0.01)
+
+
+def test_scaling_and_cache(circ):
+    s2 = fluted.section_properties(2 * D, 2 * B)
+    assert s2.J == pytest.approx(16 * circ.J, rel=1e-9)
+    assert s2.area == pytest.approx(4 * circ.area, rel=1e-9)
+    assert fluted.section_properties(D, B) == circ
+
+
+@pytest.mark.parametrize("kwargs, name", [
+    (dict(diameter=D, web=D), "web"),
+    (dict(diameter=D, web=1.2 * D), "web"),
+    (dict(diameter=D, web=0.0), "web"),
+    (dict(diameter=D, web=-1e-3), "web"),
+    (dict(diameter=-D, web=B), "diameter"),
+    (dict(diameter=D, web=B, flute="elliptic"), "flute"),
+    (dict(diameter=D, web=B, flute="circular", flute_radius=1e-3), "flute_radius"),
+    (dict(diameter=D, web=B, flute="circular", point_angle=2.0), "geometry"),
+    (dict(diameter=D, web=B, flute="straight-lip", helix_angle=1.5), "helix_angle"),
+    (dict(diameter=D, web=B, flute="straight-lip", helix_angle=-0.1), "helix_angle"),
+    (dict(diameter=D, web=B, flute="straight-lip", point_angle=math.pi), "point_angle"),
+    (dict(diameter=D, web=B, mesh_size=0.0), "mesh_size"),
+])
+def test_bad_geometry(kwargs, name):
+    with pytest.raises(ValueError, match=name):
+        fluted.section_properties(**kwargs)
+
+
+def test_plot(circ, lip):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axs = plt.subplots(1, 2)
+    circ.plot(axs[0])
+    lip.plot(axs[1])
+    assert axs[1].lines
+    plt.close(fig)
+
+
+# --- the measured stiffness, predicted, and the Drill ---------------------------------------------
+
+def test_kt_table():
+    tab = fluted.predict_torsion_tests()
+    assert len(tab.rows) == 8 and len(tab.for_flute("circular")) == 4
+    meas = {t.diameter_mm: t.stiffness for t in torsion.TORSION_TESTS if t.direction == "cutting"}
+    for r in tab.rows:
+        assert r.kt_measured == meas[r.diameter_mm]
+        assert r.test_length_mm == fluted.DIN338_FLUTE_LENGTH_MM[r.diameter_mm]
+        assert np.isfinite(r.ratio) and r.ratio > 0
+        assert r.kt_predicted == pytest.approx(r.kt_saint_venant + r.kt_pretwist, rel=1e-12)
+        assert r.at_length(2 * r.test_length_mm) == pytest.approx(r.kt_predicted / 2, rel=1e-12)
+        assert r.matching_length_mm == pytest.approx(r.test_length_mm * r.ratio, rel=1e-12)
+    # the 13 mm row is G J / L of the 13 x 2 mm section over its DIN 338 flute length
+    r13 = [r for r in tab.for_flute("circular") if r.diameter_mm == 13.0][0]
+    G = torsion.shear_modulus(210e9, 0.3)
+    assert r13.kt_saint_venant == pytest.approx(G * fluted.section_properties(D, B).J / 0.101, rel=1e-12)
+    assert r13.pitch_mm == pytest.approx(56.0, rel=1e-9)
+    assert np.isfinite(tab.exponent("straight-lip")) and tab.exponent("circular", "measured") == pytest.approx(
+        torsion.power_law_fit(list(meas), list(meas.values())).exponent, rel=1e-12)
+    sv = fluted.predict_torsion_tests(flutes=("circular",), pretwist="none", test_length_mm=100.0)
+    assert all(r.kt_pretwist == 0.0 and r.test_length_mm == 100.0 for r in sv.rows)
+
+
+def test_drill_from_section(circ, lip):
+    d = fluted.drill_from_section(13.0, 2.0, 96.0, 56.0)
+    assert isinstance(d, Drill)
+    assert d.Izz == pytest.approx(circ.I_min, rel=1e-12) and d.Iyy == pytest.approx(circ.I_max, rel=1e-12)
+    assert (d.diameter, d.length, d.pitch, d.web) == pytest.approx((13 * MM, 96 * MM, 56 * MM, 2 * MM), rel=1e-12)
+    d2 = fluted.drill_from_section(13.0, 2.0, 96.0, 56.0, flute="straight-lip")  # helix from the pitch
+    assert d2.Izz == pytest.approx(lip.I_min, rel=1e-12) and d2.Iyy == pytest.approx(lip.I_max, rel=1e-12)
+    with pytest.raises(ValueError, match="web"):
+        fluted.drill_from_section(13.0, 13.0, 96.0, 56.0)
