@@ -44,7 +44,7 @@ from pathlib import Path
 import numpy as np
 
 __all__ = ["Param", "number", "integer", "flag", "choice", "text", "table", "SPECS", "DRILL_PARAMETERS",
-           "check_parameters", "Run", "start", "current", "project_root", "thesis_figures_dir",
+           "check_parameters", "parameters", "Run", "start", "current", "project_root", "thesis_figures_dir",
            "thesis_results_dir", "runs_dir", "write_json_atomic"]
 
 # --- the parameter specification ------------------------------------------------------------------
@@ -327,6 +327,15 @@ SPECS: dict[str, tuple[Param, ...]] = {
         text("results_path", "", doc="folder of the results records (empty: the thesis run's, or your run's)"),
         text("figures_path", "", doc="folder of the figures (empty: the thesis run's, or your run's)"),
     ),
+    "explore": (       # writes nothing: runs.parameters checks it, no run folder
+        *_drill(*_ALL_DRILL),
+        number("phase_deg", 0.0, doc="root phase Phi of the static view [deg]"),
+        number("force_N", 1.0, gt=0, doc="tip load of the static view [N]"),
+        number("rpm", 100.0, gt=0, doc="spindle speed of the orbit view [rev/min]"),
+        number("orbit_force_N", 1.0, gt=0, doc="imbalance force of the orbit view [N]"),
+        number("lam", 1.0, ge=0, doc="force modulation lambda of the orbit view"),
+        number("delta_mm", 0.04, gt=0, doc="radial clearance of the orbit view [mm]"),
+    ),
     "ch08_two_plane": (
         RUN_NAME, *_drill(*_ALL_DRILL, "density_kg_m3", "kt_Nm_per_rad"),
         number("force_N", 1.0, gt=0, doc="tip load for the stiffness K_d = F / delta [N]"),
@@ -337,6 +346,20 @@ SPECS: dict[str, tuple[Param, ...]] = {
         number("orbit_force_N", 0.2, gt=0, doc="imbalance force [N] of the orbit rerun"),
         number("orbit_lambda", 1.0, ge=0, doc="force modulation of the orbit rerun"),
         number("orbit_revs", 6.0, gt=0, doc="revolutions simulated"),
+    ),
+    "ch10_fluted_section": (
+        RUN_NAME, *_drill("diameter_mm", "web_mm", "length_mm", "pitch_mm", "E_GPa"),
+        number("nu", 0.3, gt=0, lt=0.5, doc="Poisson's ratio (G = E / 2(1 + nu))"),
+        choice("flute", "both", ("both", "circular", "straight-lip"), doc="flute forms computed downstream"),
+        number("point_angle_deg", 118.0, gt=0, lt=180, doc="point angle of the straight-lip flute [deg]"),
+        number("test_length_mm", None, gt=0, none=True,
+               doc="twisted length of the torsion tests [mm]; None: the DIN 338 flute length of each diameter"),
+        *_drill("density_kg_m3", "kt_Nm_per_rad"),
+        number("phase_deg", 0.0, doc="root phase of K_d and the single-plane omega_n [deg] (eq 4.43: 0)"),
+        number("orbit_rpm", 100.0, gt=0, doc="spindle speed [rev/min] of the orbit (fig 4.6: 100)"),
+        number("orbit_force_N", 0.2, gt=0, doc="imbalance force [N] of the orbit (fig 4.6: 0.2)"),
+        number("orbit_lambda", 1.0, ge=0, doc="force modulation of the orbit (fig 4.6: 1)"),
+        number("orbit_revs", 2.0, gt=0, doc="revolutions simulated (the hole is the last full one)"),
     ),
 }
 
@@ -578,6 +601,14 @@ def _parameters_in(namespace: dict, stem: str) -> dict:
             if v is None or isinstance(v, (bool, int, float, str, list, tuple, dict)):
                 values[k] = v
     return values
+
+
+def parameters(stem: str, namespace: dict) -> dict:
+    """Check the papermill parameters of notebook ``stem`` in its ``globals()`` (as :func:`start` does) and
+    return them, without starting a run: for notebooks that write no outputs (the explorer)."""
+    checked = check_parameters(stem, _parameters_in(namespace, stem))
+    namespace["_drillcore_parameters_checked"] = True
+    return checked
 
 
 def start(stem: str, namespace: dict | None = None, **values) -> Run:

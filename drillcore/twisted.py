@@ -377,6 +377,38 @@ def lateral_stiffness(drill: Drill, phase=0.0, coupling=True, definition="along"
     return float(1.0 / (abs(u[0]) if definition == "along" else np.hypot(*u)))
 
 
+def lumped_parameters(Kt: float, Kd: float, f1_Hz: float, radius: float, model: str = "") -> dict:
+    """Chapter 4's lumped-model parameters of one drill from its stiffnesses (section 4.5).
+
+    K_w = K_t / r^2 - K_d (eq 4.6, r the lip radius D/2 [m]), alpha = K_w / K_d (eq 4.26),
+    k = 4 K_d K_w / (sqrt K_d + sqrt K_w)^2 (eq 4.27), omega_n = 2 pi f1 (eq 4.45) and the lumped mass
+    K_d / omega_n^2. ``Kt`` [N m/rad], ``Kd`` [N/m] (:func:`lateral_stiffness`), ``f1_Hz`` the first
+    natural frequency of the same model. Returns the dict ch08 records (SI).
+
+    K_w <= 0 (a torsional stiffness too small for the drill's lateral one, K_t <= K_d r^2) leaves the
+    lumped model without a work stiffness: alpha <= 0 and k is undefined, so no orbit can be computed.
+    That is a ValueError naming the inputs (``kt_Nm_per_rad``, ``diameter_mm`` through r, and the drill's
+    K_d) and the least K_t that would do, not a warning: there is no approximate answer to give.
+    """
+    from . import orbit
+
+    Kt, Kd, f1 = require_positive("Kt", Kt), require_positive("Kd", Kd), require_positive("f1_Hz", f1_Hz)
+    r = require_positive("radius", radius)
+    Kw = Kt / r**2 - Kd
+    if not Kw > 0.0:
+        who = f" ({model} model)" if model else ""
+        raise ValueError(
+            f"K_w = K_t/r^2 - K_d = {Kw:.4g} N/m <= 0{who} (eq 4.6): K_t = {Kt:.4g} N m/rad over the lip radius "
+            f"r = D/2 = {r * 1e3:g} mm squared is {Kt / r**2:.4g} N/m, not above the drill's lateral stiffness "
+            f"K_d = {Kd:.4g} N/m, so chapter 4's lumped model has no work stiffness (alpha = K_w/K_d <= 0). "
+            f"K_t is kt_Nm_per_rad (or the chapter-5 value at diameter_mm), r is diameter_mm/2 and K_d follows "
+            f"from length_mm, pitch_mm, E_GPa and the section: give kt_Nm_per_rad > K_d r^2 = {Kd * r**2:.4g} "
+            f"N m/rad, or a drill with a smaller K_d (a longer length_mm)")
+    return {"Kd_N_per_m": Kd, "omega_n_rad_s": 2 * math.pi * f1, "f1_Hz": f1,
+            "Kw_N_per_m": Kw, "alpha": orbit.stiffness_ratio(Kw, Kd),
+            "k_N_per_m": orbit.equivalent_stiffness(Kd, Kw), "lumped_mass_kg": Kd / (2 * math.pi * f1) ** 2}
+
+
 # --- vibration: Hermite finite elements -----------------------------------------------
 def anisotropy(drill: Drill) -> float:
     """max(Izz, Iyy) / min(Izz, Iyy) of the section (1 for a square or round one)."""

@@ -4,12 +4,35 @@ import math
 import numpy as np
 import pytest
 
-from drillcore import Drill, modal
+from drillcore import Drill, modal, runs, twisted
 from drillcore.params import MM
 
 STEM = "ch03_modal"
 FIGURES = {"figure_3.1.png", "figure_3.2.png", "figure_3.3.png", "figure_B3.1.png", "figure_B3.2.png",
            "figure_B3.3.png"}
+
+
+@pytest.mark.notebook
+def test_papermill_at_the_10mm_drill(own_drill_runs):
+    """Strip inertias and strip mass of the 10 x 1.5 mm section, frequencies of that drill, no comparison."""
+    rec, status, _ = own_drill_runs[2][(STEM, "own10mm")]
+    v = rec["values"]
+    D, b = 10e-3, 1.5e-3
+    d = Drill(diameter=D, length=80e-3, pitch=45e-3, web=b, Izz=D * b**3 / 12, Iyy=b * D**3 / 12)
+    m = 7850.0 * D * b
+    assert v["mass_per_length_kg_m"] == pytest.approx(m, rel=1e-12)
+    f = modal.natural_frequencies(d, m, 2)
+    assert [v["f1_Hz"], v["f2_Hz"]] == pytest.approx(f, rel=1e-12)
+    assert v["f3_Hz"] == pytest.approx(modal.natural_frequencies(d, m, 3)[2], rel=1e-12)
+    assert v["sweep_peaks_Hz"][:2] == pytest.approx(f[:2], rel=1e-4)
+    assert v["f_two_plane_Hz"] == pytest.approx(twisted.natural_frequencies(d, m, n_modes=4), rel=1e-9)
+    assert v["chapter4"]["length_mm"] == 80.0          # chapter 4 takes the same drill
+    assert v["chapter4"]["omega_n_rad_s"] == pytest.approx(2 * math.pi * f[0], rel=1e-9)
+    assert v["kohring_drill"]["pitch_mm"] == pytest.approx(45.0 * 19.05 / 10.0, rel=1e-12)   # scaled from this drill
+    assert "80.0" in v["phase_scan"] and "80.0" in v["two_plane_by_length"]
+    assert {r["length_mm"] for r in v["mass_table"]} == {80.0, 96.0, 100.0}
+    assert rec["checks"] and all(c["skipped"] for c in rec["checks"].values())
+    assert set(status["figures"]) == FIGURES
 
 
 @pytest.mark.notebook
@@ -24,9 +47,8 @@ def test_papermill_at_other_parameters(run_notebook):
     assert v["sweep_peaks_Hz"][:2] == pytest.approx(f, rel=1e-4, abs=0)
     assert v["chapter4"]["omega_n_rad_s"] == pytest.approx(2 * math.pi * f[0], rel=1e-12, abs=0)   # L is already 96 mm
     assert all(c["skipped"] for c in rec["checks"].values())
-    from drillcore import twisted
     assert v["f_two_plane_Hz"] == pytest.approx(twisted.natural_frequencies(d, 0.3, n_modes=4), rel=1e-12, abs=0)
-    assert {p.name for p in (run_notebook.tmp_path / "figures").glob("*.png")} == FIGURES
+    assert {p.name for p in run_notebook.figures_dir.glob("*.png")} == FIGURES
 
 
 @pytest.mark.notebook
@@ -41,16 +63,21 @@ def test_papermill_untwisted_with_automatic_sweep(run_notebook):
     assert v["f2_over_f1"] == pytest.approx((1.87510407 / 4.69409113) ** -2, rel=1e-7, abs=0)
 
 
-@pytest.mark.notebook
 @pytest.mark.parametrize("name, value, message", [
-    ("mass_per_length_kg_m", -0.2, "mass_per_length_kg_m"),
-    ("sweep_points", 3, "sweep_points"),
-    ("force_N", 0.0, "force_N must be a nonzero"),
-    ("sweep_max_Hz", 300.0, r"sweep_max_Hz must exceed f1 = 406\.4 Hz"),
-    ("phase_deg", math.nan, "phase_deg"),
+    ("length_mm", "abc", "length_mm must be a number, got 'abc'"),
+    ("length_mm", -80, "length_mm must be > 0, got -80"),
+    ("mass_per_length_kg_m", -0.2, "mass_per_length_kg_m must be >= 0, got -0.2"),
+    ("sweep_points", 3, "sweep_points must be >= 11, got 3"),
+    ("force_N", 0.0, "force_N must be > 0, got 0"),
+    ("phase_deg", math.nan, "phase_deg must be a number, got nan"),
 ])
-def test_papermill_rejects_bad_parameters(run_notebook, name, value, message):
-    import papermill as pm
+def test_bad_parameters_are_refused(name, value, message):
+    """What the notebook's runs.start raises (a kernel run of a bad input is in tests/test_own_drill.py)."""
+    with pytest.raises(ValueError) as e:
+        runs.check_parameters(STEM, {name: value})
+    assert str(e.value) == message
 
-    with pytest.raises(pm.PapermillExecutionError, match=message):
-        run_notebook(STEM, **{name: value})
+
+@pytest.mark.notebook
+def test_papermill_sweep_below_f1_is_refused(notebook_error):
+    assert notebook_error(STEM, sweep_max_Hz=300.0).startswith("ValueError: sweep_max_Hz must exceed f1 = 406.4 Hz")

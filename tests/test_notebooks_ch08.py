@@ -1,13 +1,15 @@
 """Beyond-the-thesis notebook (two-plane model): the numbers it records, and papermill runs at other parameters."""
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
 
-from drillcore import Drill, modal
+from drillcore import Drill, modal, runs, torsion
 from drillcore import twisted as tw
 from drillcore.params import MM
 
+ROOT = Path(__file__).resolve().parent.parent
 STEM = "ch08_two_plane"
 M_STRIP = Drill().mass_per_length()
 
@@ -67,7 +69,7 @@ def test_papermill_single_plane_switch_and_other_pitch(run_notebook):
     assert v["adopted_omega_n_rad_s"] == pytest.approx(
         2 * math.pi * modal.natural_frequencies(d, M_STRIP, 1)[0], rel=1e-9)
     assert all(c["skipped"] for c in rec["checks"].values())
-    written = sorted(p.name for p in (run_notebook.tmp_path / "figures").glob("*.png"))
+    written = sorted(p.name for p in run_notebook.figures_dir.glob("*.png"))
     assert written == [f"figure_B8.{i}.png" for i in range(1, 9)]
 
 
@@ -82,9 +84,44 @@ def test_papermill_isotropic_section_makes_the_models_agree(run_notebook):
     assert p4["two-plane"]["omega_n_rad_s"] == pytest.approx(p4["single-plane"]["omega_n_rad_s"], rel=1e-6)
 
 
-@pytest.mark.notebook
-def test_bad_model_switch_is_refused(run_notebook):
-    import papermill
+def test_bad_model_switch_and_zero_force_are_refused():
+    """F = 0 gave K_d = F / delta = nan in the record; now the parameter check refuses it (tests/test_own_drill.py
+    runs that bad input in a kernel)."""
+    with pytest.raises(ValueError, match="^model must be one of 'two-plane', 'single-plane', got 'three-plane'$"):
+        runs.check_parameters(STEM, {"model": "three-plane"})
+    with pytest.raises(ValueError, match="^force_N must be > 0, got 0$"):
+        runs.check_parameters(STEM, {"force_N": 0})
 
-    with pytest.raises(papermill.PapermillExecutionError, match="model must be one of"):
-        run_notebook(STEM, model="three-plane")
+
+@pytest.mark.notebook
+def test_torsional_stiffness_too_small_for_a_work_stiffness(notebook_error):
+    """K_w = K_t/r^2 - K_d <= 0: no lumped chapter-4 model; the error names the inputs and the least K_t."""
+    msg = notebook_error(STEM, kt_Nm_per_rad=0.5)
+    assert msg.startswith("ValueError: K_w = K_t/r^2 - K_d = ") and "(single-plane model)" in msg
+    assert "kt_Nm_per_rad > K_d r^2 = " in msg and "diameter_mm" in msg
+
+
+@pytest.mark.notebook
+def test_papermill_at_the_10mm_drill(own_drill_runs):
+    """Strip inertias, strip mass, lip radius D/2 and the chapter-5 fit K_t of the 10 mm drill; no comparison."""
+    rec, status, _ = own_drill_runs[2][(STEM, "own10mm")]
+    v = rec["values"]
+    D, b = 10e-3, 1.5e-3
+    d = Drill(diameter=D, length=80e-3, pitch=45e-3, web=b, Izz=D * b**3 / 12, Iyy=b * D**3 / 12)
+    m = 7850.0 * D * b
+    assert v["tip_two_plane_m"] == pytest.approx(tw.tip_displacement(d), rel=1e-9)
+    assert v["frequencies_two_plane_Hz"] == pytest.approx(tw.natural_frequencies(d, m, 4, method="ritz"), rel=1e-9)
+    assert v["frequencies_single_plane_Hz"] == pytest.approx(modal.natural_frequencies(d, m, 2), rel=1e-9)
+    kt = torsion.drill_torsional_stiffness(10.0)
+    assert kt.source == "fit" and v["Kt_Nm_per_rad"] == pytest.approx(kt.kt, rel=1e-12)
+    for name, coupling in (("single-plane", False), ("two-plane", True)):
+        p = v["chapter4_parameters"][name]
+        Kd = tw.lateral_stiffness(d, coupling=coupling)
+        assert p["Kd_N_per_m"] == pytest.approx(Kd, rel=1e-9)
+        assert p["Kw_N_per_m"] == pytest.approx(kt.kt / 5e-3**2 - Kd, rel=1e-9)      # lip radius D/2 = 5 mm
+        assert v["orbit"][name]["params"]["alpha"] == pytest.approx(p["alpha"], rel=1e-12)
+    assert v["orbit"]["thesis Table 4.1"]["params"]["alpha"] == 200.0
+    for case in v["orbit"].values():
+        assert np.isfinite(case["metrics"]["max_r"]) and case["metrics"]["bounded"]
+    assert rec["checks"] and all(c["skipped"] for c in rec["checks"].values())
+    assert status["figures"] == [f"figure_B8.{i}.png" for i in range(1, 9)]

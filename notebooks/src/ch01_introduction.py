@@ -18,15 +18,21 @@
 # outline (computed from the polygon by Green's theorem) must be those of the strip, turned by βx + Φ.
 
 # %% tags=["parameters"]
+run_name = ""          # your run's name: outputs go to build/runs/<run_name>/ (empty: the thesis run, or automatic)
 # The drill, in the thesis's units (section 2.3)
 length_mm = 96.0       # fluted length L
-pitch_mm = 56.0        # flute pitch P
+pitch_mm = 56.0        # flute pitch P; float("inf") for an untwisted strip, negative for a left-hand twist
 diameter_mm = 13.0     # drill diameter D (the strip's width)
 web_mm = 2.0           # web thickness b (the strip's thickness)
 phase_deg = 30.0       # phase angle Phi drawn (section orientation at the fixed end); chapter 2 sweeps 0-180
 elev_deg = 28.0        # 3-D view: elevation
 azim_deg = -64.0       # 3-D view: azimuth
 n_stations = 241       # stations along the length for the 3-D surface
+
+# %%
+from drillcore import runs
+
+run = runs.start("ch01_introduction", globals())   # checks every parameter above; prints where this run writes
 
 # %%
 import math
@@ -38,18 +44,15 @@ import numpy as np
 
 import drillcore
 from drillcore import Drill, plotting, report, section
-from drillcore.params import MM, require_finite, require_int, to_deg
+from drillcore.params import MM, section_inertias, to_deg
 
 plotting.use_style()
 
-drill = Drill.from_thesis_units(length_mm=length_mm, pitch_mm=pitch_mm, diameter_mm=diameter_mm, web_mm=web_mm)
-phase = math.radians(require_finite("phase_deg", phase_deg))
-require_finite("elev_deg", elev_deg)
-require_finite("azim_deg", azim_deg)
-n_st = require_int("n_stations", n_stations, minimum=2)
-params = dict(length_mm=length_mm, pitch_mm=pitch_mm, diameter_mm=diameter_mm, web_mm=web_mm,
-              phase_deg=phase_deg, elev_deg=elev_deg, azim_deg=azim_deg, n_stations=n_stations)
-rec = report.Record("ch01_introduction", params)
+drill = run.drill()
+phase = math.radians(phase_deg)
+n_st = run["n_stations"]            # as checked (an integer)
+rec = report.Record(run.stem, run=run)
+inertia_source = section_inertias(diameter_mm, web_mm)[2]
 
 D, b, L = drill.diameter, drill.web, drill.length
 twist = drill.beta * L                                   # total turn of the section over L [rad]
@@ -68,11 +71,15 @@ rows = [
     ("section turn over the fluted length, beta L", to_deg(twist), "deg", "beta L"),
     ("  = turns of the section", twist / (2 * math.pi), "-", "L / P"),
     ("helix angle at the periphery, atan(pi D / P)", to_deg(helix), "deg", "lands on the D cylinder"),
-    ("strip Izz = D b^3 / 12 (weak axis)", Izz_strip, "m^4", "13 x 2 mm rectangle"),
-    ("strip Iyy = b D^3 / 12 (strong axis)", Iyy_strip, "m^4", "13 x 2 mm rectangle"),
-    ("Izz used by the chapters (thesis, sec 2.3)", drill.Izz, "m^4", "stated"),
-    ("Iyy used by the chapters (thesis, sec 2.3)", drill.Iyy, "m^4", "stated"),
+    ("strip Izz = D b^3 / 12 (weak axis)", Izz_strip, "m^4", f"{D / MM:g} x {b / MM:g} mm rectangle"),
+    ("strip Iyy = b D^3 / 12 (strong axis)", Iyy_strip, "m^4", f"{D / MM:g} x {b / MM:g} mm rectangle"),
 ]
+if run.compare:   # the thesis's parameters: its stated values
+    rows += [("Izz used by the chapters (thesis, sec 2.3)", drill.Izz, "m^4", "stated"),
+             ("Iyy used by the chapters (thesis, sec 2.3)", drill.Iyy, "m^4", "stated")]
+else:
+    rows += [("Izz used by the chapters", drill.Izz, "m^4", inertia_source),
+             ("Iyy used by the chapters", drill.Iyy, "m^4", inertia_source)]
 for name, v, unit, how in rows:
     print(f"{name:<46s} {v:12.5g}  {unit:<6s} {how}")
 
@@ -132,11 +139,19 @@ rec.set("drawing_angle_error_rad", worst_angle)
 
 # %%
 fig, axes = plotting.figure("1.2", ncols=2, figsize=(11.0, 5.0), gridspec_kw={"width_ratios": [1.9, 1.0]},
-                            note=f"model geometry: {D / MM:.0f} × {b / MM:.0f} mm strip, P = {drill.pitch / MM:.0f} mm, "
-                                 f"L = {L / MM:.0f} mm, Φ = {phase_deg:.0f}°")
+                            note=f"model geometry: {D / MM:g} × {b / MM:g} mm strip, P = {drill.pitch / MM:g} mm, "
+                                 f"L = {L / MM:g} mm, Φ = {phase_deg:g}°")
 axes[0].remove()
 ax3 = fig.add_subplot(1, 2, 1, projection="3d")
 ax2 = axes[1]
+
+
+
+def nice_step(x):
+    """The 1-2-5 number nearest to ``x`` (in ratio): the tick spacing of the drawing."""
+    base = 10.0 ** math.floor(math.log10(x))
+    return min((c * base for c in (1, 2, 5, 10)), key=lambda v: abs(math.log(v / x)))
+
 
 # --- 3-D body: the four faces of the twisted strip, from the section outline at each station,
 # in one collection so matplotlib sorts all faces by depth together; shaded by a fixed light.
@@ -182,8 +197,9 @@ ax3.set_xlim(-0.03 * L / MM, 1.03 * L / MM)
 ax3.set_ylim(-0.75 * D / MM, 0.75 * D / MM)
 ax3.set_zlim(-0.75 * D / MM, 1.25 * D / MM)
 ax3.set_box_aspect((L / MM, 1.5 * D / MM, 2.0 * D / MM), zoom=1.25)
+tick = nice_step(0.385 * D / MM)     # 5 mm for the 13 mm drill: ticks at 0 and +-tick inside +-0.75 D
 for setter in (ax3.set_yticks, ax3.set_zticks):
-    setter([-5, 0, 5])
+    setter([-tick, 0, tick])
 ax3.view_init(elev=elev_deg, azim=azim_deg)
 for artist in ax3.lines + ax3.texts + [body]:
     artist.set_clip_on(False)        # the zoomed 3-D box reaches past the axes rectangle

@@ -31,18 +31,21 @@
 #
 # Run headless with other parameters, e.g.
 # `papermill -k python3 notebooks/ch03_modal.ipynb out.ipynb -p length_mm 96 -p phase_deg 30 -p mass_per_length_kg_m 0.3`;
-# comparisons with the thesis apply only at the thesis's drill (L = 96 or 100 mm, Φ = 0) and say so when skipped.
+# comparisons with the thesis apply only at the thesis's parameters and say so when skipped. With `run_name`
+# (or any parameter changed) the outputs go to `build/runs/<run_name>/`; a new diameter or web without
+# `Izz_m4`/`Iyy_m4` takes the inertias of the D × b strip, and the mass follows the same strip.
 
 # %% tags=["parameters"]
+run_name = ""          # your run's name: outputs go to build/runs/<run_name>/ (empty: the thesis run, or automatic)
 # The drill, in the thesis's units (section 2.3; figs 3.2, 3.3 state L = 100 mm)
 length_mm = 100.0      # fluted length L (chapter 4 uses 96 mm)
-pitch_mm = 56.0        # flute pitch P (math.inf or 1e308: untwisted strip)
+pitch_mm = 56.0        # flute pitch P; float("inf") for an untwisted strip, negative for a left-hand twist
 phase_deg = 0.0        # phase angle Phi: section orientation at the fixed end
 diameter_mm = 13.0     # drill diameter D
 web_mm = 2.0           # web thickness b
 E_GPa = 210.0          # Young's modulus
-Izz_m4 = 8.0e-12       # weak principal second moment of area
-Iyy_m4 = 357.0e-12     # strong principal second moment of area
+Izz_m4 = None          # weak principal second moment; None: 8.0e-12 (thesis) at 13 x 2 mm, else the D x b strip's
+Iyy_m4 = None          # strong principal second moment; None: 357e-12 (thesis) at 13 x 2 mm, else the strip's
 # The mass per unit length (not stated in the thesis)
 density_kg_m3 = 7850.0         # steel; the strip has m: density x D x b
 mass_per_length_kg_m = 0.0     # m [kg/m]; 0 means the D x b strip at density_kg_m3
@@ -52,39 +55,37 @@ sweep_max_Hz = 3000.0  # upper end of the sweep; 0 means automatic (1.25 x the e
 sweep_points = 1201    # forcing frequencies from 0 to sweep_max_Hz
 
 # %%
+from drillcore import runs
+
+run = runs.start("ch03_modal", globals())   # checks every parameter above; prints where this run writes
+
+# %%
 import math
 
 import numpy as np
 
 import drillcore
 from drillcore import Drill, modal, plotting, report, static, thesis, twisted
-from drillcore.params import MM, require_finite, require_int, require_nonnegative, require_positive, to_deg
+from drillcore.params import MM, section_inertias, to_deg
 
 plotting.use_style()
 np.set_printoptions(precision=5)
 
-drill = Drill.from_thesis_units(length_mm=length_mm, pitch_mm=pitch_mm, diameter_mm=diameter_mm,
-                                web_mm=web_mm, E_GPa=E_GPa, Izz_m4=Izz_m4, Iyy_m4=Iyy_m4)
-phase = np.radians(require_finite("phase_deg", phase_deg))
-F = require_finite("force_N", force_N)
-if F == 0.0:
-    raise ValueError("force_N must be a nonzero tip force amplitude [N] (the response is linear in it), got 0")
-density = require_positive("density_kg_m3", density_kg_m3)
-if require_nonnegative("mass_per_length_kg_m", mass_per_length_kg_m) == 0.0:
+drill = run.drill()
+phase = np.radians(phase_deg)
+F = float(force_N)
+density = float(density_kg_m3)
+if mass_per_length_kg_m == 0.0:
     m = drill.mass_per_length(density)
     mass_source = f"strip: {density:.0f} kg/m^3 x {diameter_mm:.2f} mm x {web_mm:.2f} mm"
 else:
     m = float(mass_per_length_kg_m)
     mass_source = "given (mass_per_length_kg_m)"
-n_sweep = require_int("sweep_points", sweep_points, minimum=11)
-require_nonnegative("sweep_max_Hz", sweep_max_Hz)
-at_thesis = (any(drill.is_close(Drill(length=L_mm * MM)) for L_mm in (96.0, 100.0)) and phase_deg == 0.0)
-params = dict(length_mm=length_mm, pitch_mm=pitch_mm, phase_deg=phase_deg, diameter_mm=diameter_mm, web_mm=web_mm,
-              E_GPa=E_GPa, Izz_m4=Izz_m4, Iyy_m4=Iyy_m4, density_kg_m3=density_kg_m3,
-              mass_per_length_kg_m=mass_per_length_kg_m, force_N=force_N, sweep_max_Hz=sweep_max_Hz,
-              sweep_points=sweep_points)
-rec = report.Record("ch03_modal", params)
-
+n_sweep = run["sweep_points"]                  # as checked (an integer)
+at_thesis = run.compare                        # thesis comparisons apply only at the thesis's parameters
+thesis_label = "thesis" if at_thesis else "thesis drill"   # thesis numbers beside another drill are the thesis drill's
+rec = report.Record(run.stem, run=run)
+inertia_source = section_inertias(diameter_mm, web_mm, Izz_m4, Iyy_m4)[2]
 
 def err(e, floor=1e-10):
     """A relative error at fixed precision; values below ``floor`` print as a bound (stable under nbval)."""
@@ -102,7 +103,7 @@ def weak_axis_lines(ax, d, phi):
 
 print(drill.describe())
 print(f"beta = 2 pi / P = {drill.beta:.4f} rad/m;  Phi = {phase_deg:.1f} deg;  m = {m:.6f} kg/m ({mass_source})")
-print("thesis comparisons:", "apply (thesis drill)" if at_thesis else "skipped (parameters differ from the thesis's)")
+print(f"Izz, Iyy: {inertia_source}")
 
 # %% [markdown]
 # ### Parameters and where they come from
@@ -222,14 +223,14 @@ ax.semilogy(f_bvp, np.abs(y_bvp) / MM, "o", mfc="none", color="k", ms=6, label="
 for k, fk in enumerate(eig[:2]):
     ax.axvline(fk, color="tab:blue", lw=0.9, alpha=0.6)
     ax.text(fk, 1.02, f" f{k + 1} = {fk:.1f} Hz", transform=ax.get_xaxis_transform(), fontsize=7.5, color="tab:blue")
-for fk, y_txt, txt, ha in ((thesis.value("3.3a"), 0.86, " thesis {:.0f} Hz", "left"),
-                           (thesis.value("3.3b"), 0.93, "thesis {:.0f} Hz ", "right")):
+for fk, y_txt, txt, ha in ((thesis.value("3.3a"), 0.86, f" {thesis_label} {{:.0f}} Hz", "left"),
+                           (thesis.value("3.3b"), 0.93, f"{thesis_label} {{:.0f}} Hz ", "right")):
     ax.axvline(fk, color="0.4", ls=":", lw=1.2)
     ax.text(fk, y_txt, txt.format(fk), transform=ax.get_xaxis_transform(), fontsize=7.5, color="0.3", ha=ha)
 ax.axvline(f333[1], color="tab:orange", ls="--", lw=0.8, alpha=0.7)
 ax.text(f333[1], 0.93, f" f2 = {f333[1]:.1f} Hz (dashed)", transform=ax.get_xaxis_transform(), fontsize=7.5,
         color="tab:orange")
-ax.plot([], [], ":", color="0.4", label="thesis: 333, 1950 Hz")
+ax.plot([], [], ":", color="0.4", label=f"{thesis_label}: 333, 1950 Hz")
 ax.set_xlim(0, f_top)
 ax.set_ylim(bottom=1e-3 * abs(y_static) / MM)      # the antiresonance dips are as deep as the grid lets them be
 ax.set_xlabel("forcing frequency [Hz]")
@@ -297,30 +298,30 @@ rec.set("omega_n_rad_s", 2 * math.pi * f1)
 print(f"f1 = {f1:.4f} Hz, f2 = {f2:.4f} Hz, f3 = {f3:.4f} Hz; f2/f1 = {f2 / f1:.5f}; "
       f"omega_n = 2 pi f1 = {2 * math.pi * f1:.4f} rad/s")
 ratio_thesis = thesis.value("3.3b") / thesis.value("3.3a")
-rec.check("3.3a", f1, 0.01, label="3.3a first natural frequency", unit="Hz", applies=at_thesis)
-rec.check("3.3b", f2, 0.01, label="3.3b second natural frequency", unit="Hz", applies=at_thesis)
-rec.check("f2_over_f1", f2 / f1, 0.01, ref=ratio_thesis, number_id="3.3b", label="f2/f1 (mass-free)",
-          applies=at_thesis)
+rec.check("3.3a", f1, 0.01, label="3.3a first natural frequency", unit="Hz")     # skipped at other parameters
+rec.check("3.3b", f2, 0.01, label="3.3b second natural frequency", unit="Hz")
+rec.check("f2_over_f1", f2 / f1, 0.01, ref=ratio_thesis, number_id="3.3b", label="f2/f1 (mass-free)")
 # f2 with m set for f1 = 333 Hz is (f2/f1) x 333 Hz: the same comparison as f2/f1, recorded but not checked twice
 _ = rec.set("f2_Hz_m333", f333[1])
 
 # %% [markdown]
 # ## The missing mass
 # The thesis never states m, and uses L = 100 mm for the mode shapes but 96 mm in chapter 4. f1, f2 and f2/f1 for
-# (a) the 13 × 2 mm strip at the parameters' density (`drill.mass_per_length()`), (b) the m that makes
-# f1 = 333 Hz, each at L = 96 and 100 mm (the parameters' Φ, section and E). m/ρ is the section area that m implies.
+# (a) the D × b strip (13 × 2 mm for the thesis drill) at the parameters' density (`drill.mass_per_length()`),
+# (b) the m that makes f1 = 333 Hz, each at L = 96 and 100 mm and the parameters' L (the parameters' Φ, section and
+# E). m/ρ is the section area that m implies.
 
 # %%
 rows = []
 print(f"{'mass':>9s} {'L [mm]':>7s} {'m [kg/m]':>9s} {'m/rho [mm^2]':>13s} {'f1 [Hz]':>9s} {'f2 [Hz]':>9s} {'f2/f1':>7s}")
-for L_mm in (96.0, 100.0):
+for L_mm in sorted({96.0, 100.0, round(drill.length / MM, 6)}):
     dL = drill.replace(length=L_mm * MM)
     for label, mL in (("strip", dL.mass_per_length(density)), ("f1=333Hz", modal.mass_for_frequency(dL, thesis.value("3.3a"), phase))):
         fL = modal.natural_frequencies(dL, mL, 2, phase)
         rows.append({"mass": label, "length_mm": L_mm, "m_kg_m": mL, "f1_Hz": fL[0], "f2_Hz": fL[1],
                      "f2_over_f1": fL[1] / fL[0]})
         print(f"{label:>9s} {L_mm:7.1f} {mL:9.5f} {mL / density / MM**2:13.3f} {fL[0]:9.2f} {fL[1]:9.2f} {fL[1] / fL[0]:7.4f}")
-print(f"{'thesis':>9s} {'':7s} {'(not stated)':>23s} {thesis.value('3.3a'):9.2f} {thesis.value('3.3b'):9.2f} {ratio_thesis:7.4f}")
+print(f"{thesis_label:>9s} {'':7s} {'(not stated)':>23s} {thesis.value('3.3a'):9.2f} {thesis.value('3.3b'):9.2f} {ratio_thesis:7.4f}")
 rec.set("mass_table", rows)
 print(f"the notebook uses m = {m:.5f} kg/m ({mass_source})")
 
@@ -331,11 +332,16 @@ print(f"the notebook uses m = {m:.5f} kg/m ({mass_source})")
 # %%
 f2_333 = [r["f2_Hz"] for r in rows if r["mass"] == "f1=333Hz"]
 ratios = [r["f2_over_f1"] for r in rows if r["mass"] == "strip"]
-print(f"with f1 at 333 Hz, f2 = {min(f2_333):.1f}-{max(f2_333):.1f} Hz at L = 96-100 mm, "
-      f"{100 * (min(f2_333) / thesis.value('3.3b') - 1):+.1f} to {100 * (max(f2_333) / thesis.value('3.3b') - 1):+.1f} % "
-      f"from the thesis's {thesis.value('3.3b'):.0f} Hz")
-print(f"f2/f1 = {min(ratios):.4f}-{max(ratios):.4f} against the thesis's {ratio_thesis:.4f} "
-      f"(uniform cantilever: {(bl[1] / bl[0]) ** 2:.4f})")
+if at_thesis:      # the thesis's own drill: set beside its numbers
+    print(f"with f1 at 333 Hz, f2 = {min(f2_333):.1f}-{max(f2_333):.1f} Hz at L = 96-100 mm, "
+          f"{100 * (min(f2_333) / thesis.value('3.3b') - 1):+.1f} to {100 * (max(f2_333) / thesis.value('3.3b') - 1):+.1f} % "
+          f"from the thesis's {thesis.value('3.3b'):.0f} Hz")
+    print(f"f2/f1 = {min(ratios):.4f}-{max(ratios):.4f} against the thesis's {ratio_thesis:.4f} "
+          f"(uniform cantilever: {(bl[1] / bl[0]) ** 2:.4f})")
+else:
+    print(f"f2/f1 = {min(ratios):.4f}-{max(ratios):.4f} for this section at L = "
+          f"{', '.join(format(r['length_mm'], 'g') for r in rows if r['mass'] == 'strip')} mm "
+          f"(uniform cantilever: {(bl[1] / bl[0]) ** 2:.4f}; the thesis drill's 1950/333 = {ratio_thesis:.4f})")
 
 # %% [markdown]
 # ## Figure 3.2 — First Mode Shape for fluted drill (D = 13.0 mm, L = 100.0 mm)
@@ -415,8 +421,7 @@ _ = rec.set("mode2_node_mm", node / MM)
 # (the two routes agree on it).
 
 # %%
-proto = Drill.from_thesis_units(pitch_mm=pitch_mm, diameter_mm=diameter_mm, web_mm=web_mm, E_GPa=E_GPa,
-                                Izz_m4=Izz_m4, Iyy_m4=Iyy_m4)
+proto = drill                  # the parameters' section; scaled_drill scales it with D and sets the length
 micro = modal.scaled_drill(proto, 0.3 * MM, 5.5 * MM)
 Ds, Ls = 1.0 * MM, 3.0 * MM
 shank = modal.Segment(Ls, density * math.pi * Ds**2 / 4, EI=micro.E * math.pi * Ds**4 / 64)
@@ -473,7 +478,9 @@ phis = np.radians(np.arange(-90.0, 90.1, 1.0))     # one period, 1-deg grid (res
 fig, (axf, axr) = plotting.figure("B3.3", note=f"P = {drill.pitch / MM:.0f} mm, m = {m:.4f} kg/m", ncols=2,
                                   figsize=(8.6, 4.0))
 phase_scan = {}
-for L_mm, col in ((96.0, "tab:red"), (100.0, "tab:blue")):
+scan_colours = {96.0: "tab:red", 100.0: "tab:blue"}
+for L_mm in sorted({96.0, 100.0, round(drill.length / MM, 6)}):   # the thesis's lengths and the parameters' L
+    col = scan_colours.get(L_mm, "tab:green")
     dL = drill.replace(length=L_mm * MM)
     fp = np.array([modal.natural_frequencies(dL, m, 2, p) for p in phis])
     phase_scan[str(L_mm)] = {"phase_deg": to_deg(phis), "f1_Hz": fp[:, 0], "f2_Hz": fp[:, 1]}
@@ -483,7 +490,7 @@ for L_mm, col in ((96.0, "tab:red"), (100.0, "tab:blue")):
     rat = fp[:, 1] / fp[:, 0]
     print(f"L = {L_mm:5.1f} mm: f1 from {fp[:, 0].min():.1f} to {fp[:, 0].max():.1f} Hz; f2/f1 from {rat.min():.4f} "
           f"(at Phi = {to_deg(phis[np.argmin(rat)]):.0f} deg, 1-deg grid) to {rat.max():.4f}")
-axr.axhline(ratio_thesis, color="0.4", ls=":", label="thesis 1950/333")
+axr.axhline(ratio_thesis, color="0.4", ls=":", label=f"{thesis_label} 1950/333")
 for ax in (axf, axr):
     ax.set_xlabel("root phase angle Φ [deg]")
     ax.set_xticks(range(-90, 91, 30))
@@ -497,16 +504,21 @@ _ = rec.set("phase_scan", phase_scan)
 # ## For chapter 4: the natural frequency ω_n
 # Chapter 4's lumped model takes ω_n from this chapter (section 4.5.4) for the L = 96 mm drill. It is computed here
 # (`drillcore.modal.first_natural_frequency_rad_s`) with the parameters' section, Φ and m, and recorded; the
-# thesis's 2092.3 rad/s is 2π × 333 Hz.
+# thesis's 2092.3 rad/s is 2π × 333 Hz. At the chapter's default L = 100 mm that is the thesis's 96 mm chapter-4
+# drill; with `length_mm` given, chapter 4 uses the same drill (`-p length_mm` means the same in both), so ω_n is
+# computed at that length.
 
 # %%
-d96 = drill.replace(length=96.0 * MM)
+# chapter 3's default L (100 mm, figs 3.2, 3.3) stands for the thesis's drill, whose chapter-4 length is 96 mm
+# (chapter 4's default); any other length_mm is the drill's length in both chapters
+L4_mm = 96.0 if run["length_mm"] == 100.0 else drill.length / MM
+d96 = drill.replace(length=L4_mm * MM)
 m96 = d96.mass_per_length(density) if mass_per_length_kg_m == 0.0 else m
 w96 = modal.first_natural_frequency_rad_s(d96, m96, phase)
-rec.set("chapter4", {"length_mm": 96.0, "mass_per_length_kg_m": m96, "phase_deg": phase_deg,
+rec.set("chapter4", {"length_mm": L4_mm, "mass_per_length_kg_m": m96, "phase_deg": phase_deg,
                      "f1_Hz": w96 / (2 * math.pi), "omega_n_rad_s": w96})
-print(f"L = 96 mm, m = {m96:.5f} kg/m: f1 = {w96 / (2 * math.pi):.4f} Hz, omega_n = {w96:.4f} rad/s "
-      f"(thesis, section 4.5.4: {thesis.value('4.45'):.4f} rad/s)")
+print(f"L = {L4_mm:g} mm, m = {m96:.5f} kg/m: f1 = {w96 / (2 * math.pi):.4f} Hz, omega_n = {w96:.4f} rad/s "
+      f"({thesis_label}, section 4.5.4: {thesis.value('4.45'):.4f} rad/s)")
 
 # %% [markdown]
 # ## Summary and results record

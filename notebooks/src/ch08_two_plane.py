@@ -29,28 +29,39 @@
 #
 # Run headless with other parameters, e.g. `papermill -k python3 notebooks/ch08_two_plane.ipynb out.ipynb
 # -p model single-plane -p pitch_mm 64`. **`model`** switches which model's $K_d$ and $\omega_n$ are carried
-# into the chapter-4 orbit rerun (both models are computed and recorded either way).
+# into the chapter-4 orbit rerun (both models are computed and recorded either way). At other parameters the
+# outputs go to `build/runs/<run_name>/` and no thesis comparison is made; a new diameter or web without
+# `Izz_m4`/`Iyy_m4` takes the D × b strip's inertias, the mass and the lip radius D/2 follow the drill, and K_t is
+# `kt_Nm_per_rad` or, left None, `torsion.drill_torsional_stiffness` (measured at a tested diameter, the chapter-5
+# fit K_t = c D^n elsewhere; printed below). A drill whose K_w = K_t/r² − K_d is not positive has no lumped
+# chapter-4 model: the notebook stops with a ValueError naming the inputs.
 
 # %% tags=["parameters"]
+run_name = ""           # your run's name: outputs go to build/runs/<run_name>/ (empty: the thesis run, or automatic)
 # The drill, in the thesis's units (section 2.3)
 length_mm = 96.0        # fluted length L
-pitch_mm = 56.0         # flute pitch P (1e308 or math.inf: untwisted)
+pitch_mm = 56.0         # flute pitch P; float("inf") for an untwisted strip, negative for a left-hand twist
 diameter_mm = 13.0      # drill diameter D (strip width; lip radius D/2 for K_w, eq 4.6)
 web_mm = 2.0            # web thickness b (strip thickness)
 E_GPa = 210.0           # Young's modulus
-Izz_m4 = 8.0e-12        # weak principal second moment of area
-Iyy_m4 = 357.0e-12      # strong principal second moment of area
-force_N = 1.0           # tip load for the stiffness (eq 4.43 uses 1 N)
-phase_deg = 0.0         # root phase for K_d and the thesis's single-plane omega_n (eq 4.43 uses fig 2.6, Phi = 0)
+Izz_m4 = None           # weak principal second moment; None: 8.0e-12 (thesis) at 13 x 2 mm, else the D x b strip's
+Iyy_m4 = None           # strong principal second moment; None: 357e-12 (thesis) at 13 x 2 mm, else the strip's
 density_kg_m3 = 7850.0  # strip density for the mass per length (the thesis does not state its mass)
+kt_Nm_per_rad = None    # torsional stiffness K_t; None: measured (chapter 5) at a tested diameter, else the ch-5 fit
+force_N = 1.0           # tip load for the stiffness (eq 4.43 uses 1 N)
+phase_deg = 0.0         # root phase for K_d and the single-plane omega_n (eq 4.43 uses fig 2.6: Phi 0)
 n_modes = 4             # two-plane modes shown
 model = "two-plane"     # whose K_d, omega_n feed the chapter-4 rerun: "two-plane" or "single-plane"
-# chapter 4 (Table 4.1) and the measured torsional stiffness of chapter 5 (section 4.5.1)
-Kt_Nm_per_deg = 5.6992  # slope of the torsion test of the 13 mm drill (fig 5.9): measured input
+# the chapter-4 orbit case (Table 4.1)
 orbit_rpm = 100.0       # spindle speed N
-orbit_force_N = 0.2     # imbalance force F_imbx = F_imby (fig 4.6 case)
+orbit_force_N = 0.2     # imbalance force, F_imbx and F_imby (the case of fig 4.6)
 orbit_lambda = 1.0      # amplitude modulation factor
 orbit_revs = 6.0        # revolutions simulated
+
+# %%
+from drillcore import runs
+
+run = runs.start("ch08_two_plane", globals())   # checks every parameter above; prints where this run writes
 
 # %%
 import math
@@ -59,29 +70,22 @@ import warnings
 import numpy as np
 
 import drillcore
-from drillcore import Drill, modal, orbit, plotting, report, section, static, thesis
+from drillcore import Drill, modal, orbit, plotting, report, section, static, thesis, torsion
 from drillcore import twisted as tw
-from drillcore.params import MM, to_deg
+from drillcore.params import MM, section_inertias, to_deg
 
 plotting.use_style()
 np.set_printoptions(precision=5)
 
-MODELS = ("two-plane", "single-plane")
-if model not in MODELS:
-    raise ValueError(f"model must be one of {MODELS}, got {model!r}")
-drill = Drill.from_thesis_units(length_mm=length_mm, pitch_mm=pitch_mm, diameter_mm=diameter_mm,
-                                web_mm=web_mm, E_GPa=E_GPa, Izz_m4=Izz_m4, Iyy_m4=Iyy_m4)
+drill = run.drill()
 F = float(force_N)
 phase = np.radians(phase_deg)
+n_modes = run["n_modes"]                       # as checked (an integer)
 m_strip = drill.mass_per_length(density_kg_m3)
-at_thesis_values = (drill.is_close(Drill()) and F == 1.0 and phase_deg == 0.0
-                    and density_kg_m3 == 7850.0 and Kt_Nm_per_deg == 5.6992)
-params = dict(length_mm=length_mm, pitch_mm=pitch_mm, diameter_mm=diameter_mm, web_mm=web_mm, E_GPa=E_GPa,
-              Izz_m4=Izz_m4, Iyy_m4=Iyy_m4, force_N=force_N, phase_deg=phase_deg, density_kg_m3=density_kg_m3,
-              n_modes=n_modes, model=model, Kt_Nm_per_deg=Kt_Nm_per_deg, orbit_rpm=orbit_rpm,
-              orbit_force_N=orbit_force_N, orbit_lambda=orbit_lambda, orbit_revs=orbit_revs)
-rec = report.Record("ch08_two_plane", params)
-
+kt_drill = torsion.drill_torsional_stiffness(diameter_mm, kt_Nm_per_rad)   # measured, the chapter-5 fit, or given
+rec = report.Record(run.stem, run=run)
+inertia_source = section_inertias(diameter_mm, web_mm, Izz_m4, Iyy_m4)[2]
+thesis_label = "thesis" if run.compare else "thesis drill"   # thesis numbers beside another drill are the thesis drill's
 
 def pct(x):
     return f"{100 * x:+.2f} %"
@@ -97,7 +101,7 @@ print(drill.describe())
 print(f"beta = {drill.beta:.4f} rad/m, beta L = {drill.beta * drill.length:.4f} rad "
       f"({drill.beta * drill.length / math.pi:.3f} half turns); Iyy/Izz = {drill.Iyy / drill.Izz:.3f}")
 print(f"mass per length m = {m_strip:.5f} kg/m;  model carried into chapter 4: {model}")
-print("thesis comparisons:", "apply" if at_thesis_values else "skipped (parameters differ from the thesis's)")
+print(f"Izz, Iyy: {inertia_source};  {kt_drill.note}")
 
 # %% [markdown]
 # ### Parameters and why
@@ -108,7 +112,7 @@ print("thesis comparisons:", "apply" if at_thesis_values else "skipped (paramete
 # | tip load F | 1 N | the thesis's load; both models are linear, so F only scales |
 # | root phase Φ for K_d | 0 | eq 4.43 takes K_d from fig 2.6 (Φ = 0) |
 # | mass per length m | ρ D b = 0.2041 kg/m | the thesis does not state its mass; the 13 × 2 mm steel strip (ρ = 7850 kg/m³) is the section the stiffness uses |
-# | K_t | 5.6992 N m/deg = 326.54 N m/rad | measured (chapter 5, fig 5.9), an input, not a result |
+# | K_t | 5.6992 N m/deg = 326.54 N m/rad | measured (chapter 5, fig 5.9, eq 5.4), an input, not a result; `kt_Nm_per_rad` None takes it from `torsion.drill_torsional_stiffness` |
 # | orbit case | N = 100 rpm, F = 0.2 N, λ = 1, ξ = 0.07, δ = 0.04 mm, μ = 0.25 | Table 4.1 and the first case of section 4.6.1 (figs 4.6–4.9); K_d, ω_n (hence α, k) from the model |
 #
 # The two-plane model has no new parameters: it is the same drill with the term eq 2.15 leaves out.
@@ -153,6 +157,15 @@ rec.set("frequencies_two_plane_Hz", f_rz)
 rec.set("frequencies_two_plane_fe_Hz", f_fe)
 rec.set("frequencies_single_plane_Hz", f1_ch3)
 
+# chapter 4's parameters of both models (section 4.5), printed below; here so that a drill whose K_w = K_t/r^2 - K_d
+# is not positive (no lumped model) stops before the figures, with the inputs to change
+Kt = kt_drill.kt
+r_lip = drill.diameter / 2.0                   # the lips reach the drill's radius D/2
+derived = {}
+for name, coupling in (("single-plane", False), ("two-plane", True)):
+    derived[name] = tw.lumped_parameters(Kt, tw.lateral_stiffness(drill, phase, coupling),
+                                         f_rz[0] if coupling else f1_ch3[0], r_lip, name)
+
 # %% [markdown]
 # The thesis's own numbers come out of the single-plane switch (the thesis drill at Φ = 0…135°, figs 2.6–2.9);
 # the two-plane values at the same phases are recorded beside them.
@@ -164,7 +177,7 @@ for fid, ph_deg in (("fig2.6", 0), ("fig2.7", 45), ("fig2.8", 90), ("fig2.9", 13
     two = tw.tip_displacement(drill, np.radians(ph_deg), F)
     tip_cases[ph_deg] = (one, two)
     rec.check(f"{fid}-single-plane", -one[0], 1e-4, number_id=fid,
-              label=f"{fid} single-plane switch, Phi = {ph_deg:3d} deg", unit="m", applies=at_thesis_values)
+              label=f"{fid} single-plane switch, Phi = {ph_deg:3d} deg", unit="m")   # skipped at other parameters
     print(f"      two-plane: along {report.fmt(two[0])} m, across {report.fmt(two[1])} m "
           f"(single-plane / two-plane = {one[0] / two[0]:.4f})")
 rec.set("tip_cases_deg_single_two_m", {str(k): {"single": v[0], "two": v[1]} for k, v in tip_cases.items()})
@@ -287,7 +300,9 @@ for dfn in ("thesis", "physical"):
     for coupling, name in ((False, "single"), (True, "two")):
         char[(dfn, name)] = tw.characteristic_tip_displacement(drill, Ls, dfn, F, coupling)
 assert np.allclose(char[("thesis", "single")][:, 0], -static.characteristic_tip_deflection(drill, Ls, "thesis", F), rtol=1e-12)
-fig, ax = plotting.figure("B8.3", note=f"P = {drill.pitch / MM:.0f} mm; thesis range 0–56 mm shaded")
+shade_note = ("thesis range 0–56 mm shaded" if run.compare      # fig 2.27's range: one pitch of the thesis drill
+              else f"one pitch (0–{abs(drill.pitch) / MM:g} mm) shaded" if drill.twisted else "untwisted")
+fig, ax = plotting.figure("B8.3", note=f"P = {drill.pitch / MM:.0f} mm; {shade_note}")
 style = {("thesis", "single"): ("--", "tab:blue"), ("thesis", "two"): ("-", "tab:red"),
          ("physical", "single"): ("--", "tab:cyan"), ("physical", "two"): ("-", "tab:orange")}
 for key, u in char.items():
@@ -409,7 +424,8 @@ rec.set("mode_tip_cross_fraction", ms2.cross_fraction)
 # moves at the tip along its own direction (printed above), none confined to the load plane.
 
 # %%
-f_grid = np.linspace(5.0, 3000.0, 600)
+f_top = 3000.0 if f1_ch3[1] < 0.9 * 3000.0 else 1.25 * f1_ch3[1]   # fig 3.1's 3 kHz, or well past this drill's f2
+f_grid = np.linspace(5.0, f_top, 600)
 H2 = tw.tip_receptance(drill, m_strip, f_grid, phase)
 H1 = tw.tip_receptance(drill, m_strip, f_grid, phase, coupling=False)
 fig, ax = plotting.figure("B8.6", note=f"P = {drill.pitch / MM:.0f} mm, Φ = {phase_deg:g}°, m = {m_strip:.4f} kg/m")
@@ -513,16 +529,6 @@ rec.set("untwisted_phase_share_within", frac)
 # has principal values shown beside it — the lumped model's isotropic spring is itself an approximation there.
 
 # %%
-Kt = orbit.torsional_stiffness(Kt_Nm_per_deg)
-r_lip = drill.diameter / 2.0
-derived = {}
-for name, coupling in (("single-plane", False), ("two-plane", True)):
-    Kd = tw.lateral_stiffness(drill, phase, coupling)
-    f1 = (f1_ch3[0] if not coupling else f_rz[0])
-    Kw = orbit.work_stiffness(Kt, Kd, r_lip)
-    derived[name] = {"Kd_N_per_m": Kd, "omega_n_rad_s": 2 * math.pi * f1, "f1_Hz": f1, "Kw_N_per_m": Kw,
-                     "alpha": orbit.stiffness_ratio(Kw, Kd), "k_N_per_m": orbit.equivalent_stiffness(Kd, Kw),
-                     "lumped_mass_kg": Kd / (2 * math.pi * f1) ** 2}
 Kp = np.linalg.eigvalsh(np.linalg.inv(tw.compliance_matrix(drill, phase)))
 derived["two-plane"]["Kd_magnitude_N_per_m"] = tw.lateral_stiffness(drill, phase, True, "magnitude")
 derived["two-plane"]["tip_principal_stiffness_N_per_m"] = Kp
@@ -534,7 +540,7 @@ rec.set("adopted_Kd_N_per_m", adopted["Kd_N_per_m"])
 rec.set("adopted_omega_n_rad_s", adopted["omega_n_rad_s"])
 
 rec.check("4.43-single-plane", derived["single-plane"]["Kd_N_per_m"] * MM, 1e-4, number_id="4.43",
-          label="4.43 K_d, single-plane switch", unit="N/mm", applies=at_thesis_values)
+          label="4.43 K_d, single-plane switch", unit="N/mm")
 rows = [("K_d [N/mm]", "Kd_N_per_m", 1 / (1 / MM), thesis.value("4.43")),
         ("omega_n [rad/s]", "omega_n_rad_s", 1.0, thesis.value("4.45")),
         ("K_w [N/mm]", "Kw_N_per_m", MM, thesis.value("4.44") * MM),
@@ -542,7 +548,7 @@ rows = [("K_d [N/mm]", "Kd_N_per_m", 1 / (1 / MM), thesis.value("4.43")),
         ("k [N/mm]", "k_N_per_m", MM, thesis.value("4.47")),
         ("lumped mass K_d/omega_n^2 [g]", "lumped_mass_kg", 1e3, float("nan"))]
 print(f"K_t = {Kt:.3f} N m/rad, lip radius r = {r_lip / MM:.2f} mm, m = {m_strip:.4f} kg/m (m L = {1e3 * m_strip * drill.length:.3f} g)")
-print(f"{'quantity':<30s} {'thesis (sec. 4.5)':>18s} {'single-plane':>14s} {'two-plane':>12s} {'two/single':>11s}")
+print(f"{'quantity':<30s} {thesis_label + ' (sec. 4.5)':>18s} {'single-plane':>14s} {'two-plane':>12s} {'two/single':>11s}")
 for label, key, scale, ref in rows:
     a, b = derived["single-plane"][key] * scale, derived["two-plane"][key] * scale
     print(f"{label:<30s} {ref:18.4f} {a:14.4f} {b:12.4f} {b / a:11.4f}")
@@ -573,6 +579,11 @@ orbit_sets = {"thesis Table 4.1": dict(alpha=200.0, k=129.9e3, omega_n=2000.0)}
 for name in ("single-plane", "two-plane"):
     orbit_sets[name] = dict(alpha=derived[name]["alpha"], k=derived[name]["k_N_per_m"],
                             omega_n=derived[name]["omega_n_rad_s"])
+# the Table 4.1 set is the thesis drill's: beside another drill it is labelled so, and its hole is cut by the
+# thesis drill's lips (r = 6.5 mm); the two models' sets are this drill's (r = D/2)
+shown = {n: n for n in orbit_sets} if run.compare else {**{n: n for n in orbit_sets}, "thesis Table 4.1": "thesis drill, Table 4.1"}
+lip_radius = {n: r_lip for n in orbit_sets}
+lip_radius["thesis Table 4.1"] = Drill.from_thesis_units().diameter / 2.0   # the thesis drill, as its parameters give it
 orbits = {}
 for name, s in orbit_sets.items():
     p = orbit.OrbitParams(rpm=orbit_rpm, force=orbit_force_N, lam=orbit_lambda, **s)
@@ -587,7 +598,7 @@ for name, (p, res) in orbits.items():
     col, ls = styles[name]
     lw = 1.6 if name == model else 0.9
     ax.plot(res.x * p.delta / MM * 1e3, res.y * p.delta / MM * 1e3, ls, color=col, lw=lw,
-            label=f"{name}: α = {p.alpha:.1f}, k = {p.k * MM:.2f} N/mm, ω_n = {p.omega_n:.0f} rad/s")
+            label=f"{shown[name]}: α = {p.alpha:.1f}, k = {p.k * MM:.2f} N/mm, ω_n = {p.omega_n:.0f} rad/s")
 th = np.linspace(0, 2 * np.pi, 361)
 delta_um = orbit_sets and orbits["thesis Table 4.1"][0].delta / MM * 1e3
 ax.plot(delta_um * np.cos(th), delta_um * np.sin(th), color="k", lw=0.8, ls=":", label="clearance δ")
@@ -602,13 +613,13 @@ print(f"{'parameters':<18s} {'F/(k delta)':>11s} {'max r/delta':>12s} {'contact'
       f"{'oversize [um]':>13s} {'RON mz [um]':>12s} {'lobes':>6s} {'lobe amp [um]':>14s} {'offset [um]':>12s}")
 for name, (p, res) in orbits.items():
     last = orbit.revolutions(res)[-1]                 # the last full revolution: the hole left behind
-    hm = orbit.hole_metrics(orbit.hole_profile(res, *last, radius=r_lip))
+    hm = orbit.hole_metrics(orbit.hole_profile(res, *last, radius=lip_radius[name]))
     metrics = {"max_r": float(res.r.max()), "contact_fraction": res.contact_fraction(), "bounded": res.bounded,
                "oversize_m": hm["mean_deviation"], "ron_mz_m": hm["ron_mz"], "lobes": hm["lobes"],
                "lobe_amplitude_m": hm["lobe_amplitude"], "offset_m": hm["offset"]}
     orbit_record[name] = {"params": {"alpha": p.alpha, "k": p.k, "omega_n": p.omega_n, "rho": p.rho, "f0": p.f0},
                           "metrics": metrics}
-    print(f"{name:<18s} {p.f0:11.5f} {metrics['max_r']:12.5f} {metrics['contact_fraction']:8.4f} {str(res.bounded):>8s} "
+    print(f"{shown[name]:<18s} {p.f0:11.5f} {metrics['max_r']:12.5f} {metrics['contact_fraction']:8.4f} {str(res.bounded):>8s} "
           f"{1e6 * hm['mean_deviation']:13.4f} {1e6 * hm['ron_mz']:12.4f} {hm['lobes']:6d} "
           f"{1e6 * hm['lobe_amplitude']:14.4f} {1e6 * hm['offset']:12.4f}")
 rec.set("orbit", orbit_record)
@@ -660,7 +671,7 @@ for key, label, unit in (("max_r", "orbit: largest excursion r/delta", ""),
                          ("lobe_amplitude_m", "hole: amplitude of the dominant lobes", "m")):
     row(label, orbit_record["single-plane"]["metrics"][key], orbit_record["two-plane"]["metrics"][key],
         orbit_record["thesis Table 4.1"]["metrics"][key], unit)
-print(f"{'quantity':<46s} {'thesis':>12s} {'single-plane':>13s} {'two-plane':>12s} {'unit':>6s} {'error':>9s}  where")
+print(f"{'quantity':<46s} {thesis_label:>12s} {'single-plane':>13s} {'two-plane':>12s} {'unit':>6s} {'error':>9s}  where")
 for t in table:
     ref = f"{t['thesis']:12.5g}" if t["thesis"] is not None else f"{'-':>12s}"
     err = pct(t["rel_err"]) if math.isfinite(t["rel_err"]) else "   -inf %"
