@@ -63,7 +63,8 @@ def test_other_kinds_of_parameter():
 def test_every_notebook_has_a_spec_with_run_name_and_unique_names():
     for stem, spec in runs.SPECS.items():
         names = [p.name for p in spec]
-        assert names[0] == "run_name" and len(set(names)) == len(names), stem
+        assert len(set(names)) == len(names), stem
+        assert (names[0] == "run_name") == stem.startswith("ch"), stem     # chapters write runs; the explorer nothing
         checked = runs.check_parameters(stem, {})          # the defaults pass their own checks
         assert set(checked) == set(names)
 

@@ -127,7 +127,7 @@ def execute(src: Path, dst: Path, progress: bool = True) -> float:
 def stems(names) -> list[str]:
     if names:
         return [Path(n).stem for n in names]
-    return sorted(p.stem for p in SRC_DIR.glob("ch*.py"))
+    return sorted(p.stem for p in SRC_DIR.glob("*.py"))     # the chapters and the explorer
 
 
 STAGING = ROOT / "build" / "staging"

@@ -227,6 +227,8 @@ def curve_figure(number, d, ph, quantity="deflection", compare_strips=False, not
     cb = static.deflection_curve(d, ph, F, n=25, method="bvp")
     scale = {"deflection": 1 / MM, "slope": 1.0, "curvature": 1.0}[quantity]
     unit = {"deflection": "deflection y [mm]", "slope": "slope dy/dx [-]", "curvature": "curvature d²y/dx² [1/m]"}[quantity]
+    if quantity == "deflection" and np.abs(c.deflection).max() / MM < 0.01:   # µm-size: no "1e-3" offset above mm
+        scale, unit = 1e6, "deflection y [µm]"
     ax.plot(c.x / MM, getattr(c, quantity) * scale, color="tab:blue",
             label=("twist drill" if d.twisted else "strip") + " — quadrature")
     ax.plot(cb.x / MM, getattr(cb, quantity) * scale, "o", mfc="none", color="tab:orange", ms=5,

@@ -479,7 +479,8 @@ def locus(number, p, threed=False, note=None):
         ax.plot(R_lip / MM * np.cos(a), R_lip / MM * np.sin(a), color="0.3", lw=0.7, ls="--", label="R = D/2")
         ax.set_aspect("equal")
         ax.text(0.02, 0.02, f"{label}\nlips at {lip_angle_deg:g} deg from the force", transform=ax.transAxes)
-        ax.legend(loc="upper right")
+        for line in ax.legend(loc="upper right").get_lines():
+            line.set_linewidth(max(line.get_linewidth(), 1.5))   # swatches visible even when the loci are hairlines
     ax.set_xlabel("X [mm]")
     ax.set_ylabel("Y [mm]")
     plotting.save(fig)

@@ -211,12 +211,13 @@ for ax, (number, p_mm) in zip(axes, pitches_fig.items()):
     one = tw.tip_displacement_vs_phase(d, phase_grid, F, coupling=False)
     two = tw.tip_displacement_vs_phase(d, phase_grid, F)
     assert np.allclose(one[:, 0], -static.tip_deflection_vs_phase(d, phase_grid, F), rtol=1e-12)
-    ax.plot(to_deg(phase_grid), one[:, 0] / MM, "--", color="tab:blue", label="single-plane (thesis)")
-    ax.plot(to_deg(phase_grid), two[:, 0] / MM, "-", color="tab:red", label="two-plane, along the load")
-    ax.plot(to_deg(phase_grid), two[:, 1] / MM, ":", color="tab:red", label="two-plane, across the load")
+    # drawn in chapter 2's convention: a downward load gives a negative deflection (README, "Conventions")
+    ax.plot(to_deg(phase_grid), -one[:, 0] / MM, "--", color="tab:blue", label="single-plane (thesis)")
+    ax.plot(to_deg(phase_grid), -two[:, 0] / MM, "-", color="tab:red", label="two-plane, along the load")
+    ax.plot(to_deg(phase_grid), -two[:, 1] / MM, ":", color="tab:red", label="two-plane, across the load")
     ax.axhline(0, color="0.6", lw=0.6)
     ax.set_title(f"P = {p_mm} mm (as fig {number})", fontsize=8.5)
-    ax.set_ylabel("tip deflection [mm]")
+    ax.set_ylabel("tip deflection y [mm]")
     ratio = two[:, 0] / one[:, 0]
     per_pitch[p_mm] = {"single_min_m": one[:, 0].min(), "single_max_m": one[:, 0].max(),
                        "two_min_m": two[:, 0].min(), "two_max_m": two[:, 0].max(),
@@ -231,7 +232,7 @@ ax.axhline(limit_ratio, color="k", ls="--", lw=0.8, label="many-turn limit (√r
 ax.set_title("two-plane / single-plane, along the load", fontsize=8.5)
 ax.set_ylabel("ratio [-]")
 ax.legend(fontsize=6.5, ncol=2, loc="upper right")
-axes[0].legend(fontsize=7, loc="upper left")
+axes[0].legend(fontsize=7, loc="best")
 for a in axes[-2:]:
     a.set_xlabel("phase angle Φ [deg]")
     a.set_xticks(range(0, 181, 30))
@@ -407,7 +408,9 @@ for i, ax in enumerate(axes.ravel()[:n_modes]):
     ax.axhline(0, color="0.6", lw=0.6)
     ax.set_title(f"two-plane mode {i + 1}: {ms2.frequencies[i]:.2f} Hz, tip across share {ms2.cross_fraction[i]:.2f}",
                  fontsize=8)
-    ax.legend(fontsize=6.5, loc="lower left")
+    ax.legend(fontsize=6.5, loc="best")          # placed where it hides the least of the curves
+for ax in axes[:, 0]:
+    ax.set_ylabel("displacement / |tip| [-]")
 for ax in axes[-1]:
     ax.set_xlabel("x [mm]")
 plotting.save(fig)
