@@ -13,7 +13,7 @@ export MKL_NUM_THREADS := 1
 
 NBVAL  := --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg
 
-.PHONY: help venv figures notebooks report test unit nbval bench lab clean
+.PHONY: help venv figures notebooks report test unit nbval bench lab docs clean
 
 help:           ## list the targets
 	@grep -E '^[a-z]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/:.*## /\t/' | expand -t 12
@@ -21,7 +21,7 @@ help:           ## list the targets
 $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e '.[dev]'
+	$(PY) -m pip install --quiet -e '.[dev,docs]'
 	touch $@
 
 venv: $(STAMP)  ## create .venv and install drillcore with its notebook/test tools
@@ -38,8 +38,9 @@ report: $(STAMP)  ## regenerate REPRODUCTION.md from build/results (needs `make 
 notebooks: $(STAMP)  ## rebuild notebooks from notebooks/src and re-execute them in place (committed outputs)
 	$(PY) tools/nb.py refresh
 
-test: figures  ## unit tests, checks on the figures and results, nbval on the committed notebooks
+test: figures  ## unit tests, checks on the figures and results, the docs site in a browser, nbval on the committed notebooks
 	$(PY) tools/nb.py check
+	$(PY) tools/docs.py
 	DRILLCORE_REQUIRE_RESULTS=1 $(PY) -m pytest tests
 	$(PY) -m pytest $(NBVAL) notebooks
 
@@ -48,6 +49,9 @@ unit: $(STAMP)  ## unit tests of drillcore only (fast; tests needing `make figur
 
 bench: $(STAMP)  ## benchmarks (timings live here, never in tests)
 	@for b in benchmarks/bench_*.py; do echo "== $$b"; $(PY) $$b || exit 1; done
+
+docs: $(STAMP)  ## the documentation site build/docs/html/ from the committed notebooks, nothing re-executed (after `make figures`, for the gallery's images)
+	$(PY) tools/docs.py
 
 LAB_PORT ?= 8888
 lab: $(STAMP)  ## JupyterLab on notebooks/ (one BLAS thread; text twins open as notebooks via jupytext); prints the URL

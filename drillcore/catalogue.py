@@ -45,6 +45,7 @@ CHAPTER_TITLES = {
     6: "Nonlinear torsional vibration, bending-torsion coupling",
     7: "Conclusions",
     8: "Beyond the thesis",
+    10: "Beyond the thesis: a real fluted section",
 }
 _STEM = re.compile(r"^ch(\d{2})((?:_\d{2})*)_")
 
@@ -208,7 +209,7 @@ def chapter_figures(figdir: Path | None = None) -> list[ChapterFigures]:
     stems = notebook_stems()
     rows = {c: ChapterFigures(c, [s for s in stems if c in chapters_of(s)]) for c in CHAPTERS}
     for e in entries(figdir):
-        r = rows.setdefault(e.chapter, ChapterFigures(e.chapter, []))
+        r = rows.setdefault(e.chapter, ChapterFigures(e.chapter, [s for s in stems if e.chapter in chapters_of(s)]))
         have = written(e, figdir)
         if e.kind == BEYOND:
             r.beyond += 1
@@ -241,7 +242,7 @@ def missing_results(results: dict[str, dict]) -> list[str]:
 # --- discrepancy log ----------------------------------------------------------
 @dataclass(frozen=True)
 class Item:
-    """One ``### `` item of a chapter's discrepancy log."""
+    """One ``###`` item of a chapter's discrepancy log."""
 
     chapter: int
     file: str            #: 'discrepancies/ch02.md'
@@ -279,7 +280,7 @@ def discrepancy_items() -> list[Item]:
 def mentions(text: str, number_id: str) -> bool:
     """Does ``text`` name numbers.tsv entry ``number_id`` explicitly?
 
-    In backticks (`` `4.42` ``) or after "numbers.tsv" always; ids with a letter
+    In backticks (a Markdown code span: ``4.42``) or after "numbers.tsv" always; ids with a letter
     ('fig2.6', '2.3a', 'T4.1-xi') also as a plain word; purely numeric ids
     (equation numbers such as 4.42) also as "eq 4.42" / "equation 4.42".
     """
@@ -328,7 +329,7 @@ def explaining_items(row: dict, items: list[Item]) -> list[Item]:
     Items that name the id explicitly (:func:`mentions`) if there are any; else
     items whose heading names an equation, figure or section the row refers to
     (:func:`references`); else items whose body does. Authors make the link
-    certain by writing the id in backticks, e.g. `` `2.5-phase` ``.
+    certain by writing the id in backticks (a Markdown code span, e.g. ``2.5-phase``).
     """
     nid = row["id"]
     explicit = [it for it in items if mentions(it.text, nid)]

@@ -145,7 +145,8 @@ def _record_written(stem: str, log: Path) -> list[str]:
 
 
 def _write_manifest(path: Path, data: dict):
-    data = {k: data[k] for k in sorted(data) if (SRC_DIR / f"{k}.py").is_file()}
+    # every chapter notebook (the catalogue expects each), and any other notebook only if it wrote figures
+    data = {k: data[k] for k in sorted(data) if (SRC_DIR / f"{k}.py").is_file() and (k.startswith("ch") or data[k])}
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(f".{os.getpid()}.tmp")
     tmp.write_text(json.dumps(data, indent=1) + "\n", encoding="utf-8")
