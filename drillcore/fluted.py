@@ -62,7 +62,11 @@ Flute forms (:func:`section_polygon`)
 Beyond the section: :func:`pretwist_stiffening` (the pre-twist gain of torsional rigidity for this
 section), :func:`drill_from_section` (a :class:`drillcore.params.Drill` whose I_zz, I_yy come from
 the section) and :func:`predict_torsion_tests` (the four measured stiffnesses of chapter 5 against
-G J / L + pre-twist, with the test length a stated parameter).
+G J / L + pre-twist, with the test length a stated parameter). Downstream (the ch10 notebook):
+:func:`section_drill` (a drill of the strip or a flute form, with its mass per length and the ``-p`` flags that
+run any chapter notebook on it), :func:`chapter4_parameters` (section 4.5's K_d, omega_n, K_w, alpha, k in the
+single-plane or two-plane model), :func:`orbit_hole` (one chapter-4 orbit and its hole metrics) and
+:func:`web_sweep` (properties against web / D).
 """
 from __future__ import annotations
 
@@ -78,7 +82,8 @@ __all__ = [
     "FLUTES", "DEFAULT_MESH_SIZE", "DEFAULT_POINT_ANGLE", "THESIS_HELIX_ANGLE", "THESIS_WEB_RATIO",
     "DIN338_FLUTE_LENGTH_MM", "SectionProperties", "section_polygon", "section_properties",
     "polygon_properties", "semicircular_flute", "pretwist_stiffening", "drill_from_section",
-    "KtRow", "KtTable", "predict_torsion_tests",
+    "KtRow", "KtTable", "predict_torsion_tests", "SECTIONS", "MODELS", "SectionDrill", "section_drill",
+    "chapter4_parameters", "orbit_hole", "web_sweep",
 ]
 
 FLUTES = ("circular", "straight-lip")
@@ -499,3 +504,149 @@ def predict_torsion_tests(flutes=FLUTES, web_ratio: float = THESIS_WEB_RATIO, te
             rows.append(KtRow(t.diameter_mm, flute, br * D / MM, L / MM, P / MM, s.J, G * s.J / L, gain / L,
                               (G * s.J + gain) / L, t.stiffness))
     return KtTable(tuple(rows), br, float(helix_angle), float(point_angle), float(nu), E, pretwist)
+
+
+# --- the corrected thesis downstream: a section as the drill of chapters 2-4 (issue 14, items 4 and 6) ---
+
+#: the drill sections compared downstream: the thesis's strip and the two flute forms
+SECTIONS = ("strip",) + FLUTES
+#: chapter 4's two models of the lateral stiffness and first frequency (chapters 2-3 single-plane, ch08 two-plane)
+MODELS = ("single-plane", "two-plane")
+
+
+@dataclass(frozen=True)
+class SectionDrill:
+    """A drill of one section: its :class:`~drillcore.params.Drill`, its properties and its mass per length.
+
+    ``section`` is "strip" (the thesis's D x b strip: the stated 8.0e-12 / 357e-12 m^4 at 13 x 2 mm,
+    :func:`drillcore.params.section_inertias` elsewhere, mass density D b), "circular" or "straight-lip"
+    (:func:`section_properties`; I_zz = I_min, I_yy = I_max, mass density A). The root phase Phi of
+    chapters 2-4 is then measured from the section's minimum principal axis (for the straight-lip
+    section that axis makes ``principal_angle`` with the lips).
+    """
+
+    section: str
+    drill: Drill
+    properties: SectionProperties | None     #: None for the strip
+    density: float                           #: [kg/m^3]
+    mass_per_length: float                   #: [kg/m]
+
+    @property
+    def equivalent_density(self) -> float:
+        """The density [kg/m^3] that gives this mass per length through the chapters' density x D x b."""
+        return self.mass_per_length / self.drill.area
+
+    def run_flags(self) -> str:
+        """The papermill flags that run any chapter notebook on this section (``-p Izz_m4 .. -p Iyy_m4 ..
+        -p density_kg_m3 ..``; the last makes the chapters' mass per length density D b equal to rho A)."""
+        return (f"-p Izz_m4 {self.drill.Izz:.6e} -p Iyy_m4 {self.drill.Iyy:.6e} "
+                f"-p density_kg_m3 {self.equivalent_density:.6g}")
+
+
+def section_drill(section: str, diameter_mm: float = 13.0, web_mm: float = 2.0, length_mm: float = 96.0,
+                  pitch_mm: float = 56.0, E_GPa: float = 210.0, point_angle_deg: float = 118.0,
+                  density_kg_m3: float = 7850.0, mesh_size: float = DEFAULT_MESH_SIZE) -> SectionDrill:
+    """The drill (thesis units in) with the ``section`` of :data:`SECTIONS` (see :class:`SectionDrill`).
+
+    The straight-lip flute takes the helix angle of the pitch, tan psi = pi D / |P| (0 untwisted), and
+    ``point_angle_deg``.
+    """
+    if section not in SECTIONS:
+        raise ValueError(f"section must be one of {SECTIONS}, got {section!r}")
+    rho = require_positive("density_kg_m3", density_kg_m3)
+    if section == "strip":
+        d = Drill.from_thesis_units(length_mm, pitch_mm, diameter_mm, web_mm, E_GPa)
+        return SectionDrill(section, d, None, rho, rho * d.area)
+    geom = {"mesh_size": mesh_size}
+    if section == "straight-lip":
+        geom["point_angle"] = math.radians(require_positive("point_angle_deg", point_angle_deg))
+    d = drill_from_section(diameter_mm, web_mm, length_mm, pitch_mm, E_GPa, section, **geom)
+    geom.pop("mesh_size")
+    if section == "straight-lip":
+        geom["helix_angle"] = _helix(d)
+    s = section_properties(d.diameter, d.web, section, mesh_size=mesh_size, **geom)
+    return SectionDrill(section, d, s, rho, rho * s.area)
+
+
+def _helix(drill: Drill) -> float:
+    return 0.0 if math.isinf(drill.pitch) else math.atan(math.pi * drill.diameter / abs(drill.pitch))
+
+
+def chapter4_parameters(sd: SectionDrill, kt: float, model: str = "single-plane", phase: float = 0.0) -> dict:
+    """Chapter 4's lumped parameters (section 4.5) of a :class:`SectionDrill` with torsional stiffness ``kt``.
+
+    ``"single-plane"``: the thesis's chain, :func:`drillcore.orbit.derived_parameters` (K_d = 1 N / the
+    chapter-2 tip deflection at ``phase``, eq 4.43; omega_n of chapter 3, eq 4.45) with the section's
+    mass per length. ``"two-plane"``: K_d and f1 of :mod:`drillcore.twisted` (the full inertia tensor).
+    Both give K_w = K_t / r^2 - K_d (eq 4.6, r = D/2), alpha (eq 4.26), k (eq 4.27):
+    :func:`drillcore.twisted.lumped_parameters`'s dict (SI), plus ``Kt_Nm_per_rad``.
+    """
+    from . import orbit
+    from . import twisted as tw
+
+    if model not in MODELS:
+        raise ValueError(f"model must be one of {MODELS}, got {model!r}")
+    d, r = sd.drill, sd.drill.diameter / 2.0
+    if model == "single-plane":
+        der = orbit.derived_parameters(d, kt=kt, density=sd.equivalent_density, phase=phase)
+        Kd, f1 = der.Kd, der.omega_n / (2.0 * math.pi)
+    else:
+        Kd = tw.lateral_stiffness(d, phase, True)
+        f1 = float(tw.natural_frequencies(d, sd.mass_per_length, 1, phase)[0])
+    out = tw.lumped_parameters(kt, Kd, f1, r, f"{sd.section}, {model}")
+    out["Kt_Nm_per_rad"] = float(kt)
+    return out
+
+
+def orbit_hole(alpha: float, k: float, omega_n: float, radius: float, rpm: float = 100.0, force: float = 0.2,
+               lam: float = 1.0, revolutions: float = 2.0, lip_angle: float = math.pi / 2):
+    """One chapter-4 orbit (eqs 4.40/4.41, the rest of Table 4.1: xi, delta, mu) and the hole of its last
+    full revolution, cut by lips of ``radius`` [m] at ``lip_angle`` from the force (section 4.2).
+
+    Returns (OrbitParams, OrbitResult, metrics) with metrics: ``f0`` = F/(k delta), ``max_r`` (r/delta),
+    ``contact_fraction``, ``bounded``, and :func:`drillcore.orbit.hole_metrics`'s ``lobes``,
+    ``oversize_m`` (mean deviation), ``ron_mz_m``, ``ron_lsc_m``, ``lobe_amplitude_m``, ``offset_m`` (SI).
+    Fewer than one full revolution (an unbounded orbit) gives no hole: those entries are None.
+    """
+    import warnings
+
+    from . import orbit
+
+    p = orbit.OrbitParams(rpm=rpm, force=force, lam=lam, alpha=alpha, k=k, omega_n=omega_n)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", orbit.UnboundedOrbitWarning)      # reported by "bounded"
+        res = orbit.simulate(p, require_positive("revolutions", revolutions) * p.tau_per_rev)
+    m = {"f0": p.f0, "max_r": float(res.r.max()), "contact_fraction": float(res.contact_fraction()),
+         "bounded": bool(res.bounded)}
+    revs = orbit.revolutions(res)
+    keys = ("lobes", "oversize_m", "ron_mz_m", "ron_lsc_m", "lobe_amplitude_m", "offset_m")
+    if not revs:
+        m.update(dict.fromkeys(keys))
+        return p, res, m
+    hm = orbit.hole_metrics(orbit.hole_profile(res, *revs[-1], radius=radius, lip_angle=lip_angle))
+    m.update(zip(keys, (hm["lobes"], hm["mean_deviation"], hm["ron_mz"], hm["ron_lsc"], hm["lobe_amplitude"],
+                        hm["offset"])))
+    return p, res, m
+
+
+def web_sweep(diameter: float, web_ratios, flutes=FLUTES, point_angle: float = DEFAULT_POINT_ANGLE,
+              helix_angle: float = THESIS_HELIX_ANGLE, mesh_size: float = DEFAULT_MESH_SIZE) -> dict:
+    """Section properties against web / D: {"strip" and each flute: {"area", "I_min", "I_max", "J": arrays}}.
+
+    The strip's are the D x b rectangle's closed forms (D b^3/12, b D^3/12, the series torsion constant
+    :func:`drillcore.torsion.rect_torsion_constant`); the flutes' by :func:`section_properties` (SI).
+    """
+    from .torsion import rect_torsion_constant
+
+    D = require_positive("diameter", diameter)
+    q = np.asarray(web_ratios, dtype=float)
+    if q.ndim != 1 or q.size == 0 or not np.all((q > 0) & (q < 1)):
+        raise ValueError(f"web_ratios must be a 1-D list of web / D in (0, 1), got {web_ratios!r}")
+    b = q * D
+    out = {"web_ratio": q, "strip": {"area": D * b, "I_min": D * b**3 / 12, "I_max": b * D**3 / 12,
+                                     "J": np.array([rect_torsion_constant(D, x) for x in b])}}
+    for fl in flutes:
+        g = dict(point_angle=point_angle, helix_angle=helix_angle) if fl == "straight-lip" else {}
+        ss = [section_properties(D, x, fl, mesh_size=mesh_size, **g) for x in b]
+        out[fl] = {n: np.array([getattr(s, n) for s in ss]) for n in ("area", "I_min", "I_max", "J")}
+    return out

@@ -202,3 +202,69 @@ def test_drill_from_section(circ, lip):
     assert d2.Izz == pytest.approx(lip.I_min, rel=1e-12) and d2.Iyy == pytest.approx(lip.I_max, rel=1e-12)
     with pytest.raises(ValueError, match="web"):
         fluted.drill_from_section(13.0, 13.0, 96.0, 56.0)
+
+
+# --- downstream: a section as the drill of chapters 2-4 --------------------------------------------
+
+def test_section_drill_and_run_flags():
+    strip = fluted.section_drill("strip")
+    assert strip.drill.is_close(Drill()) and strip.properties is None
+    assert strip.mass_per_length == pytest.approx(Drill().mass_per_length(), rel=1e-12)
+    for s in fluted.FLUTES:
+        sd = fluted.section_drill(s)
+        assert sd.drill.Izz == sd.properties.I_min and sd.drill.Iyy == sd.properties.I_max
+        assert sd.mass_per_length == pytest.approx(7850.0 * sd.properties.area, rel=1e-12)
+        # the chapters' mass per length density D b with the printed density is rho A
+        assert sd.drill.mass_per_length(sd.equivalent_density) == pytest.approx(sd.mass_per_length, rel=1e-12)
+        flags = sd.run_flags().split()
+        assert flags[0::3] == ["-p"] * 3 and flags[1::3] == ["Izz_m4", "Iyy_m4", "density_kg_m3"]
+        assert float(flags[2]) == pytest.approx(sd.drill.Izz, rel=1e-6)
+    lip = fluted.section_drill("straight-lip")
+    assert lip.properties.geometry == (("helix_angle", pytest.approx(fluted.THESIS_HELIX_ANGLE, rel=1e-12)),
+                                       ("point_angle", pytest.approx(math.radians(118.0), rel=1e-12)))
+    with pytest.raises(ValueError, match="section must be one of"):
+        fluted.section_drill("square")
+
+
+def test_chapter4_parameters():
+    from drillcore import orbit
+    from drillcore import twisted as tw
+
+    strip = fluted.section_drill("strip")
+    one = fluted.chapter4_parameters(strip, 326.54)
+    der = orbit.derived_parameters(Drill(), kt=326.54)
+    assert one["Kd_N_per_m"] == pytest.approx(der.Kd, rel=1e-12) and one["alpha"] == pytest.approx(der.alpha, rel=1e-12)
+    assert one["omega_n_rad_s"] == pytest.approx(der.omega_n, rel=1e-12)
+    assert one["Kd_N_per_m"] / 1e3 == pytest.approx(37.1457, rel=1e-4)       # eq 4.43
+    two = fluted.chapter4_parameters(strip, 326.54, "two-plane")
+    assert two["Kd_N_per_m"] == pytest.approx(tw.lateral_stiffness(Drill()), rel=1e-12)
+    circ = fluted.section_drill("circular")
+    c1 = fluted.chapter4_parameters(circ, 326.54)
+    # K_w = K_t/r^2 - K_d, alpha = K_w/K_d (eqs 4.6, 4.26); the fluted drill is ~10 x stiffer laterally
+    assert c1["Kw_N_per_m"] == pytest.approx(326.54 / 6.5e-3**2 - c1["Kd_N_per_m"], rel=1e-12)
+    assert c1["alpha"] == pytest.approx(c1["Kw_N_per_m"] / c1["Kd_N_per_m"], rel=1e-12)
+    assert 8 < c1["Kd_N_per_m"] / one["Kd_N_per_m"] < 12 and c1["alpha"] < 25
+    with pytest.raises(ValueError, match="model must be one of"):
+        fluted.chapter4_parameters(circ, 326.54, "three-plane")
+    with pytest.raises(ValueError, match="K_w"):
+        fluted.chapter4_parameters(circ, 1.0)
+
+
+def test_orbit_hole_of_the_fig_4_6_case():
+    p, res, m = fluted.orbit_hole(200.0, 129.9e3, 2000.0, 6.5e-3)        # Table 4.1, fig 4.6
+    assert m["f0"] == pytest.approx(0.2 / (129.9e3 * 0.04e-3), rel=1e-12)
+    assert m["bounded"] and m["contact_fraction"] == 0.0 and m["lobes"] == 3
+    assert 0 < m["oversize_m"] < m["ron_mz_m"] < 1e-7
+    stiff = fluted.orbit_hole(20.0, 1.0e6, 5600.0, 6.5e-3)[2]
+    assert stiff["lobes"] == 3 and stiff["lobe_amplitude_m"] < 0.1 * m["lobe_amplitude_m"]
+
+
+def test_web_sweep():
+    sw = fluted.web_sweep(D, [0.1, 0.3], ("circular",))
+    assert set(sw) == {"web_ratio", "strip", "circular"}
+    assert sw["strip"]["I_min"][0] == pytest.approx(D * (0.1 * D) ** 3 / 12, rel=1e-12)
+    assert sw["strip"]["J"][1] == pytest.approx(torsion.rect_torsion_constant(D, 0.3 * D), rel=1e-12)
+    assert sw["circular"]["J"][0] < sw["circular"]["J"][1]
+    assert sw["circular"]["J"][1] == pytest.approx(fluted.section_properties(D, 0.3 * D).J, rel=1e-12)
+    with pytest.raises(ValueError, match="web_ratios"):
+        fluted.web_sweep(D, [0.0, 1.2])

@@ -1,0 +1,73 @@
+"""Beyond-the-thesis notebook ch10_fluted_section: the numbers it records are the package's, and a run at another drill."""
+import math
+from pathlib import Path
+
+import papermill as pm
+import pytest
+
+from drillcore import fluted, runs, torsion
+
+ROOT = Path(__file__).resolve().parent.parent
+STEM = "ch10_fluted_section"
+
+
+def test_parameters_cell_states_the_specs_defaults():
+    cell = pm.inspect_notebook(str(ROOT / "notebooks" / f"{STEM}.ipynb"))
+    spec = {p.name: p.default for p in runs.SPECS[STEM]}
+    assert set(cell) == set(spec)
+    for name, p in cell.items():
+        assert eval(p["default"], {"inf": math.inf}) == spec[name], name   # noqa: S307 (our own notebook)
+
+
+def test_bad_input_is_named():
+    with pytest.raises(ValueError, match="flute must be one of"):
+        runs.check_parameters(STEM, {"flute": "elliptic"})
+    with pytest.raises(ValueError, match="web_mm must be < diameter_mm"):
+        runs.check_parameters(STEM, {"web_mm": 13.0})
+    with pytest.raises(ValueError, match="test_length_mm must be > 0"):
+        runs.check_parameters(STEM, {"test_length_mm": -5})
+
+
+def test_thesis_run_numbers_are_the_packages(results):
+    rec = results(STEM)
+    v = rec["values"]
+    for key, c in rec["checks"].items():       # the strip reproduces section 4.5
+        assert not c["skipped"] and c["ok"], key
+    for s in fluted.FLUTES:
+        sd = fluted.section_drill(s)
+        assert v["sections"][s]["I_min_m4"] == pytest.approx(sd.drill.Izz, rel=1e-9)
+        assert v["sections"][s]["I_max_m4"] == pytest.approx(sd.drill.Iyy, rel=1e-9)
+        assert v["sections"][s]["J_m4"] == pytest.approx(sd.properties.J, rel=1e-9)
+        assert v["run_flags"][s] == sd.run_flags()
+        for m in fluted.MODELS:
+            ref = fluted.chapter4_parameters(sd, torsion.measured_kt(13.0), m)
+            got = v["chapter4_parameters"][s][m]
+            for k in ("Kd_N_per_m", "omega_n_rad_s", "alpha", "k_N_per_m"):
+                assert got[k] == pytest.approx(ref[k], rel=1e-9), (s, m, k)
+            assert got["f0"] == pytest.approx(0.2 / (ref["k_N_per_m"] * 0.04e-3), rel=1e-9)
+    table = fluted.predict_torsion_tests()
+    for row, ref in zip(v["kt_table"], table.rows):
+        assert (row["diameter_mm"], row["flute"]) == (ref.diameter_mm, ref.flute)
+        assert row["kt_small_twist"] == pytest.approx(ref.kt_predicted, rel=1e-9)
+    hole = v["orbit_holes"]["circular, single-plane | F = 0.2 N"]
+    assert hole["lobes"] == 3 and hole["contact_fraction"] == 0.0
+    assert v["claims"]["three-lobed hole at the fig 4.6 case (sections 4.6.1, 4.6.4)"]["real_section_cases"] == 4
+
+
+@pytest.mark.notebook
+def test_run_at_the_10_mm_drill(run_notebook):
+    rec = run_notebook(STEM, diameter_mm=10.0, pitch_mm=45.0, length_mm=80.0, web_mm=1.5, flute="circular",
+                       test_length_mm=87.0)
+    v = rec["values"]
+    assert rec["checks"] and all(c["skipped"] for c in rec["checks"].values())
+    assert "claims" not in v
+    assert set(v["sections"]) == {"strip", "circular"}
+    sd = fluted.section_drill("circular", 10.0, 1.5, 80.0, 45.0)
+    assert v["sections"]["circular"]["I_min_m4"] == pytest.approx(sd.drill.Izz, rel=1e-9)
+    assert v["sections"]["strip"]["I_min_m4"] == pytest.approx(10e-3 * 1.5e-3**3 / 12, rel=1e-12)
+    c4 = v["chapter4_parameters"]["circular"]["single-plane"]
+    kt = torsion.drill_torsional_stiffness(10.0).kt
+    assert c4["Kt_Nm_per_rad"] == pytest.approx(kt, rel=1e-12)
+    assert c4["Kd_N_per_m"] == pytest.approx(fluted.chapter4_parameters(sd, kt)["Kd_N_per_m"], rel=1e-9)
+    assert all(r["test_length_mm"] == 87.0 for r in v["kt_table"])
+    assert sorted(p.name for p in run_notebook.figures_dir.iterdir()) == [f"figure_B10.{i}.png" for i in range(1, 6)]
