@@ -116,7 +116,7 @@ def chapter_ids(*prefixes):
 
 OWN_DRILL = dict(diameter_mm=10.0, pitch_mm=45.0, length_mm=80.0, web_mm=1.5)
 CHAPTERS = ("ch01_introduction", "ch02_static_bending", "ch03_modal", "ch04_orbit", "ch05_torsion_tests",
-            "ch06_torsional_vibration", "ch08_two_plane")
+            "ch06_torsional_vibration", "ch08_two_plane", "ch10_fluted_section")
 #: extra parameters that keep the runs short (chapter 4 at its single case; its figure cases run at 2 N below)
 EXTRA = {"ch04_orbit": dict(cases="single")}
 

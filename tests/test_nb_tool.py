@@ -73,3 +73,29 @@ def test_tools_reject_unknown_flags(tool):
     helped = subprocess.run([sys.executable, str(ROOT / "tools" / tool), "--help"], capture_output=True, text=True)
     assert helped.returncode == 0 and helped.stdout.startswith("usage:")
     assert (ROOT / "REPRODUCTION.md").read_bytes() == before
+
+
+def test_committed_notebooks_are_light_and_show_their_figures():
+    """Issue 13: all committed notebooks together at most 4 MiB, every inline figure still there (as a
+    palette PNG, tools/nb.py lighten_png), and no notebook that saves figures without showing them."""
+    import base64
+    import io
+
+    import nbformat
+    from PIL import Image
+
+    paths = sorted((ROOT / "notebooks").glob("*.ipynb"))
+    assert sum(p.stat().st_size for p in paths) <= 4 * 2**20
+    for path in paths:
+        nb = nbformat.read(path, as_version=4)
+        saves = images = 0
+        for cell in nb.cells:
+            if cell.cell_type != "code":
+                continue
+            saves += "plotting.save(" in cell.source
+            for out in cell.get("outputs", []):
+                png = out.get("data", {}).get("image/png")
+                if png:
+                    images += 1
+                    assert Image.open(io.BytesIO(base64.b64decode(png))).mode == "P", path.name
+        assert images >= min(saves, 1), f"{path.name} saves figures but shows none inline"

@@ -55,13 +55,14 @@ def test_thesis_run_numbers_are_the_packages(results):
 
 
 @pytest.mark.notebook
-def test_run_at_the_10_mm_drill(run_notebook):
-    rec = run_notebook(STEM, diameter_mm=10.0, pitch_mm=45.0, length_mm=80.0, web_mm=1.5, flute="circular",
-                       test_length_mm=87.0)
+def test_run_at_the_10_mm_drill(own_drill_runs):
+    """The shared own-drill run (tests/conftest.py): both flute forms of the 10 x 1.5 mm section, its K_t from
+    the chapter-5 fit, no thesis comparison, no claim verdicts."""
+    rec, status, _ = own_drill_runs[2][(STEM, "own10mm")]
     v = rec["values"]
     assert rec["checks"] and all(c["skipped"] for c in rec["checks"].values())
     assert "claims" not in v
-    assert set(v["sections"]) == {"strip", "circular"}
+    assert set(v["sections"]) == {"strip", "circular", "straight-lip"}
     sd = fluted.section_drill("circular", 10.0, 1.5, 80.0, 45.0)
     assert v["sections"]["circular"]["I_min_m4"] == pytest.approx(sd.drill.Izz, rel=1e-9)
     assert v["sections"]["strip"]["I_min_m4"] == pytest.approx(10e-3 * 1.5e-3**3 / 12, rel=1e-12)
@@ -69,5 +70,4 @@ def test_run_at_the_10_mm_drill(run_notebook):
     kt = torsion.drill_torsional_stiffness(10.0).kt
     assert c4["Kt_Nm_per_rad"] == pytest.approx(kt, rel=1e-12)
     assert c4["Kd_N_per_m"] == pytest.approx(fluted.chapter4_parameters(sd, kt)["Kd_N_per_m"], rel=1e-9)
-    assert all(r["test_length_mm"] == 87.0 for r in v["kt_table"])
-    assert sorted(p.name for p in run_notebook.figures_dir.iterdir()) == [f"figure_B10.{i}.png" for i in range(1, 6)]
+    assert status["figures"] == [f"figure_B10.{i}.png" for i in range(1, 6)]
