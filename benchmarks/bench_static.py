@@ -15,7 +15,7 @@ from _timing import best_of  # noqa: E402  (benchmarks/ is on sys.path when run 
 def main():
     d = Drill()
     phase = 0.3
-    ref = static.tip_deflection_quadrature(d, phase, n_panels=8 * static._panel_count(d, 0.0, d.length), order=32)
+    ref = static.tip_deflection_quadrature(d, phase, n_panels=8 * static.panel_count(d, 0.0, d.length), order=32)
     rows = [
         ("quadrature (default panels, order 16)", lambda: static.tip_deflection(d, phase)),
         ("solve_bvp, tol 1e-8 (default)", lambda: static.tip_deflection(d, phase, method="bvp")),

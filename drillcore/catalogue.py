@@ -129,7 +129,7 @@ def writers(figdir: Path | None = None) -> dict[str, list[str]]:
 
 
 def _external() -> dict[str, dict]:
-    return {row["figure"]: row for row in thesis._read_tsv("external_figures.tsv")}
+    return {row["figure"]: row for row in thesis.read_tsv("external_figures.tsv")}
 
 
 def _chapter(value: str, where: str) -> int:
@@ -155,7 +155,7 @@ def entries(figdir: Path | None = None) -> list[Entry]:
         e = ext.get(num, {})
         out.append(Entry(num, ch, row["kind"], row["caption"], row.get("notes") or "", notebook(num, ch),
                          e.get("reason", ""), e.get("instead", ""), tuple((e.get("shown") or "").split())))
-    for row in thesis._read_tsv("extra_figures.tsv"):
+    for row in thesis.read_tsv("extra_figures.tsv"):
         num = row["figure"]
         ch = _chapter(row["chapter"], f"extra_figures.tsv {num}")
         out.append(Entry(num, ch, row["kind"], row["caption"], row.get("notes") or "", notebook(num, ch)))

@@ -73,7 +73,8 @@ from scipy.optimize import brentq
 
 from .params import Drill, require_finite, require_int, require_nonnegative, require_positive
 from .section import Izz_along, dIzz_dx, orientation
-from .static import _gauss_nodes, _panel_count
+from .numerics import gauss_legendre
+from .static import panel_count
 
 STIFFNESS_FORMS = ("flexibility", "cubic")
 RESPONSE_METHODS = ("shooting", "bvp")
@@ -162,7 +163,7 @@ class Segment:
 
     def panels(self, h: float) -> int:
         """Gauss-Legendre panels for an element of length ``h`` (1 for a uniform segment)."""
-        return 1 if self.drill is None else _panel_count(self.drill, 0.0, h)
+        return 1 if self.drill is None else panel_count(self.drill, 0.0, h)
 
 
 def _check_segments(segments) -> tuple:
@@ -192,7 +193,7 @@ def _element_integrals(segments, counts, Lt, EI0):
     h_all, a_all, m_all = [], [], []
     for seg, ne in zip(segments, counts):
         h = seg.length / ne                      # physical element length
-        s, w = _gauss_nodes(0.0, h, seg.panels(h))
+        s, w = gauss_legendre(0.0, h, seg.panels(h))
         starts = h * np.arange(ne)[:, None]
         r = EI0 / seg.bending_stiffness(starts + s[None, :])   # (ne, q)
         d = (h - s)[None, :] / Lt                # (xi_end - xi) in dimensionless units
@@ -462,7 +463,7 @@ def _shoot(drill, phase, lam, xi_eval=None, rtol=SHOOT_RTOL):
         np.multiply(lam, u[0], out=out[3])
         return out.ravel().copy()
 
-    span = 2.0 * max(1, _panel_count(drill, 0.0, L))
+    span = 2.0 * max(1, panel_count(drill, 0.0, L))
     sol = solve_ivp(rhs, (0.0, 1.0), u0.ravel(), method="DOP853", rtol=rtol, atol=rtol * 1e-3,
                     t_eval=None if xi_eval is None else xi_eval, max_step=1.0 / span)
     if not sol.success:
@@ -539,7 +540,7 @@ def _eq39_bvp(drill, m, f, phase, force, n_eval=None, tol=1e-7):
     def bc_jac(ua, ub):
         return Ja, Jb
 
-    n0 = max(41, 8 * _panel_count(drill, 0.0, L) + 1)
+    n0 = max(41, 8 * panel_count(drill, 0.0, L) + 1)
     xi0 = np.linspace(0.0, 1.0, n0)
     u0 = np.vstack([-xi0**2 * (3 - xi0) / 6, -xi0 * (2 - xi0) / 2, -(1 - xi0), np.ones_like(xi0)])
     sol = solve_bvp(fun, bc, xi0, u0, fun_jac=jac, bc_jac=bc_jac, tol=tol, max_nodes=200000, bc_tol=1e-12)
@@ -588,7 +589,7 @@ def printed_eq39_determinant(drill: Drill, mass_per_length, freq_Hz, phase=0.0, 
         y4 = -L * j * u[3] - L * L * g * u[2] + lam * (drill.Izz / den) * u[0]
         return np.stack([u[1], u[2], u[3], y4]).ravel()
 
-    span = 2.0 * max(1, _panel_count(drill, 0.0, L))
+    span = 2.0 * max(1, panel_count(drill, 0.0, L))
     sol = solve_ivp(rhs, (0.0, 1.0), u0.ravel(), method="DOP853", rtol=SHOOT_RTOL, atol=SHOOT_RTOL * 1e-3,
                     max_step=1.0 / span)
     if not sol.success:

@@ -67,7 +67,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.integrate import solve_ivp
-from scipy.integrate._ivp import dop853_coefficients as _dop
+from .numerics import dop853 as _dop
 from scipy.optimize import brentq, linprog
 
 from .params import (MM, STEEL_DENSITY, Drill, require_finite, require_int, require_nonnegative,

@@ -48,7 +48,7 @@ def use_style():
 
 @lru_cache(maxsize=None)
 def _extra() -> dict[str, dict]:
-    return {row["figure"]: row for row in thesis._read_tsv("extra_figures.tsv")}
+    return {row["figure"]: row for row in thesis.read_tsv("extra_figures.tsv")}
 
 
 def catalogue_caption(number: str) -> str:

@@ -33,6 +33,7 @@ import numpy as np
 from scipy.integrate import solve_bvp
 from scipy.optimize import minimize_scalar
 
+from .numerics import GL_ORDER, gauss_legendre
 from .params import Drill, require_finite, require_int, require_positive
 from .section import Izz_along, singularity_distance
 
@@ -40,7 +41,6 @@ METHODS = ("quad", "bvp")
 
 #: Gauss-Legendre order per panel; with panels no longer than the analytic-strip
 #: width this is converged to machine precision (tests/test_static.py shows it).
-GL_ORDER = 16
 
 
 def cantilever_tip_deflection(force, length, E, I):
@@ -72,22 +72,12 @@ def _check_method(method):
         raise ValueError(f"method must be one of {METHODS}, got {method!r}")
 
 
-def _panel_count(drill: Drill, a: float, b: float) -> int:
-    """Panels for Gauss-Legendre on [a, b]: no longer than the analytic strip width of 1/I."""
+def panel_count(drill: Drill, a: float, b: float) -> int:
+    """Gauss-Legendre panels for [a, b]: none longer than the analytic strip width of 1/I_zz(x)
+    (:func:`drillcore.section.singularity_distance`, twice it) nor than an eighth of the pitch."""
     d = singularity_distance(drill)
     h = min(abs(b - a), 2.0 * d, abs(drill.pitch) / 8.0 if drill.twisted else math.inf)
     return max(1, int(math.ceil(abs(b - a) / h - 1e-12)))
-
-
-def _gauss_nodes(a: float, b: float, n_panels: int, order: int = GL_ORDER):
-    """Nodes and weights of composite Gauss-Legendre on [a, b] with equal panels."""
-    t, w = np.polynomial.legendre.leggauss(order)
-    edges = np.linspace(a, b, n_panels + 1)
-    half = 0.5 * np.diff(edges)
-    mid = 0.5 * (edges[:-1] + edges[1:])
-    x = (mid[:, None] + half[:, None] * t[None, :]).ravel()
-    wt = (half[:, None] * w[None, :]).ravel()
-    return x, wt
 
 
 def curvature(drill: Drill, x, phase=0.0, force=1.0):
@@ -149,8 +139,8 @@ def tip_deflection_quadrature(drill: Drill, phase=0.0, force=1.0, n_panels=None,
     phase = require_finite("phase", phase)
     force = require_finite("force", force)
     L = drill.length
-    n_panels = _panel_count(drill, 0.0, L) if n_panels is None else require_int("n_panels", n_panels)
-    x, w = _gauss_nodes(0.0, L, n_panels, require_int("order", order))
+    n_panels = panel_count(drill, 0.0, L) if n_panels is None else require_int("n_panels", n_panels)
+    x, w = gauss_legendre(0.0, L, n_panels, require_int("order", order))
     return float(-force / drill.E * np.sum(w * (L - x) ** 2 / Izz_along(drill, x, phase)))
 
 
@@ -168,7 +158,7 @@ def tip_deflection_vs_phase(drill: Drill, phases, force=1.0) -> np.ndarray:
         raise ValueError("phases must all be finite (radians)")
     force = require_finite("force", force)
     L = drill.length
-    x, w = _gauss_nodes(0.0, L, _panel_count(drill, 0.0, L))
+    x, w = gauss_legendre(0.0, L, panel_count(drill, 0.0, L))
     I = Izz_along(drill, x[None, :], phases.reshape(-1, 1))
     out = -force / drill.E * ((w * (L - x) ** 2)[None, :] / I).sum(axis=1)
     return out.reshape(phases.shape)
@@ -209,8 +199,8 @@ def deflection_curve(drill: Drill, phase=0.0, force=1.0, n=401, method="quad") -
     if method == "bvp":
         sol = _solve_bvp(drill, phase, force).sol(xs)
         return DeflectionCurve(xs, sol[0], sol[1], sol[2] / (drill.E * Izz_along(drill, xs, phase)))
-    per = _panel_count(drill, 0.0, L / (n - 1))
-    t, w = _gauss_nodes(0.0, 1.0, per)  # reference panel layout on [0, 1]
+    per = panel_count(drill, 0.0, L / (n - 1))
+    t, w = gauss_legendre(0.0, 1.0, per)  # reference panel layout on [0, 1]
     a, h = xs[:-1, None], np.diff(xs)[:, None]
     s = a + h * t[None, :]                       # quadrature nodes inside each interval
     k = curvature(drill, s, phase, force)
@@ -233,7 +223,7 @@ def _solve_bvp(drill: Drill, phase: float, force: float, tol: float = 1e-8, gues
     def bc(ua, ub):
         return np.array([ua[0], ua[1], ub[2], ub[3] - force])
 
-    n0 = max(101, 4 * _panel_count(drill, 0.0, L) + 1)
+    n0 = max(101, 4 * panel_count(drill, 0.0, L) + 1)
     x0 = np.linspace(0.0, L, n0)
     # a reasonable start: the moment of a tip load is known, -F (L - x); guess="zero" starts from nothing
     u0 = np.zeros((4, x0.size))
@@ -338,7 +328,7 @@ def eq217_tip_deflection(drill: Drill, phase=0.0, force=1.0, G_sign=1.0) -> floa
 
     # y''(x) = -int_x^L y3, y(L) = int_0^L (L - x) y''(x) dx
     #        = -int_0^L y3(s) int_0^s (L - x) dx ds = -int_0^L y3(s) (L s - s^2/2) ds
-    x, w = _gauss_nodes(0.0, L, _panel_count(drill, 0.0, L))
+    x, w = gauss_legendre(0.0, L, panel_count(drill, 0.0, L))
     return float(-np.sum(w * y3(x) * (L * x - 0.5 * x**2)))
 
 

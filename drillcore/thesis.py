@@ -12,7 +12,7 @@ from functools import lru_cache
 from importlib import resources
 
 
-def _read_tsv(name: str) -> list[dict]:
+def read_tsv(name: str) -> list[dict]:
     text = resources.files("drillcore").joinpath("data", name).read_text(encoding="utf-8")
     return list(csv.DictReader(text.splitlines(), delimiter="\t"))
 
@@ -20,13 +20,13 @@ def _read_tsv(name: str) -> list[dict]:
 @lru_cache(maxsize=None)
 def figures() -> dict[str, dict]:
     """All 179 thesis figures keyed by number ('2.18', '4.85.1'): chapter, kind, caption, notes."""
-    return {row["figure"]: row for row in _read_tsv("figures.tsv")}
+    return {row["figure"]: row for row in read_tsv("figures.tsv")}
 
 
 @lru_cache(maxsize=None)
 def numbers() -> dict[str, dict]:
     """Every checkable number the thesis states, keyed by id ('fig2.6', '4.43', ...)."""
-    return {row["id"]: row for row in _read_tsv("numbers.tsv")}
+    return {row["id"]: row for row in read_tsv("numbers.tsv")}
 
 
 def caption(number: str) -> str:

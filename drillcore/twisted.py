@@ -51,7 +51,7 @@ is always the stiffer one.
 Routes
 ------
 Statics: Gauss-Legendre quadrature of the curvature (the chapter-2 nodes,
-``static._gauss_nodes``/``_panel_count``), ``solve_bvp`` on the vector BVP (the
+``numerics.gauss_legendre``/``static.panel_count``), ``solve_bvp`` on the vector BVP (the
 chapter-2 BVP of eq 2.16 with a vector state), and, for the coupled model, the
 closed form of the integral (I^{-1} is a trigonometric polynomial in x).
 
@@ -76,7 +76,8 @@ from scipy.sparse.linalg import eigsh, splu
 
 from .params import Drill, require_finite, require_int, require_nonnegative, require_positive
 from .section import inertia_tensor_along, singularity_distance
-from .static import _gauss_nodes, _panel_count, characteristic_phase
+from .numerics import gauss_legendre
+from .static import characteristic_phase, panel_count
 
 STATIC_METHODS = ("quad", "bvp", "closed")
 MODAL_METHODS = ("fe", "ritz", "shooting")
@@ -204,7 +205,7 @@ def tip_displacement_vs_phase(drill: Drill, phases, force=1.0, load_angle=0.0, c
     load_angle = require_finite("load_angle", load_angle)
     coupling = _check_bool("coupling", coupling)
     L = drill.length
-    x, w = _gauss_nodes(0.0, L, _panel_count(drill, 0.0, L))
+    x, w = gauss_legendre(0.0, L, panel_count(drill, 0.0, L))
     a11, _, a12 = _compliance_density(drill, x[None, :], phases.reshape(-1, 1) - load_angle, coupling)
     wt = (w * (L - x) ** 2)[None, :] * force / drill.E
     out = np.stack([(wt * a11).sum(axis=1), (wt * a12).sum(axis=1)], axis=-1)
@@ -232,7 +233,7 @@ def compliance_matrix(drill: Drill, phase=0.0, method="quad") -> np.ndarray:
     _check_choice("method", method, ("quad", "closed"))
     L, E = drill.length, drill.E
     if method == "quad":
-        x, w = _gauss_nodes(0.0, L, _panel_count(drill, 0.0, L))
+        x, w = gauss_legendre(0.0, L, panel_count(drill, 0.0, L))
         a11, a22, a12 = _compliance_density(drill, x, phase, True)
         wt = w * (L - x) ** 2 / E
         return np.array([[np.sum(wt * a11), np.sum(wt * a12)], [np.sum(wt * a12), np.sum(wt * a22)]])
@@ -291,7 +292,7 @@ def _solve_bvp_unit(drill: Drill, rel_phase: float, coupling: bool, tol: float =
     Ja[[0, 1, 2, 3], [0, 1, 2, 3]] = 1.0
     Jb[[4, 5, 6, 7], [4, 5, 6, 7]] = 1.0
 
-    n0 = max(41, 8 * _panel_count(drill, 0.0, L) + 1)
+    n0 = max(41, 8 * panel_count(drill, 0.0, L) + 1)
     xi = np.linspace(0.0, 1.0, n0)
     s0 = np.zeros((8, n0))
     s0[4], s0[6] = 1.0 - xi, -1.0
@@ -335,8 +336,8 @@ def deflection_curve(drill: Drill, phase=0.0, force=1.0, load_angle=0.0, couplin
         s = _solve_bvp_unit(drill, phase - load_angle, coupling).sol(xs / L)
         sc = force * _bvp_scale(drill)
         return DeflectionCurve2(xs, sc * s[0], sc * s[1], sc / L * s[2:4], kappa)
-    per = _panel_count(drill, 0.0, L / (n - 1))
-    t, wq = _gauss_nodes(0.0, 1.0, per)
+    per = panel_count(drill, 0.0, L / (n - 1))
+    t, wq = gauss_legendre(0.0, 1.0, per)
     a, h = xs[:-1, None], np.diff(xs)[:, None]
     sq = a + h * t[None, :]
     k = curvature(drill, sq.ravel(), phase, force, load_angle, coupling).reshape(2, *sq.shape)

@@ -63,7 +63,7 @@ def test_figure_numbers_are_contiguous_per_chapter():
 
 
 def test_every_external_figure_has_a_reason_and_what_we_show_instead():
-    ext = {row["figure"]: row for row in thesis._read_tsv("external_figures.tsv")}
+    ext = {row["figure"]: row for row in thesis.read_tsv("external_figures.tsv")}
     externals = [n for n, r in thesis.figures().items() if r["kind"] == "external"]
     assert sorted(ext) == sorted(externals), "external_figures.tsv must list exactly the external figures"
     known = catalogue.by_number()
@@ -77,7 +77,7 @@ def test_every_external_figure_has_a_reason_and_what_we_show_instead():
 
 
 def test_beyond_the_thesis_figures_are_registered_properly():
-    rows = thesis._read_tsv("extra_figures.tsv")
+    rows = thesis.read_tsv("extra_figures.tsv")
     ids = [r["figure"] for r in rows]
     assert len(ids) == len(set(ids)), "an id registered twice in extra_figures.tsv"
     for r in rows:

@@ -4,6 +4,8 @@ import math
 import numpy as np
 import pytest
 
+from drillcore.numerics import gauss_legendre
+
 from drillcore import Drill, static, thesis
 from drillcore.params import MM
 
@@ -32,7 +34,7 @@ def test_quadrature_is_converged():
     """Doubling the Gauss order changes the tip deflection by rounding only."""
     L = D.length
     ref = static.tip_deflection(D, 0.2)
-    x, w = static._gauss_nodes(0.0, L, 4 * static._panel_count(D, 0.0, L), order=32)
+    x, w = gauss_legendre(0.0, L, 4 * static.panel_count(D, 0.0, L), order=32)
     from drillcore.section import Izz_along
     fine = -1.0 / D.E * np.sum(w * (L - x) ** 2 / Izz_along(D, x, 0.2))
     assert ref == pytest.approx(fine, rel=1e-13, abs=0)

@@ -118,10 +118,10 @@ def test_quadrature_converges_to_the_closed_form():
     d = THESIS
     L = d.length
     exact = tw.compliance_matrix(d, 0.3, method="closed")
-    from drillcore.static import _gauss_nodes
+    from drillcore.numerics import gauss_legendre
     errs = []
     for n_panels in (1, 2, 4, 8):
-        x, w = _gauss_nodes(0.0, L, n_panels, order=8)
+        x, w = gauss_legendre(0.0, L, n_panels, order=8)
         a11, _, a12 = tw._compliance_density(d, x, 0.3, True)
         wt = w * (L - x) ** 2 / d.E
         errs.append(abs(np.sum(wt * a12) - exact[0, 1]) / abs(exact[0, 1]))

@@ -100,9 +100,9 @@ assert abs(tip_bvp - tip_quad) <= 1e-6 * abs(tip_quad)
 # collocation tolerance tightens. Each column is the relative change against the finest quadrature.
 
 # %%
-finest = static.tip_deflection_quadrature(drill, phase, F, n_panels=8 * static._panel_count(drill, 0.0, drill.length), order=32)
+finest = static.tip_deflection_quadrature(drill, phase, F, n_panels=8 * static.panel_count(drill, 0.0, drill.length), order=32)
 print(f"{'panels':>7s} {'order':>6s} {'rel. change':>12s}")
-for n_p, order in ((1, 4), (2, 8), (4, 8), (8, 16), (static._panel_count(drill, 0.0, drill.length), 16)):
+for n_p, order in ((1, 4), (2, 8), (4, 8), (8, 16), (static.panel_count(drill, 0.0, drill.length), 16)):
     q = static.tip_deflection_quadrature(drill, phase, F, n_panels=n_p, order=order)
     err = abs(q - finest) / abs(finest)
     print(f"{n_p:7d} {order:6d} {max(err, 1e-15):12.0e}")
