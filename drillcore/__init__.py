@@ -7,6 +7,9 @@ Subjected to Cutting Loads", one module per physical model, in SI units.
     orbit     lumped-mass orbit in an oversize hole, hole metrics (ch. 4)
     torsion   torsional stiffness data and vibration, coupling (ch. 5, 6)
     twisted   the coupled two-plane model of the pre-twisted drill (beyond the thesis)
+    fluted    the real two-flute section by finite elements, K_t predicted (beyond the thesis)
+    explore   the explorer's views and sliders (notebooks/explore.ipynb)
+    numerics  shared numerics: Gauss-Legendre quadrature, the DOP853 table
     params    the Drill, units and validation
     runs      every notebook's parameters checked once; the thesis run vs your run (build/runs/)
     plotting  the one style and the one figure-saving path
@@ -19,7 +22,7 @@ from .params import Drill, THESIS_DRILL  # noqa: F401
 
 __version__ = "0.1.0"
 
-_SUBMODULES = ("section", "static", "modal", "orbit", "torsion", "twisted",
+_SUBMODULES = ("section", "static", "modal", "orbit", "torsion", "twisted", "fluted", "explore", "numerics",
                "params", "plotting", "report", "runs", "thesis")
 __all__ = ["Drill", "THESIS_DRILL", *_SUBMODULES]
 

@@ -32,6 +32,14 @@ from pathlib import Path
 from . import thesis
 from .report import figures_dir, project_root, results_dir
 
+__all__ = ["THESIS_KINDS", "BEYOND", "MANIFEST", "CHAPTERS", "CHAPTER_TITLES", "Entry", "notebooks_src",
+           "notebook_stems", "chapters_of", "chapter_notebook", "manifest", "writers", "entries",
+           "by_number", "number_from_file", "written", "shown_instead", "ChapterFigures", "chapter_figures",
+           "load_results", "missing_results", "Item", "discrepancy_files", "discrepancy_items", "mentions",
+           "references", "explaining_items", "REPRODUCED", "DIFFERS_EXPLAINED", "DIFFERS_UNEXPLAINED",
+           "NOT_REPRODUCIBLE", "NOT_COMPARED", "NOT_CHECKED", "PENDING", "STATUSES", "Check", "NumberRow",
+           "all_checks", "number_rows", "other_checks", "ChapterScore", "scorecard"]
+
 THESIS_KINDS = ("computed", "schematic", "reconstructed", "external")
 BEYOND = "beyond"
 MANIFEST = "manifest.json"

@@ -76,6 +76,14 @@ from .section import Izz_along, dIzz_dx, orientation
 from .numerics import gauss_legendre
 from .static import panel_count
 
+__all__ = ["STIFFNESS_FORMS", "RESPONSE_METHODS", "ELEMENTS_PER_MODE", "ELEMENTS_PER_HALF_PITCH", "MAX_ELEMENTS",
+           "MAX_MODES", "SHOOT_RTOL", "cantilever_beta_L", "uniform_cantilever_shape",
+           "uniform_cantilever_frequencies", "Segment", "Modes", "cantilever_modes", "modes",
+           "natural_frequencies", "first_natural_frequency_rad_s", "mode_shapes", "mass_for_frequency",
+           "scaled_drill", "characteristic_determinant", "PRINTED_FORMS", "printed_eq39_determinant",
+           "printed_eq39_resonances", "harmonic_tip_response", "harmonic_response", "resonance_mode_shape",
+           "refine_peaks", "refine_peak", "Sweep", "harmonic_sweep"]
+
 STIFFNESS_FORMS = ("flexibility", "cubic")
 RESPONSE_METHODS = ("shooting", "bvp")
 

@@ -73,6 +73,14 @@ from scipy.optimize import brentq, linprog
 from .params import (MM, STEEL_DENSITY, Drill, require_finite, require_int, require_nonnegative,
                      require_positive, rpm_to_rad_s)
 
+__all__ = ["KT_SLOPE_NM_PER_DEG", "LIP_ANGLE", "UnboundedOrbitWarning", "OrbitParams", "self_a", "torsional_stiffness",
+           "lateral_stiffness", "work_stiffness", "stiffness_ratio", "equivalent_stiffness",
+           "natural_frequency", "DerivedParameters", "derived_parameters", "model_frequencies",
+           "OrbitResult", "compiled_available", "simulate", "WHIRL_CONTACT_PERIODS", "unbounded_cause",
+           "MAX_DEFAULT_N_OUT", "default_n_out", "rhs_4_40", "simulate_reference", "free_steady_state",
+           "LipLocus", "lip_radius", "lip_locus", "HoleProfile", "hole_profile", "revolutions",
+           "minimum_zone", "hole_metrics", "hole_history", "orbit_shape"]
+
 # --- measured input (not a thesis result to reproduce) ---------------------------------------
 #: Slope of the torsion test curve of the 13 mm drill, cutting direction [N m / degree]:
 #: chapter 5, figure 5.9, quoted in section 4.5.1 (eq 4.42). Measured data, so an input.

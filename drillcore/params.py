@@ -12,6 +12,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+__all__ = ["MM", "GPA", "STEEL_DENSITY", "deg", "to_deg", "rpm_to_rad_s", "require_finite", "require_positive",
+           "require_nonnegative", "require_int", "Drill", "THESIS_DRILL", "THESIS_SECTION_MM",
+           "section_inertias"]
+
 # --- unit conversions -------------------------------------------------------
 MM = 1e-3            #: one millimetre in metres
 GPA = 1e9            #: one gigapascal in pascals

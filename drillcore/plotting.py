@@ -20,6 +20,8 @@ import matplotlib.pyplot as plt
 from . import runs, thesis
 from .report import figures_dir
 
+__all__ = ["STYLE", "use_style", "catalogue_caption", "title_for", "figure", "filename", "save"]
+
 STYLE = {
     "figure.figsize": (6.4, 4.4),
     "figure.dpi": 72,            # inline display in the notebooks (keeps them small)

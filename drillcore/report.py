@@ -18,6 +18,8 @@ import numpy as np
 from . import runs, thesis
 from .runs import project_root  # noqa: F401  (re-exported: tools and tests use report.project_root)
 
+__all__ = ["figures_dir", "results_dir", "rel_err", "fmt", "Record", "load", "versions"]
+
 
 def figures_dir() -> Path:
     """Where figures are written: the current run's folder (:mod:`drillcore.runs`), else the thesis run's

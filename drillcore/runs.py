@@ -363,9 +363,9 @@ SPECS: dict[str, tuple[Param, ...]] = {
     ),
     "ch09_regime_maps": (
         RUN_NAME,
-        integer("n_rpm", 14, ge=3, doc="speeds 100-25000 rpm (geometric) of the notebook's own maps"),
-        integer("n_other", 6, ge=2, doc="values of each map's second axis (plus the thesis's value)"),
-        integer("boundary_steps", 3, ge=1, le=10, doc="bisections per boundary: located to spacing / 2**steps"),
+        integer("n_rpm", 20, ge=3, doc="speeds 100-25000 rpm (geometric) of the notebook's own maps"),
+        integer("n_other", 4, ge=2, doc="values of each map's second axis (plus the thesis's value)"),
+        integer("boundary_steps", 2, ge=1, le=10, doc="bisections per boundary: located to spacing / 2**steps"),
         flag("use_maps", True, doc="use the full-resolution maps of `make maps` (build/maps/) when complete"),
         integer("workers", 0, ge=0, neutral=True, doc="process-pool workers; 0: every core (same results)"),
     ),

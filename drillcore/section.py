@@ -16,6 +16,10 @@ import numpy as np
 
 from .params import Drill, require_int, require_positive
 
+__all__ = ["rotation_matrix", "inertia_matrix", "rotate_inertia", "rotate_inertia_matrix", "fluted_inertia",
+           "fluted_inertia_closed_form", "orientation", "Izz_along", "Iyy_along", "inertia_tensor_along",
+           "dIzz_dx", "singularity_distance", "strip_section_outline"]
+
 
 def rotation_matrix(theta):
     """R(theta) = [[cos, sin], [-sin, cos]] of eq 2.4."""

@@ -37,6 +37,13 @@ from .numerics import GL_ORDER, gauss_legendre
 from .params import Drill, require_finite, require_int, require_positive
 from .section import Izz_along, singularity_distance
 
+__all__ = ["METHODS", "cantilever_tip_deflection", "uniform_cantilever_curve", "panel_count", "curvature",
+           "tip_deflection", "LargeDeflectionWarning", "SMALL_DEFLECTION_LIMIT", "check_small_deflection",
+           "tip_deflection_quadrature", "tip_deflection_bvp", "tip_deflection_vs_phase", "DeflectionCurve",
+           "deflection_curve", "phase_extremes", "CHARACTERISTIC_DEFINITIONS", "characteristic_phase",
+           "characteristic_tip_deflection", "eq217_G", "eq217_tip_deflection", "local_extrema",
+           "critical_lengths"]
+
 METHODS = ("quad", "bvp")
 
 #: Gauss-Legendre order per panel; with panels no longer than the analytic-strip

@@ -11,6 +11,8 @@ import re
 from functools import lru_cache
 from importlib import resources
 
+__all__ = ["read_tsv", "figures", "numbers", "caption", "value"]
+
 
 def read_tsv(name: str) -> list[dict]:
     text = resources.files("drillcore").joinpath("data", name).read_text(encoding="utf-8")

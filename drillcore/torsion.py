@@ -56,6 +56,18 @@ from scipy.interpolate import CubicSpline
 from .params import (MM, STEEL_DENSITY, THESIS_DRILL, Drill, require_finite, require_int,
                      require_nonnegative, require_positive)
 
+__all__ = ["TorsionTest", "TORSION_TESTS", "DIFFERENCE_BASES", "slope_to_stiffness", "measured_test", "measured_kt",
+           "DrillStiffness", "drill_torsional_stiffness", "direction_difference", "PowerLawFit",
+           "power_law_fit", "shear_modulus", "rect_torsion_constant", "rect_torsion_constant_roark",
+           "PRETWIST_MODELS", "pretwist_stiffening", "strip_torsional_stiffness",
+           "equivalent_strip_thickness", "solid_shaft_stiffness", "INERTIA_SECTIONS", "polar_moment",
+           "tip_inertia", "damping_coefficient", "natural_frequency", "drilling_torque",
+           "drilling_torque_catalogue", "MODELS", "system_stiffness", "torque", "quasi_static",
+           "ENGAGEMENT_READINGS", "quasi_static_peak_suppression", "TorsionResult", "METHODS",
+           "MIN_STEPS_PER_REV", "simulate", "Extremes", "response_extremes", "simulate_exact",
+           "coupling_twist", "coupling_callable", "CoupledResult", "simulate_coupled", "CouplingDifference",
+           "coupling_difference"]
+
 # --- chapter 5: the measured stiffnesses ----------------------------------------
 
 

@@ -79,6 +79,13 @@ from .section import inertia_tensor_along, singularity_distance
 from .numerics import gauss_legendre
 from .static import characteristic_phase, panel_count
 
+__all__ = ["STATIC_METHODS", "MODAL_METHODS", "MIN_ELEMENTS", "ELEMENTS_PER_HALF_PITCH", "FE_GAUSS",
+           "inertia_in_load_frame", "curvature", "tip_displacement", "tip_displacement_vs_phase",
+           "compliance_matrix", "DeflectionCurve2", "deflection_curve", "characteristic_tip_displacement",
+           "lateral_stiffness", "lumped_parameters", "anisotropy", "default_elements", "fe_matrices",
+           "ModeShapes", "natural_frequencies", "mode_shapes", "tip_receptance", "ritz_eigenvalues",
+           "shooting_eigenvalues", "uniform_cantilever_roots"]
+
 STATIC_METHODS = ("quad", "bvp", "closed")
 MODAL_METHODS = ("fe", "ritz", "shooting")
 
