@@ -6,7 +6,6 @@ BLAS threading matters for these small dense matrices on a shared machine: the t
 setting is printed.
 """
 import os
-import time
 
 import numpy as np
 
@@ -26,7 +25,8 @@ def main():
     print(f"{'stiffness':>12s} {'elements':>9s} {'time [ms]':>10s} {'f1 rel err':>11s} {'f2 rel err':>11s}")
     for stiffness, meshes in (("flexibility", (20, 40, None, 160, 320)), ("cubic", (40, 80, 160, 320))):
         for ne in meshes:
-            t, f = best_of(lambda: modal.natural_frequencies(d, m, 2, n_elements=ne, stiffness=stiffness))
+            t, f = best_of(lambda ne=ne, stiffness=stiffness: modal.natural_frequencies(d, m, 2, n_elements=ne,
+                                                                                       stiffness=stiffness))
             e = np.abs(f / ref - 1)
             label = "default" if ne is None else str(ne)
             print(f"{stiffness:>12s} {label:>9s} {1e3 * t:10.2f} {e[0]:11.1e} {e[1]:11.1e}")

@@ -54,7 +54,7 @@ def loosest(run, p, tau_end, t_out, ref, getxy):
         out, _ = run(p, tau_end, t_out, tol)
         e = err_of(*getxy(out), ref)
         if e <= TARGET:
-            dt, (out, steps) = fastest_of(lambda: run(p, tau_end, t_out, tol))
+            dt, (out, steps) = fastest_of(lambda tol=tol: run(p, tau_end, t_out, tol))
             return tol, dt, steps, err_of(*getxy(out), ref)
     return None, float("nan"), 0, float("nan")
 

@@ -610,7 +610,7 @@ def _contact_phase(m: _Model, t, z, v, t_end, tol, r_limit, h, steps, counts):
                 h = hh / 8.0
                 continue
 
-            def gx(x):
+            def gx(x, z=z, Fz=Fz):       # this step's start and stage polynomial, bound
                 return abs(z + _poly(Fz, x)) ** 2 - 1.0
             lo = _XCHECK[i - 1] if i else 0.0
             if gx(lo) <= 0.0:      # the step starts on the wall (r = 1)
@@ -699,7 +699,6 @@ def simulate(params: OrbitParams, tau_end: float, n_out: int | None = None, *, t
     t, z, v = 0.0, 0j, 0j
     free, steps, events, chunks = [], [], [], []
     counts = [0, 0]
-    h = None
     status = "end"
     while t < tau_end:
         if len(events) > 2_000_000:

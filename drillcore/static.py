@@ -259,7 +259,7 @@ def phase_extremes(drill: Drill, force=1.0, n_grid=721):
     step = grid[1] - grid[0]
     out = []
     for sign, i in ((-1.0, int(np.argmax(mag))), (1.0, int(np.argmin(mag)))):
-        res = minimize_scalar(lambda p: sign * abs(tip_deflection(drill, p, force)),
+        res = minimize_scalar(lambda p, sign=sign: sign * abs(tip_deflection(drill, p, force)),
                               bounds=(grid[i] - step, grid[i] + step), method="bounded",
                               options={"xatol": 1e-10})
         out.append(float(res.x % np.pi))
@@ -372,7 +372,7 @@ def critical_lengths(drill: Drill, lengths, definition="thesis", force=1.0):
 
     out = []
     for sign, xs in ((-1.0, xmx), (1.0, xmn)):
-        pol = [minimize_scalar(lambda L: sign * f(L), bounds=(x - h, x + h), method="bounded",
+        pol = [minimize_scalar(lambda L, sign=sign: sign * f(L), bounds=(x - h, x + h), method="bounded",
                                options={"xatol": 1e-10}).x for x in xs]
         out += [np.array(pol), np.array([f(L) for L in pol])]
     return tuple(out)

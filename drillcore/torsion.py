@@ -840,7 +840,8 @@ def _run_radau(t_out, edges, T, lam, omega, kt, kc, J, C, model, thc, th0, dth0,
         if model == "half-sine" and bool(_high_half(mid, omega)):
             Kfun = lambda t: kt + kc * abs(math.sin(omega * t))  # noqa: E731
         else:
-            Kfun = lambda t, _k=float(system_stiffness(mid, omega, kt, kc, model)): _k  # noqa: E731
+            k_mid = float(system_stiffness(mid, omega, kt, kc, model))
+            Kfun = lambda t, _k=k_mid: _k  # noqa: E731
 
         def rhs(t, u, Kfun=Kfun):
             K = Kfun(t)
@@ -1010,7 +1011,7 @@ def simulate_exact(t_end, mean_torque, lam, omega, kt, kc, J, C, model="linear",
         A = th - pa
         B = (dth - pda + sig * A) / wd
 
-        def state(t):
+        def state(t, a=a, sig=sig, wd=wd, K=K, A=A, B=B):    # this segment's constants, bound
             tau = np.asarray(t) - a
             e = np.exp(-sig * tau)
             c, s = np.cos(wd * tau), np.sin(wd * tau)

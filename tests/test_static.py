@@ -97,7 +97,7 @@ def test_phase_extremes_match_a_brute_force_grid(pitch_mm):
     pmax, pmin, dmax, dmin = static.phase_extremes(d)
     grid = np.radians(np.arange(0.0, 180.0, 0.5))
     b = d.beta
-    mag = np.array([quad(lambda x: (d.length - x) ** 2 / (d.Izz * np.cos(b * x + p) ** 2 + d.Iyy * np.sin(b * x + p) ** 2),
+    mag = np.array([quad(lambda x, p=p: (d.length - x) ** 2 / (d.Izz * np.cos(b * x + p) ** 2 + d.Iyy * np.sin(b * x + p) ** 2),
                          0, d.length, limit=200, epsrel=1e-11)[0] / d.E for p in grid])
     assert abs(np.degrees(pmax) - np.degrees(grid[np.argmax(mag)])) <= 0.5
     assert abs(np.degrees(pmin) - np.degrees(grid[np.argmin(mag)])) <= 0.5
@@ -127,7 +127,9 @@ def test_eq217_G_and_its_sign():
     from scipy.integrate import solve_ivp
     from drillcore.section import Izz_along
     G, L, E = static.eq217_G(D), D.length, D.E
-    f = lambda x, u: [u[1], u[2], -1.0 / E * (G * (L - x) * np.sin(2 * D.beta * x) - Izz_along(D, x)) / Izz_along(D, x) ** 2]
+    def f(x, u):
+        return [u[1], u[2], -1.0 / E * (G * (L - x) * np.sin(2 * D.beta * x) - Izz_along(D, x)) / Izz_along(D, x) ** 2]
+
     ends = [solve_ivp(f, (0, L), [0, 0, c], rtol=1e-11, atol=1e-20, method="DOP853").y[:, -1] for c in (0.0, 1.0)]
     c = -ends[0][2] / (ends[1][2] - ends[0][2])
     tip = ends[0][0] + c * (ends[1][0] - ends[0][0])

@@ -17,9 +17,8 @@ from __future__ import annotations
 
 import re
 import sys
-from pathlib import Path
 
-from drillcore import catalogue, thesis
+from drillcore import catalogue
 from drillcore.catalogue import (DIFFERS_EXPLAINED, DIFFERS_UNEXPLAINED, NOT_CHECKED, NOT_COMPARED,
                                  NOT_REPRODUCIBLE, PENDING, REPRODUCED)
 from drillcore.report import fmt, project_root

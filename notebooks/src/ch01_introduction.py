@@ -42,8 +42,7 @@ import matplotlib.patches as mpatches
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 import numpy as np
 
-import drillcore
-from drillcore import Drill, plotting, report, section
+from drillcore import plotting, report, section
 from drillcore.params import MM, section_inertias, to_deg
 
 plotting.use_style()

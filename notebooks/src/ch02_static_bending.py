@@ -43,10 +43,8 @@ import math
 
 import matplotlib
 import numpy as np
-import scipy
 
-import drillcore
-from drillcore import Drill, plotting, report, section, static, thesis
+from drillcore import plotting, report, section, static, thesis
 from drillcore.params import MM, section_inertias, to_deg
 
 plotting.use_style()

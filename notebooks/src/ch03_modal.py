@@ -64,8 +64,7 @@ import math
 
 import numpy as np
 
-import drillcore
-from drillcore import Drill, modal, plotting, report, static, thesis, twisted
+from drillcore import modal, plotting, report, static, thesis, twisted
 from drillcore.params import MM, section_inertias, to_deg
 
 plotting.use_style()

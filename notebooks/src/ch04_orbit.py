@@ -86,7 +86,6 @@ import matplotlib
 import matplotlib.pyplot as plt
 import numpy as np
 
-import drillcore
 from drillcore import orbit, plotting, report, thesis, torsion
 from drillcore.orbit import OrbitParams
 from drillcore.params import MM, section_inertias
@@ -118,7 +117,7 @@ for name, v, lo, hi in (("rpm", rpm, thesis.value("T4.1-N", 0), thesis.value("T4
                         ("lam", lam, thesis.value("T4.1-lambda", 0), thesis.value("T4.1-lambda", 1))):
     if not lo <= v <= hi:
         warnings.warn(f"{name} = {v:g} is outside {lo:g}-{hi:g} (Table 4.1 / the range the model was exercised "
-                      "over): the orbits are computed, but the thesis says nothing about them")
+                      "over): the orbits are computed, but the thesis says nothing about them", stacklevel=1)
 
 # %% [markdown]
 # ## Section 4.5 — the simulation parameters, derived
@@ -719,7 +718,7 @@ if figures_mode:   # cases = "single": the one orbit above instead
 
     S_draw = 0.8                     # displacement S drawn exaggerated [mm]
     psi = S_draw / (D / 2)           # eq 4.1: S = r psi
-    fig, ax = plotting.figure("4.4", note=wrap(f"lip line turned by psi = S/r about E1 (eq 4.1); S drawn exaggerated"),
+    fig, ax = plotting.figure("4.4", note=wrap("lip line turned by psi = S/r about E1 (eq 4.1); S drawn exaggerated"),
                               figsize=(5.4, 4.6))
     ax.plot([-D / 2, D / 2], [0, 0], color="0.6", lw=2, ls="--", label="undisplaced")
     E1 = np.array([-D / 2, 0.0])
@@ -930,8 +929,8 @@ if figures_mode:   # cases = "single": the one orbit above instead
     claims["4.6.6.3 centre wanders at 18000-25000 rpm (offset > 0.1 um, start-up included)"] = bool(all(
         g(mid[N], "offset_max_um") > 0.1 for N in (18000.0, 20000.0, 25000.0)))
     print(f"3-lobe amplitude [um] vs F {[0.2, 0.5, 1.0, 1.5, 2.0, 3.0]}: " + ", ".join(f"{v:.4f}" for v in a3F))
-    print(f"3-lobe amplitude [um] vs lambda 1..5: " + ", ".join(f"{v:.4f}" for v in a3L))
-    print(f"RON [um] vs F at lambda = 3 (0.4, 0.7, 1.0 N): " + ", ".join(f"{v:.4f}" for v in ronC))
+    print("3-lobe amplitude [um] vs lambda 1..5: " + ", ".join(f"{v:.4f}" for v in a3L))
+    print("RON [um] vs F at lambda = 3 (0.4, 0.7, 1.0 N): " + ", ".join(f"{v:.4f}" for v in ronC))
     print(f"polygonality at 100/300/500/1000 rpm: max {poly_low:.3f}; 3000: {g(mid[3000.0], 'polygonality'):.3f}, "
           f"6000: {g(mid[6000.0], 'polygonality'):.3f}")
     for N in (10000.0,) + hi_speeds:

@@ -56,8 +56,7 @@ import re
 import matplotlib
 import numpy as np
 
-import drillcore
-from drillcore import Drill, plotting, report, thesis, torsion
+from drillcore import plotting, report, thesis, torsion
 from drillcore.params import GPA, MM
 
 plotting.use_style()

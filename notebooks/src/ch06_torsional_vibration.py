@@ -78,12 +78,10 @@ run = runs.start("ch06_torsional_vibration", globals())   # checks every paramet
 # %%
 import math
 
-import matplotlib
 import matplotlib.patches as mpatches
 import numpy as np
 
-import drillcore
-from drillcore import Drill, orbit, plotting, report, thesis, torsion
+from drillcore import orbit, plotting, report, thesis, torsion
 from drillcore.params import MM, rpm_to_rad_s, section_inertias
 
 plotting.use_style()

@@ -94,7 +94,8 @@ def differs_from_thesis(rec_):
         same = (v == p.default) if not isinstance(p.default, float) else (
             isinstance(v, (int, float)) and not isinstance(v, bool) and float(v) == p.default)
         if not same:
-            show = (lambda x: f"{x:g}" if isinstance(x, (int, float)) and not isinstance(x, bool) else repr(x))
+            def show(x):
+                return f"{x:g}" if isinstance(x, (int, float)) and not isinstance(x, bool) else repr(x)
             out.append(f"{p.name} {show(v)} (thesis {show(p.default)})")
     return ", ".join(out)
 

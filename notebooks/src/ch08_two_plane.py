@@ -69,8 +69,7 @@ import warnings
 
 import numpy as np
 
-import drillcore
-from drillcore import Drill, modal, orbit, plotting, report, section, static, thesis, torsion
+from drillcore import Drill, modal, orbit, plotting, report, static, thesis, torsion
 from drillcore import twisted as tw
 from drillcore.params import MM, section_inertias, to_deg
 
@@ -567,7 +566,7 @@ print(f"over the root phase (2.5 deg steps): single-plane K_d {Kd_one_range.min(
 rec.set("Kd_range_over_phase_N_per_m", {"single-plane": [Kd_one_range.min(), Kd_one_range.max()],
                                         "two-plane": [Kd_two_range.min(), Kd_two_range.max()]})
 rec.set("single_plane_f1_range_over_phase_Hz", [f1_one_range.min(), f1_one_range.max()])
-print(f"the thesis's omega_n = 333 Hz (eq 4.45) used a mass it does not state (chapter 3); Table 4.1 rounds it to 2000 rad/s")
+print("the thesis's omega_n = 333 Hz (eq 4.45) used a mass it does not state (chapter 3); Table 4.1 rounds it to 2000 rad/s")
 
 # %% [markdown]
 # ### The orbit case rerun

@@ -285,7 +285,8 @@ for name, (a, k, wn, r_lip) in sets.items():
         holes[f"{name} | F = {F:g} N"] = m
         if F == orbit_force_N:
             orbits[name] = (p, res)
-        nm = (lambda v: f"{1e9 * v:13.4f}" if v is not None else f"{'-':>13s}")
+        def nm(v):
+            return f"{1e9 * v:13.4f}" if v is not None else f"{'-':>13s}"
         print(f"{(name if run.compare or name != 'Table 4.1' else 'thesis drill, T4.1'):<26s} {F:5.2f} {m['f0']:8.5f} "
               f"{m['max_r']:8.4f} {m['contact_fraction']:7.4f} {str(m['lobes']):>5s} {nm(m['oversize_m'])} "
               f"{nm(m['ron_mz_m'])[2:]} {nm(m['lobe_amplitude_m'])}")
