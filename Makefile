@@ -38,7 +38,9 @@ report: $(STAMP)  ## regenerate REPRODUCTION.md from build/results (needs `make 
 notebooks: $(STAMP)  ## rebuild notebooks from notebooks/src and re-execute them in place (committed outputs)
 	$(PY) tools/nb.py refresh
 
-test: figures  ## unit tests, checks on the figures and results, the docs site in a browser, nbval on the committed notebooks
+test: figures  ## lint, unit tests, checks on the figures and results, the docs site in a browser, nbval on the committed notebooks
+	$(VENV)/bin/ruff check
+	$(VENV)/bin/ruff format --check
 	$(PY) tools/nb.py check
 	$(PY) tools/docs.py
 	DRILLCORE_REQUIRE_RESULTS=1 $(PY) -m pytest tests

@@ -1,4 +1,5 @@
 """Shared timing helper for the benchmark scripts (each is run as `python benchmarks/bench_<topic>.py`)."""
+
 import statistics
 import time
 

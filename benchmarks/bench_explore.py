@@ -6,6 +6,7 @@ One redraw = compute the view (drillcore.explore.drill_view / orbit_view) and dr
 axes with an Agg render, as the notebook does on every slider change (the widget's own display round
 trip is not included). Median of 5 after a warm-up (the numba kernel compiles on the first orbit).
 """
+
 import math
 
 import matplotlib
@@ -37,14 +38,29 @@ def redraw_orbit(params):
 
 
 def main():
-    cases = [(f"drill P = {p:g} mm, L = {L:g} mm, Phi = {ph:g} deg",
-              lambda p=p, L=L, ph=ph: redraw_drill(Drill(pitch=p * MM, length=L * MM), ph))
-             for p, L, ph in ((56, 96, 0), (30, 200, 45), (200, 20, 90))]
-    cases += [(f"orbit {rpm:g} rpm, F = {F:g} N, lambda = {lam:g}, delta = {d:g} mm",
-               lambda rpm=rpm, F=F, lam=lam, d=d: redraw_orbit(
-                   OrbitParams.from_thesis_units(rpm=rpm, force_N=F, lam=lam, delta_mm=d)))
-              for rpm, F, lam, d in ((100, 1, 1, 0.04), (100, 10, 5, 0.01), (1000, 1, 3, 0.04),
-                                     (8000, 1, 1, 0.04), (14000, 2, 1, 0.04), (25000, 1, 1, 0.2))]
+    cases = [
+        (
+            f"drill P = {p:g} mm, L = {L:g} mm, Phi = {ph:g} deg",
+            lambda p=p, L=L, ph=ph: redraw_drill(Drill(pitch=p * MM, length=L * MM), ph),
+        )
+        for p, L, ph in ((56, 96, 0), (30, 200, 45), (200, 20, 90))
+    ]
+    cases += [
+        (
+            f"orbit {rpm:g} rpm, F = {F:g} N, lambda = {lam:g}, delta = {d:g} mm",
+            lambda rpm=rpm, F=F, lam=lam, d=d: redraw_orbit(
+                OrbitParams.from_thesis_units(rpm=rpm, force_N=F, lam=lam, delta_mm=d)
+            ),
+        )
+        for rpm, F, lam, d in (
+            (100, 1, 1, 0.04),
+            (100, 10, 5, 0.01),
+            (1000, 1, 3, 0.04),
+            (8000, 1, 1, 0.04),
+            (14000, 2, 1, 0.04),
+            (25000, 1, 1, 0.2),
+        )
+    ]
     print(f"{'slider state':<52s} {'redraw [ms]':>11s}  goal < {GOAL_S * 1e3:.0f} ms")
     worst = 0.0
     for name, fn in cases:

@@ -5,6 +5,7 @@ under a second; the table shows the error against a 640-element reference beside
 BLAS threading matters for these small dense matrices on a shared machine: the thread
 setting is printed.
 """
+
 import os
 
 import numpy as np
@@ -18,15 +19,20 @@ from _timing import best_of  # noqa: E402  (benchmarks/ is on sys.path when run 
 def main():
     d = Drill(length=100 * MM)
     m = d.mass_per_length()
-    print(f"OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS', 'unset')}, "
-          f"OMP_NUM_THREADS={os.environ.get('OMP_NUM_THREADS', 'unset')}")
+    print(
+        f"OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS', 'unset')}, "
+        f"OMP_NUM_THREADS={os.environ.get('OMP_NUM_THREADS', 'unset')}"
+    )
     ref = modal.natural_frequencies(d, m, 2, n_elements=640)
     print("\neigen route, thesis drill (L = 100 mm, P = 56 mm, strip mass): f1, f2")
     print(f"{'stiffness':>12s} {'elements':>9s} {'time [ms]':>10s} {'f1 rel err':>11s} {'f2 rel err':>11s}")
     for stiffness, meshes in (("flexibility", (20, 40, None, 160, 320)), ("cubic", (40, 80, 160, 320))):
         for ne in meshes:
-            t, f = best_of(lambda ne=ne, stiffness=stiffness: modal.natural_frequencies(d, m, 2, n_elements=ne,
-                                                                                       stiffness=stiffness))
+            t, f = best_of(
+                lambda ne=ne, stiffness=stiffness: modal.natural_frequencies(
+                    d, m, 2, n_elements=ne, stiffness=stiffness
+                )
+            )
             e = np.abs(f / ref - 1)
             label = "default" if ne is None else str(ne)
             print(f"{stiffness:>12s} {label:>9s} {1e3 * t:10.2f} {e[0]:11.1e} {e[1]:11.1e}")

@@ -19,7 +19,7 @@ from drillcore.orbit import OrbitParams, compiled_available, rhs_4_40, simulate,
 from _timing import fastest_of  # noqa: E402  (benchmarks/ is on sys.path when run as a script)
 
 TARGET = 1e-6
-LADDER = [10.0 ** (-k / 2) for k in range(10, 27)]   # 1e-5 ... 1e-13 in half decades
+LADDER = [10.0 ** (-k / 2) for k in range(10, 27)]  # 1e-5 ... 1e-13 in half decades
 
 
 def err_of(x, y, ref):
@@ -43,8 +43,9 @@ class _Sol:
 
 
 def rk45(p, tau_end, t_out, rtol):
-    sol = solve_ivp(rhs_4_40(p), (0.0, tau_end), [0.0, 0.0, 0.0, 0.0], method="RK45", rtol=rtol,
-                    atol=rtol, dense_output=True)
+    sol = solve_ivp(
+        rhs_4_40(p), (0.0, tau_end), [0.0, 0.0, 0.0, 0.0], method="RK45", rtol=rtol, atol=rtol, dense_output=True
+    )
     out = _Sol(sol, t_out)
     return out, out.steps
 
@@ -69,13 +70,17 @@ def main():
         b = loosest(rk45, p, tau_end, t_out, ref, lambda s: (s.y[0], s.y[1]))
         print(f"{case:<22s} {'solve_ivp RK45 (Heaviside)':<28s} {b[0]:8.0e} {b[1]:9.4f} {b[2]:8d} {b[3]:9.1e}")
         a = loosest(ours, p, tau_end, t_out, ref, lambda r: (r.x, r.y))
-        print(f"{'':<22s} {'orbit.simulate (Python)':<28s} {a[0]:8.0e} {a[1]:9.4f} {a[2]:8d} {a[3]:9.1e}"
-              f"   RK45/ours {b[1] / a[1]:5.1f}x")
+        print(
+            f"{'':<22s} {'orbit.simulate (Python)':<28s} {a[0]:8.0e} {a[1]:9.4f} {a[2]:8d} {a[3]:9.1e}"
+            f"   RK45/ours {b[1] / a[1]:5.1f}x"
+        )
         if compiled_available():
-            simulate(p, 1.0, compiled=True)          # compile (or load the cache) outside the timing
+            simulate(p, 1.0, compiled=True)  # compile (or load the cache) outside the timing
             c = loosest(ours_compiled, p, tau_end, t_out, ref, lambda r: (r.x, r.y))
-            print(f"{'':<22s} {'orbit.simulate (numba kernel)':<28s} {c[0]:8.0e} {c[1]:9.4f} {c[2]:8d} {c[3]:9.1e}"
-                  f"   RK45/ours {b[1] / c[1]:5.1f}x")
+            print(
+                f"{'':<22s} {'orbit.simulate (numba kernel)':<28s} {c[0]:8.0e} {c[1]:9.4f} {c[2]:8d} {c[3]:9.1e}"
+                f"   RK45/ours {b[1] / c[1]:5.1f}x"
+            )
         else:
             print(f"{'':<22s} (numba, a dependency, cannot be imported: the compiled kernel is not timed)")
 

@@ -3,6 +3,7 @@ of drillcore.torsion against scipy's Radau, each at the loosest setting that rea
 for the half-sine model (reference: Radau at rtol 1e-11) and the bilinear one (reference: the closed form,
 whose stiffness jumps make Radau resolve the ringing after every switch). Plain script: `make bench` runs it
 and prints a small table."""
+
 import math
 
 import numpy as np
@@ -27,13 +28,17 @@ def timed(args, **kw):
 print(f"{'model':<10s} {'method':<7s} {'settings':<28s} {'steps':>7s} {'time [s]':>9s} {'max err':>8s}")
 for model in ("half-sine", "bilinear"):
     args = (3 * 2 * math.pi / W, T, 0.5, W, KT, KC, J, C, model)
-    ref = (torsion.simulate(*args, method="radau", rtol=1e-11, steps_per_rev=2000) if model == "half-sine"
-           else torsion.simulate_exact(*args))
+    ref = (
+        torsion.simulate(*args, method="radau", rtol=1e-11, steps_per_rev=2000)
+        if model == "half-sine"
+        else torsion.simulate_exact(*args)
+    )
     scale = np.max(np.abs(ref.theta))
     rows = []
-    for label, settings in (("magnus", [dict(step_factor=s) for s in (8.0, 4.0, 2.0, 1.0, 0.5)]),
-                            ("radau", [dict(method="radau", rtol=r, steps_per_rev=s)
-                                       for r in (1e-5, 1e-6, 1e-7, 1e-8) for s in (50, 400)])):
+    for label, settings in (
+        ("magnus", [dict(step_factor=s) for s in (8.0, 4.0, 2.0, 1.0, 0.5)]),
+        ("radau", [dict(method="radau", rtol=r, steps_per_rev=s) for r in (1e-5, 1e-6, 1e-7, 1e-8) for s in (50, 400)]),
+    ):
         for kw in settings:
             r, dt = timed(args, **kw)
             err = float(np.max(np.abs(r.theta - ref.theta)) / scale)

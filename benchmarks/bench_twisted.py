@@ -19,10 +19,15 @@ def main():
     exact = tw.tip_displacement(d, 0.3, method="closed")
     print("statics, thesis drill, phase 0.3 rad: tip displacement (along, across)")
     print(f"{'route':<34s} {'time [ms]':>10s} {'max rel err':>12s}")
-    for label, fn in (("quadrature", lambda: tw.tip_displacement(d, 0.3)),
-                      ("solve_bvp (vector BVP)", lambda: tw.tip_displacement(d, 0.3, method="bvp")),
-                      ("closed form", lambda: tw.tip_displacement(d, 0.3, method="closed")),
-                      ("181 phases, vectorised quadrature", lambda: tw.tip_displacement_vs_phase(d, 0.3 + np.linspace(0, np.pi, 181))[0])):
+    for label, fn in (
+        ("quadrature", lambda: tw.tip_displacement(d, 0.3)),
+        ("solve_bvp (vector BVP)", lambda: tw.tip_displacement(d, 0.3, method="bvp")),
+        ("closed form", lambda: tw.tip_displacement(d, 0.3, method="closed")),
+        (
+            "181 phases, vectorised quadrature",
+            lambda: tw.tip_displacement_vs_phase(d, 0.3 + np.linspace(0, np.pi, 181))[0],
+        ),
+    ):
         t, u = best_of(fn)
         print(f"{label:<34s} {1e3 * t:10.2f} {np.abs(u - exact).max() / abs(exact[0]):12.1e}")
 
@@ -30,10 +35,15 @@ def main():
     print("\nvibration, thesis drill: first four two-plane frequencies")
     print(f"{'route':<34s} {'time [ms]':>10s} {'max rel err':>12s}")
     cases = [(f"FE, {ne} elements", lambda ne=ne: tw.natural_frequencies(d, m, 4, n_elements=ne)) for ne in (48, 96)]
-    cases += [(f"FE, default ({tw.default_elements(d)} elements)", lambda: tw.natural_frequencies(d, m, 4)),
-              (f"FE, {2 * tw.default_elements(d)} elements", lambda: tw.natural_frequencies(d, m, 4, n_elements=2 * tw.default_elements(d))),
-              ("Legendre-Ritz, default terms", lambda: tw.natural_frequencies(d, m, 4, method="ritz")),
-              ("shooting (determinant sweep)", lambda: tw.natural_frequencies(d, m, 4, method="shooting"))]
+    cases += [
+        (f"FE, default ({tw.default_elements(d)} elements)", lambda: tw.natural_frequencies(d, m, 4)),
+        (
+            f"FE, {2 * tw.default_elements(d)} elements",
+            lambda: tw.natural_frequencies(d, m, 4, n_elements=2 * tw.default_elements(d)),
+        ),
+        ("Legendre-Ritz, default terms", lambda: tw.natural_frequencies(d, m, 4, method="ritz")),
+        ("shooting (determinant sweep)", lambda: tw.natural_frequencies(d, m, 4, method="shooting")),
+    ]
     for label, fn in cases:
         t, f = best_of(fn, repeat=3)
         print(f"{label:<34s} {1e3 * t:10.2f} {np.abs(f / ref - 1).max():12.1e}")

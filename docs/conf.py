@@ -6,6 +6,7 @@ file is read from docs/ with ``sphinx-build -c docs``. Nothing is executed: the 
 with the outputs they were committed with (``nb_execution_mode = "off"``). The site works offline:
 MathJax is served from the site itself (copied from the sphinx-mathjax-offline package).
 """
+
 from __future__ import annotations
 
 import importlib.util
@@ -24,10 +25,10 @@ copyright = "drillcore contributors"
 release = version = drillcore.__version__
 
 extensions = [
-    "myst_nb",                      # Markdown pages and the executed notebooks (also loads myst_parser)
+    "myst_nb",  # Markdown pages and the executed notebooks (also loads myst_parser)
     "sphinx.ext.autodoc",
     "sphinx.ext.autosummary",
-    "sphinx.ext.napoleon",          # numpy-style "Parameters / Returns" sections
+    "sphinx.ext.napoleon",  # numpy-style "Parameters / Returns" sections
     "sphinx.ext.mathjax",
 ]
 templates_path = ["_templates"]
@@ -48,7 +49,7 @@ myst_enable_extensions = ["dollarmath", "amsmath", "colon_fence"]
 myst_dmath_double_inline = True
 
 # --- API reference -------------------------------------------------------------------------------
-autosummary_generate = False        # tools/docs.py writes the API pages (one per module)
+autosummary_generate = False  # tools/docs.py writes the API pages (one per module)
 autodoc_default_options = {"members": True, "undoc-members": True, "show-inheritance": True}
 autodoc_member_order = "bysource"
 autodoc_typehints = "description"
@@ -56,7 +57,7 @@ autodoc_preserve_defaults = True
 napoleon_numpy_docstring = True
 napoleon_google_docstring = False
 napoleon_use_rtype = False
-napoleon_use_ivar = True            # "Attributes" as a field list: dataclass fields are documented once
+napoleon_use_ivar = True  # "Attributes" as a field list: dataclass fields are documented once
 
 # --- HTML ----------------------------------------------------------------------------------------
 html_theme = "pydata_sphinx_theme"
@@ -64,8 +65,12 @@ html_title = "drillcore"
 html_favicon = "_static/favicon.svg"
 html_static_path: list[str] = []
 # the gallery's figures and thumbnails: tools/docs.py puts them in <source>/_extra (a path relative to docs/)
-html_extra_path = [os.path.relpath(Path(os.environ.get("DRILLCORE_DOCS_SRC", _ROOT / "build" / "docs" / "src")) / "_extra",
-                                   Path(__file__).resolve().parent)]
+html_extra_path = [
+    os.path.relpath(
+        Path(os.environ.get("DRILLCORE_DOCS_SRC", _ROOT / "build" / "docs" / "src")) / "_extra",
+        Path(__file__).resolve().parent,
+    )
+]
 html_show_sourcelink = False
 html_copy_source = False
 html_last_updated_fmt = None
@@ -95,7 +100,7 @@ def _copy_mathjax(app, exc):
     shutil.rmtree(dst, ignore_errors=True)
     dst.mkdir(parents=True)
     shutil.copy2(src / "tex-chtml.js", dst / "tex-chtml.js")
-    for sub in ("input/tex/extensions", "output/chtml/fonts/woff-v2", "ui", "a11y"):   # what tex-chtml.js loads
+    for sub in ("input/tex/extensions", "output/chtml/fonts/woff-v2", "ui", "a11y"):  # what tex-chtml.js loads
         if (src / sub).is_dir():
             shutil.copytree(src / sub, dst / sub)
 
@@ -116,7 +121,7 @@ def _escape_bars(line: str) -> str:
 def plain_text_docstring(lines: list[str]) -> list[str]:
     """The docstring's lines as reStructuredText that reads as the plain text was meant."""
     out: list[str] = []
-    literal_base = None          # the indentation that ends the current literal block
+    literal_base = None  # the indentation that ends the current literal block
     last_indent, last_text, blank = 0, "", True
     for line in lines:
         text = line.strip()
@@ -145,4 +150,4 @@ def _process_docstring(app, what, name, obj, options, lines):
 
 def setup(app):
     app.connect("build-finished", _copy_mathjax)
-    app.connect("autodoc-process-docstring", _process_docstring, priority=400)   # napoleon runs at 500
+    app.connect("autodoc-process-docstring", _process_docstring, priority=400)  # napoleon runs at 500

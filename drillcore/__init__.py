@@ -16,14 +16,29 @@ Subjected to Cutting Loads", one module per physical model, in SI units.
     report    results records (build/results/*.json) and thesis checks
     thesis    the thesis's figure list and stated numbers (package data)
 """
+
 from importlib import import_module
 
 from .params import Drill, THESIS_DRILL  # noqa: F401
 
 __version__ = "0.1.0"
 
-_SUBMODULES = ("section", "static", "modal", "orbit", "torsion", "twisted", "fluted", "explore", "numerics",
-               "params", "plotting", "report", "runs", "thesis")
+_SUBMODULES = (
+    "section",
+    "static",
+    "modal",
+    "orbit",
+    "torsion",
+    "twisted",
+    "fluted",
+    "explore",
+    "numerics",
+    "params",
+    "plotting",
+    "report",
+    "runs",
+    "thesis",
+)
 __all__ = ["Drill", "THESIS_DRILL", *_SUBMODULES]
 
 

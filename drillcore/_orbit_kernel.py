@@ -7,6 +7,7 @@ compiled, ~7x in pure Python). The Python loop in orbit.py is the fallback, used
 imported (then :func:`available` is False), and the reference this kernel is tested against:
 tests/test_orbit.py requires the two to agree to rounding.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -48,8 +49,9 @@ def _poly(F, k, x):
     return y
 
 
-def _contact(t, z, v, t_end, tol, r_limit, h, par, rec_t, rec_h, rec_z, rec_v, rec_Fz, rec_Fv, rec_t1,
-             A, C, B, E3, E5, D):
+def _contact(
+    t, z, v, t_end, tol, r_limit, h, par, rec_t, rec_h, rec_z, rec_v, rec_Fz, rec_Fv, rec_t1, A, C, B, E3, E5, D
+):
     """Integrate in contact. Returns (t, z, v, status, h, n_rec, n_acc, n_rej).
 
     status: 0 end, 1 exit (r = 1), 2 unbounded, 3 record buffer full (call again to continue).

@@ -22,6 +22,7 @@ discrepancy log (``discrepancies/chNN.md``) and gives every ``numbers.tsv``
 entry a status — see :func:`number_rows` — for ``tools/report.py``, the
 chapter-7 scorecard and the tests.
 """
+
 from __future__ import annotations
 
 import json
@@ -32,18 +33,55 @@ from pathlib import Path
 from . import thesis
 from .report import figures_dir, project_root, results_dir
 
-__all__ = ["THESIS_KINDS", "BEYOND", "MANIFEST", "CHAPTERS", "CHAPTER_TITLES", "Entry", "notebooks_src",
-           "notebook_stems", "chapters_of", "chapter_notebook", "manifest", "writers", "entries",
-           "by_number", "number_from_file", "written", "shown_instead", "ChapterFigures", "chapter_figures",
-           "load_results", "missing_results", "Item", "discrepancy_files", "discrepancy_items", "mentions",
-           "references", "explaining_items", "REPRODUCED", "DIFFERS_EXPLAINED", "DIFFERS_UNEXPLAINED",
-           "NOT_REPRODUCIBLE", "NOT_COMPARED", "NOT_CHECKED", "PENDING", "STATUSES", "Check", "NumberRow",
-           "all_checks", "number_rows", "other_checks", "ChapterScore", "scorecard"]
+__all__ = [
+    "THESIS_KINDS",
+    "BEYOND",
+    "MANIFEST",
+    "CHAPTERS",
+    "CHAPTER_TITLES",
+    "Entry",
+    "notebooks_src",
+    "notebook_stems",
+    "chapters_of",
+    "chapter_notebook",
+    "manifest",
+    "writers",
+    "entries",
+    "by_number",
+    "number_from_file",
+    "written",
+    "shown_instead",
+    "ChapterFigures",
+    "chapter_figures",
+    "load_results",
+    "missing_results",
+    "Item",
+    "discrepancy_files",
+    "discrepancy_items",
+    "mentions",
+    "references",
+    "explaining_items",
+    "REPRODUCED",
+    "DIFFERS_EXPLAINED",
+    "DIFFERS_UNEXPLAINED",
+    "NOT_REPRODUCIBLE",
+    "NOT_COMPARED",
+    "NOT_CHECKED",
+    "PENDING",
+    "STATUSES",
+    "Check",
+    "NumberRow",
+    "all_checks",
+    "number_rows",
+    "other_checks",
+    "ChapterScore",
+    "scorecard",
+]
 
 THESIS_KINDS = ("computed", "schematic", "reconstructed", "external")
 BEYOND = "beyond"
 MANIFEST = "manifest.json"
-CHAPTERS = tuple(range(1, 9))          # 1-7 the thesis, 8 the beyond-the-thesis notebook
+CHAPTERS = tuple(range(1, 9))  # 1-7 the thesis, 8 the beyond-the-thesis notebook
 CHAPTER_TITLES = {
     1: "Introduction",
     2: "Static bending of the twisted drill",
@@ -63,15 +101,15 @@ _STEM = re.compile(r"^ch(\d{2})((?:_\d{2})*)_")
 class Entry:
     """One catalogued figure."""
 
-    number: str          #: '2.18', '4.85.1', or a beyond-the-thesis id 'B8.1'
+    number: str  #: '2.18', '4.85.1', or a beyond-the-thesis id 'B8.1'
     chapter: int
-    kind: str            #: computed | schematic | reconstructed | external | beyond
+    kind: str  #: computed | schematic | reconstructed | external | beyond
     caption: str
-    notes: str           #: the parameters it is drawn at (figures.tsv notes)
-    notebook: str        #: notebook stem that draws it ('' while its chapter has no notebook)
-    reason: str = ""     #: external figures: why it cannot be reproduced
-    instead: str = ""    #: external figures: what we show instead
-    shown: tuple = ()    #: external figures: the numbers of our figures that show it instead
+    notes: str  #: the parameters it is drawn at (figures.tsv notes)
+    notebook: str  #: notebook stem that draws it ('' while its chapter has no notebook)
+    reason: str = ""  #: external figures: why it cannot be reproduced
+    instead: str = ""  #: external figures: what we show instead
+    shown: tuple = ()  #: external figures: the numbers of our figures that show it instead
 
     @property
     def file(self) -> str:
@@ -161,8 +199,19 @@ def entries(figdir: Path | None = None) -> list[Entry]:
     for num, row in thesis.figures().items():
         ch = _chapter(row["chapter"], f"figures.tsv {num}")
         e = ext.get(num, {})
-        out.append(Entry(num, ch, row["kind"], row["caption"], row.get("notes") or "", notebook(num, ch),
-                         e.get("reason", ""), e.get("instead", ""), tuple((e.get("shown") or "").split())))
+        out.append(
+            Entry(
+                num,
+                ch,
+                row["kind"],
+                row["caption"],
+                row.get("notes") or "",
+                notebook(num, ch),
+                e.get("reason", ""),
+                e.get("instead", ""),
+                tuple((e.get("shown") or "").split()),
+            )
+        )
     for row in thesis.read_tsv("extra_figures.tsv"):
         num = row["figure"]
         ch = _chapter(row["chapter"], f"extra_figures.tsv {num}")
@@ -198,12 +247,12 @@ class ChapterFigures:
 
     chapter: int
     notebooks: list[str]
-    thesis: int = 0              #: thesis figures in the chapter
-    reproducible: int = 0        #: of which computed / schematic / reconstructed
-    written: int = 0             #: reproducible ones whose file exists
+    thesis: int = 0  #: thesis figures in the chapter
+    reproducible: int = 0  #: of which computed / schematic / reconstructed
+    written: int = 0  #: reproducible ones whose file exists
     external: int = 0
-    external_shown: int = 0      #: external ones for which we draw a counterpart (see shown_instead)
-    beyond: int = 0              #: beyond-the-thesis figures registered
+    external_shown: int = 0  #: external ones for which we draw a counterpart (see shown_instead)
+    beyond: int = 0  #: beyond-the-thesis figures registered
     beyond_written: int = 0
     missing: list[str] = field(default_factory=list)
 
@@ -253,7 +302,7 @@ class Item:
     """One ``###`` item of a chapter's discrepancy log."""
 
     chapter: int
-    file: str            #: 'discrepancies/ch02.md'
+    file: str  #: 'discrepancies/ch02.md'
     heading: str
     body: str
 
@@ -315,7 +364,7 @@ def references(row: dict) -> tuple[set[str], set[str], set[str]]:
     figs = set(_FIG_REF.findall(text))
     m = re.fullmatch(r"fig(\d+\.\d+(?:\.\d+)?)", nid)
     if m:
-        figs = {m.group(1)}            # its own figure ("as fig2.6" in its conditions is not a reference)
+        figs = {m.group(1)}  # its own figure ("as fig2.6" in its conditions is not a reference)
     if re.fullmatch(r"\d+\.\d+", nid):
         eqs.add(nid)
     secs = {row["section"]} if re.fullmatch(r"\d+(?:\.\d+)+", row.get("section") or "") else set()
@@ -358,8 +407,7 @@ NOT_REPRODUCIBLE = "not reproducible"
 NOT_COMPARED = "not compared"
 NOT_CHECKED = "not checked"
 PENDING = "pending"
-STATUSES = (REPRODUCED, DIFFERS_EXPLAINED, NOT_REPRODUCIBLE, DIFFERS_UNEXPLAINED, NOT_COMPARED,
-            NOT_CHECKED, PENDING)
+STATUSES = (REPRODUCED, DIFFERS_EXPLAINED, NOT_REPRODUCIBLE, DIFFERS_UNEXPLAINED, NOT_COMPARED, NOT_CHECKED, PENDING)
 
 
 @dataclass(frozen=True)
@@ -386,7 +434,7 @@ class NumberRow:
     unit: str
     checks: list[Check]
     status: str
-    why: list[Item]          #: discrepancy items naming it
+    why: list[Item]  #: discrepancy items naming it
 
 
 def _section_chapter(section: str) -> int:
@@ -410,9 +458,18 @@ def _check(stem: str, key: str, c: dict) -> Check:
             return None if v is None else float(v)
         except (TypeError, ValueError):
             return None
+
     ok = c.get("ok")
-    return Check(stem, key, num("ours"), num("thesis"), num("rel_err"), num("rtol"),
-                 None if ok is None else bool(ok), bool(c.get("skipped")))
+    return Check(
+        stem,
+        key,
+        num("ours"),
+        num("thesis"),
+        num("rel_err"),
+        num("rtol"),
+        None if ok is None else bool(ok),
+        bool(c.get("skipped")),
+    )
 
 
 def number_rows(results: dict[str, dict] | None = None, items: list[Item] | None = None) -> list[NumberRow]:
@@ -451,8 +508,7 @@ def number_rows(results: dict[str, dict] | None = None, items: list[Item] | None
             status = NOT_REPRODUCIBLE
         else:
             status = NOT_CHECKED
-        rows.append(NumberRow(nid, ch, row["section"], row["quantity"], row["value"], row["unit"],
-                              checks, status, why))
+        rows.append(NumberRow(nid, ch, row["section"], row["quantity"], row["value"], row["unit"], checks, status, why))
     return rows
 
 
@@ -467,7 +523,7 @@ def other_checks(results: dict[str, dict]) -> list[Check]:
 class ChapterScore:
     chapter: int
     figures: ChapterFigures
-    numbers: dict[str, int]      #: status -> count of numbers.tsv ids of this chapter
+    numbers: dict[str, int]  #: status -> count of numbers.tsv ids of this chapter
     results_present: list[str]
     results_missing: list[str]
 

@@ -13,6 +13,7 @@ ipywidgets front end that calls it on every slider change:
 figure in place. Run headless (papermill), a notebook shows the default state only: the views draw
 without ipywidgets. Each redraw is timed by ``benchmarks/bench_explore.py`` (goal: under 0.3 s).
 """
+
 from __future__ import annotations
 
 import math
@@ -26,8 +27,18 @@ from . import orbit, plotting, static
 from .params import MM, Drill
 from .orbit import OrbitParams
 
-__all__ = ["DrillView", "OrbitView", "drill_view", "orbit_view", "draw_drill", "draw_orbit",
-           "drill_explorer", "orbit_explorer", "ORBIT_SETTLE_REVOLUTIONS", "ORBIT_MIN_TAU"]
+__all__ = [
+    "DrillView",
+    "OrbitView",
+    "drill_view",
+    "orbit_view",
+    "draw_drill",
+    "draw_orbit",
+    "drill_explorer",
+    "orbit_explorer",
+    "ORBIT_SETTLE_REVOLUTIONS",
+    "ORBIT_MIN_TAU",
+]
 
 #: revolutions simulated before the one whose hole is drawn (the ch04 figures use 2 revolutions at 100 rpm)
 ORBIT_SETTLE_REVOLUTIONS = 2
@@ -63,8 +74,10 @@ def draw_drill(view: DrillView, ax) -> None:
     ax.set_ylabel("deflection y [mm]")
     d = view.drill
     pitch = "untwisted" if not d.twisted else f"P = {d.pitch / MM:.4g} mm"
-    ax.set_title(f"L = {d.length / MM:.4g} mm, {pitch}, Phi = {math.degrees(view.phase):.4g} deg: "
-                 f"tip deflection {view.tip / MM * 1e3:.4f} um")
+    ax.set_title(
+        f"L = {d.length / MM:.4g} mm, {pitch}, Phi = {math.degrees(view.phase):.4g} deg: "
+        f"tip deflection {view.tip / MM * 1e3:.4f} um"
+    )
 
 
 @dataclass(frozen=True)
@@ -83,7 +96,7 @@ def orbit_view(params: OrbitParams, radius: float = 6.5e-3) -> OrbitView:
     """Simulate ``params`` for :data:`ORBIT_SETTLE_REVOLUTIONS` + 1 revolutions (at least
     :data:`ORBIT_MIN_TAU`) and measure the hole cut over the last revolution by lips of ``radius`` [m]."""
     tau_end = max((ORBIT_SETTLE_REVOLUTIONS + 1) * params.tau_per_rev, ORBIT_MIN_TAU)
-    with warnings.catch_warnings():      # an orbit that leaves the hole is shown as such (draw_orbit says so)
+    with warnings.catch_warnings():  # an orbit that leaves the hole is shown as such (draw_orbit says so)
         warnings.simplefilter("ignore", orbit.UnboundedOrbitWarning)
         res = orbit.simulate(params, tau_end, n_out=3001, tol=1e-8)
     profile = metrics = None
@@ -111,8 +124,11 @@ def draw_orbit(view: OrbitView, axes) -> None:
     ax.set_title(p.label(), fontsize=8)
     axh.clear()
     if view.profile is None:
-        why = (f"the orbit left the hole at tau = {res.tau_stop:.4g}" if not res.bounded
-               else "less than one revolution simulated")
+        why = (
+            f"the orbit left the hole at tau = {res.tau_stop:.4g}"
+            if not res.bounded
+            else "less than one revolution simulated"
+        )
         axh.text(0.5, 0.5, f"no hole profile:\n{why}", ha="center", va="center", transform=axh.transAxes)
         axh.set_axis_off()
         return
@@ -121,8 +137,11 @@ def draw_orbit(view: OrbitView, axes) -> None:
     axh.plot(np.degrees(view.profile.theta), view.profile.deviation * 1e6, color="tab:orange")
     axh.set_xlabel("polar angle [deg]")
     axh.set_ylabel("hole radius - R [um]")
-    axh.set_title(f"{m['lobes']} lobes, out of round {m['ron_mz'] * 1e6:.3f} um (min. zone), "
-                  f"centre offset {m['offset'] * 1e6:.3f} um", fontsize=8)
+    axh.set_title(
+        f"{m['lobes']} lobes, out of round {m['ron_mz'] * 1e6:.3f} um (min. zone), "
+        f"centre offset {m['offset'] * 1e6:.3f} um",
+        fontsize=8,
+    )
 
 
 def _figure(ncols: int, width: float):
@@ -132,9 +151,16 @@ def _figure(ncols: int, width: float):
 
 
 def _slider(widgets, description, value, lo, hi, step):
-    return widgets.FloatSlider(value=value, min=lo, max=hi, step=step, description=description,
-                               continuous_update=False, readout_format=".4g",
-                               style={"description_width": "initial"})
+    return widgets.FloatSlider(
+        value=value,
+        min=lo,
+        max=hi,
+        step=step,
+        description=description,
+        continuous_update=False,
+        readout_format=".4g",
+        style={"description_width": "initial"},
+    )
 
 
 def drill_explorer(drill: Drill | None = None, phase_deg: float = 0.0, force_N: float = 1.0):

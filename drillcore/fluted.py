@@ -68,6 +68,7 @@ run any chapter notebook on it), :func:`chapter4_parameters` (section 4.5's K_d,
 single-plane or two-plane model), :func:`orbit_hole` (one chapter-4 orbit and its hole metrics) and
 :func:`web_sweep` (properties against web / D).
 """
+
 from __future__ import annotations
 
 import functools
@@ -79,11 +80,29 @@ import numpy as np
 from .params import GPA, MM, Drill, require_finite, require_positive
 
 __all__ = [
-    "FLUTES", "DEFAULT_MESH_SIZE", "DEFAULT_POINT_ANGLE", "THESIS_HELIX_ANGLE", "THESIS_WEB_RATIO",
-    "DIN338_FLUTE_LENGTH_MM", "SectionProperties", "section_polygon", "section_properties",
-    "polygon_properties", "semicircular_flute", "pretwist_stiffening", "drill_from_section",
-    "KtRow", "KtTable", "predict_torsion_tests", "SECTIONS", "MODELS", "SectionDrill", "section_drill",
-    "chapter4_parameters", "orbit_hole", "web_sweep",
+    "FLUTES",
+    "DEFAULT_MESH_SIZE",
+    "DEFAULT_POINT_ANGLE",
+    "THESIS_HELIX_ANGLE",
+    "THESIS_WEB_RATIO",
+    "DIN338_FLUTE_LENGTH_MM",
+    "SectionProperties",
+    "section_polygon",
+    "section_properties",
+    "polygon_properties",
+    "semicircular_flute",
+    "pretwist_stiffening",
+    "drill_from_section",
+    "KtRow",
+    "KtTable",
+    "predict_torsion_tests",
+    "SECTIONS",
+    "MODELS",
+    "SectionDrill",
+    "section_drill",
+    "chapter4_parameters",
+    "orbit_hole",
+    "web_sweep",
 ]
 
 FLUTES = ("circular", "straight-lip")
@@ -102,6 +121,7 @@ DIN338_FLUTE_LENGTH_MM = {10.5: 87.0, 11.0: 94.0, 12.0: 101.0, 13.0: 101.0}
 
 
 # --- geometry (unit diameter) ------------------------------------------------------------------
+
 
 def semicircular_flute(diameter: float, web: float) -> tuple[float, float]:
     """(r_f, c): radius and centre offset of the "semicircular" circular flute (module docstring)."""
@@ -123,13 +143,13 @@ def _circular_half(w, seg, flute_radius):
     c = w + rf
     if c + rf <= R:
         raise ValueError(f"flute_radius must let the flute reach the rim (> {(R - w) / 2:.6g} D), got {rf:.6g} D")
-    ys = (rf**2 - R**2 - c**2) / (2.0 * c)          # flute 1 meets the rim at y = ys (flute 2 at -ys)
+    ys = (rf**2 - R**2 - c**2) / (2.0 * c)  # flute 1 meets the rim at y = ys (flute 2 at -ys)
     if abs(ys) >= R:
         raise ValueError(f"flute_radius {rf:.6g} D leaves no land: the flutes cut the section apart")
     xs = math.sqrt(R**2 - ys**2)
     a = math.atan2(ys, xs)
     land = _arc(R, a, -a, seg)
-    te = math.atan2(xs, c + ys)                      # flute 2 arc: (rf sin t, c - rf cos t), t: te -> -te
+    te = math.atan2(xs, c + ys)  # flute 2 arc: (rf sin t, c - rf cos t), t: te -> -te
     n = max(4, int(math.ceil(2 * te * rf / seg)))
     t = np.linspace(te, -te, n + 1)
     flute = np.column_stack([rf * np.sin(t), c - rf * np.cos(t)])
@@ -142,14 +162,16 @@ def _straight_lip_half(w, seg, point_angle, helix_angle):
     k = math.tan(helix_angle) / (R * math.tan(0.5 * point_angle))
     xo = math.sqrt(R**2 - w**2)
     if math.pi / 2 - math.asin(w / R) - k * xo <= 0.0:
-        raise ValueError(f"helix_angle {helix_angle!r} rad is too large for point_angle {point_angle!r} rad "
-                         "with this web: the straight-lip flute closes (no land left)")
+        raise ValueError(
+            f"helix_angle {helix_angle!r} rad is too large for point_angle {point_angle!r} rad "
+            "with this web: the straight-lip flute closes (no land left)"
+        )
     n = max(16, int(math.ceil(2.0 * xo / seg)))
     x = xo * (np.linspace(0.0, 1.0, n + 1))
     r = np.sqrt(x**2 + w**2)
-    th_l = -np.arcsin(w / r) + k * (xo - x)          # lip side, from the flute bottom (x = 0) to the rim
+    th_l = -np.arcsin(w / r) + k * (xo - x)  # lip side, from the flute bottom (x = 0) to the rim
     th_w = th_l[0]
-    th_h = 2.0 * th_w - th_l                          # heel side (mirror)
+    th_h = 2.0 * th_w - th_l  # heel side (mirror)
     # flute 2 = flute 1 turned by pi; walk: rim land from flute 1's lip corner to flute 2's heel corner,
     # down flute 2's heel side, up its lip side
     land = _arc(R, th_l[-1], th_h[-1] + math.pi, seg)
@@ -177,12 +199,15 @@ def _unit_polygon(flute, web_ratio, geom, mesh_size):
         half = _circular_half(w, seg, geom.get("flute_radius"))
     else:
         half = _straight_lip_half(w, seg, geom["point_angle"], geom["helix_angle"])
-    pts = np.vstack([half, -half])                   # point symmetry about the axis
+    pts = np.vstack([half, -half])  # point symmetry about the axis
     poly = shapely.Polygon(pts)
     if not poly.is_valid or poly.area <= 0:
-        raise ValueError(f"web {web_ratio:.6g} D with flute={flute!r} {geom}: the flutes cut the section apart "
-                         "or cross each other")
-    return shapely.orient_polygons(poly) if hasattr(shapely, "orient_polygons") else shapely.geometry.polygon.orient(poly)
+        raise ValueError(
+            f"web {web_ratio:.6g} D with flute={flute!r} {geom}: the flutes cut the section apart or cross each other"
+        )
+    return (
+        shapely.orient_polygons(poly) if hasattr(shapely, "orient_polygons") else shapely.geometry.polygon.orient(poly)
+    )
 
 
 def _normalise(diameter, web, flute, geometry):
@@ -206,11 +231,13 @@ def _normalise(diameter, web, flute, geometry):
     return D, b / D, g
 
 
-def section_polygon(diameter: float, web: float, flute: str = "circular", mesh_size: float = DEFAULT_MESH_SIZE,
-                    **geometry):
+def section_polygon(
+    diameter: float, web: float, flute: str = "circular", mesh_size: float = DEFAULT_MESH_SIZE, **geometry
+):
     """The section (shapely Polygon, metres, origin on the axis, x along the lips); see the module docstring."""
     D, br, g = _normalise(diameter, web, flute, geometry)
     import shapely.affinity
+
     return shapely.affinity.scale(_unit_polygon(flute, br, g, mesh_size), D, D, origin=(0, 0))
 
 
@@ -219,8 +246,17 @@ def section_polygon(diameter: float, web: float, flute: str = "circular", mesh_s
 # Dunavant degree-5 rule on the reference triangle (area coordinates, weights summing to 1)
 _A1, _B1 = 0.059715871789770, 0.470142064105115
 _A2, _B2 = 0.797426985353087, 0.101286507323456
-_QP = np.array([[1 / 3, 1 / 3, 1 / 3], [_A1, _B1, _B1], [_B1, _A1, _B1], [_B1, _B1, _A1],
-                [_A2, _B2, _B2], [_B2, _A2, _B2], [_B2, _B2, _A2]])
+_QP = np.array(
+    [
+        [1 / 3, 1 / 3, 1 / 3],
+        [_A1, _B1, _B1],
+        [_B1, _A1, _B1],
+        [_B1, _B1, _A1],
+        [_A2, _B2, _B2],
+        [_B2, _A2, _B2],
+        [_B2, _B2, _A2],
+    ]
+)
 _QW = np.array([0.225] + [0.132394152788506] * 3 + [0.125939180544827] * 3)
 
 
@@ -228,22 +264,22 @@ _QW = np.array([0.225] + [0.132394152788506] * 3 + [0.125939180544827] * 3)
 class SectionProperties:
     """Properties of a drill section (SI). Second moments about the centroid; x along the lips."""
 
-    diameter: float             #: D [m]
-    web: float                  #: b [m]
-    flute: str                  #: "circular", "straight-lip" or "polygon"
-    geometry: tuple             #: the flute parameters used, ((name, value), ...) (SI)
-    area: float                 #: A [m^2]
-    centroid: tuple             #: (x, y) [m] (0 by point symmetry)
-    Ixx: float                  #: int y^2 dA [m^4] (about the lip direction)
-    Iyy: float                  #: int x^2 dA [m^4]
-    Ixy: float                  #: int x y dA [m^4]
-    I_min: float                #: minimum principal second moment [m^4] (the thesis's I_zz)
-    I_max: float                #: maximum principal second moment [m^4] (the thesis's I_yy)
-    principal_angle: float      #: lip direction -> minimum principal axis [rad], in (-pi/2, pi/2]
-    J: float                    #: St Venant torsion constant [m^4] (FE warping analysis)
-    mesh_size: float            #: largest element edge / D used
-    n_elements: int             #: 6-node triangles in the mesh
-    polygon: object = field(compare=False, repr=False)      #: shapely Polygon [m]
+    diameter: float  #: D [m]
+    web: float  #: b [m]
+    flute: str  #: "circular", "straight-lip" or "polygon"
+    geometry: tuple  #: the flute parameters used, ((name, value), ...) (SI)
+    area: float  #: A [m^2]
+    centroid: tuple  #: (x, y) [m] (0 by point symmetry)
+    Ixx: float  #: int y^2 dA [m^4] (about the lip direction)
+    Iyy: float  #: int x^2 dA [m^4]
+    Ixy: float  #: int x y dA [m^4]
+    I_min: float  #: minimum principal second moment [m^4] (the thesis's I_zz)
+    I_max: float  #: maximum principal second moment [m^4] (the thesis's I_yy)
+    principal_angle: float  #: lip direction -> minimum principal axis [rad], in (-pi/2, pi/2]
+    J: float  #: St Venant torsion constant [m^4] (FE warping analysis)
+    mesh_size: float  #: largest element edge / D used
+    n_elements: int  #: 6-node triangles in the mesh
+    polygon: object = field(compare=False, repr=False)  #: shapely Polygon [m]
     _qp: tuple = field(compare=False, repr=False, default=())  # (x, y, w) quadrature over the mesh [m, m^2]
 
     @property
@@ -268,11 +304,17 @@ class SectionProperties:
         R = 0.5 * self.diameter / MM
         cx, cy = self.centroid[0] / MM, self.centroid[1] / MM
         for a, ls, name in ((self.principal_angle, "-", "I_min"), (self.principal_angle + math.pi / 2, "--", "I_max")):
-            ax.plot([cx - 1.1 * R * math.cos(a), cx + 1.1 * R * math.cos(a)],
-                    [cy - 1.1 * R * math.sin(a), cy + 1.1 * R * math.sin(a)], ls, color=axes_color, lw=1)
+            ax.plot(
+                [cx - 1.1 * R * math.cos(a), cx + 1.1 * R * math.cos(a)],
+                [cy - 1.1 * R * math.sin(a), cy + 1.1 * R * math.sin(a)],
+                ls,
+                color=axes_color,
+                lw=1,
+            )
             if label:
-                ax.annotate(name, (cx + 1.12 * R * math.cos(a), cy + 1.12 * R * math.sin(a)), color=axes_color,
-                            fontsize=8)
+                ax.annotate(
+                    name, (cx + 1.12 * R * math.cos(a), cy + 1.12 * R * math.sin(a)), color=axes_color, fontsize=8
+                )
         if self.flute != "polygon":
             w, xo = 0.5 * self.web / MM, math.sqrt(R**2 - (0.5 * self.web / MM) ** 2)
             ax.plot([0, xo], [-w, -w], color="C0", lw=2)
@@ -297,7 +339,7 @@ def _fe(poly, mesh_size, scale):
     cx, cy = (float(v) for v in sec.get_c())
     ixx, iyy, ixy = (float(v) for v in sec.get_ic())
     J = float(sec.get_j())
-    M = np.array([[ixx, -ixy], [-ixy, iyy]])         # I about direction u = u^T M u
+    M = np.array([[ixx, -ixy], [-ixy, iyy]])  # I about direction u = u^T M u
     vals, vecs = np.linalg.eigh(M)
     u = vecs[:, 0]
     ang = math.atan2(u[1], u[0])
@@ -306,16 +348,28 @@ def _fe(poly, mesh_size, scale):
     elif ang > math.pi / 2:
         ang -= math.pi
     if abs(vals[1] - vals[0]) <= 1e-9 * vals[1]:
-        ang = 0.0                                    # isotropic (disc): any axis is principal
+        ang = 0.0  # isotropic (disc): any axis is principal
     verts = np.asarray(sec.mesh["vertices"], dtype=float)
     tri = np.asarray(sec.mesh["triangles"], dtype=int)[:, :3]
-    P = verts[tri]                                   # (n, 3, 2) straight-sided triangles
-    area = 0.5 * np.abs((P[:, 1, 0] - P[:, 0, 0]) * (P[:, 2, 1] - P[:, 0, 1])
-                        - (P[:, 2, 0] - P[:, 0, 0]) * (P[:, 1, 1] - P[:, 0, 1]))
+    P = verts[tri]  # (n, 3, 2) straight-sided triangles
+    area = 0.5 * np.abs(
+        (P[:, 1, 0] - P[:, 0, 0]) * (P[:, 2, 1] - P[:, 0, 1]) - (P[:, 2, 0] - P[:, 0, 0]) * (P[:, 1, 1] - P[:, 0, 1])
+    )
     q = np.einsum("qk,nkd->nqd", _QP, P)
     qp = (q[..., 0].ravel(), q[..., 1].ravel(), (area[:, None] * _QW[None, :]).ravel())
-    return dict(area=A, centroid=(cx, cy), Ixx=ixx, Iyy=iyy, Ixy=ixy, I_min=float(vals[0]), I_max=float(vals[1]),
-                principal_angle=float(ang), J=J, n_elements=int(tri.shape[0]), _qp=qp)
+    return dict(
+        area=A,
+        centroid=(cx, cy),
+        Ixx=ixx,
+        Iyy=iyy,
+        Ixy=ixy,
+        I_min=float(vals[0]),
+        I_max=float(vals[1]),
+        principal_angle=float(ang),
+        J=J,
+        n_elements=int(tri.shape[0]),
+        _qp=qp,
+    )
 
 
 @functools.lru_cache(maxsize=128)
@@ -324,8 +378,9 @@ def _unit_properties(flute, web_ratio, geom_items, mesh_size):
     return poly, _fe(poly, mesh_size, 1.0)
 
 
-def section_properties(diameter: float, web: float, flute: str = "circular", mesh_size: float = DEFAULT_MESH_SIZE,
-                       **geometry) -> SectionProperties:
+def section_properties(
+    diameter: float, web: float, flute: str = "circular", mesh_size: float = DEFAULT_MESH_SIZE, **geometry
+) -> SectionProperties:
     """Properties of the two-flute section of diameter ``diameter`` [m], web ``web`` [m].
 
     ``flute="circular"`` (optional ``flute_radius`` [m]) or ``"straight-lip"`` (``point_angle``, default
@@ -341,12 +396,28 @@ def section_properties(diameter: float, web: float, flute: str = "circular", mes
     key = tuple(sorted((k, round(v, 12)) for k, v in g.items()))
     poly, r = _unit_properties(flute, round(br, 12), key, round(mesh_size, 12))
     import shapely.affinity
+
     x, y, wq = r["_qp"]
     geom_si = tuple((k, v * D if k == "flute_radius" else v) for k, v in key)
-    return SectionProperties(D, br * D, flute, geom_si, r["area"] * D**2, (r["centroid"][0] * D, r["centroid"][1] * D),
-                             r["Ixx"] * D**4, r["Iyy"] * D**4, r["Ixy"] * D**4, r["I_min"] * D**4, r["I_max"] * D**4,
-                             r["principal_angle"], r["J"] * D**4, mesh_size, r["n_elements"],
-                             shapely.affinity.scale(poly, D, D, origin=(0, 0)), (x * D, y * D, wq * D**2))
+    return SectionProperties(
+        D,
+        br * D,
+        flute,
+        geom_si,
+        r["area"] * D**2,
+        (r["centroid"][0] * D, r["centroid"][1] * D),
+        r["Ixx"] * D**4,
+        r["Iyy"] * D**4,
+        r["Ixy"] * D**4,
+        r["I_min"] * D**4,
+        r["I_max"] * D**4,
+        r["principal_angle"],
+        r["J"] * D**4,
+        mesh_size,
+        r["n_elements"],
+        shapely.affinity.scale(poly, D, D, origin=(0, 0)),
+        (x * D, y * D, wq * D**2),
+    )
 
 
 def polygon_properties(polygon, mesh_size: float = DEFAULT_MESH_SIZE) -> SectionProperties:
@@ -361,9 +432,25 @@ def polygon_properties(polygon, mesh_size: float = DEFAULT_MESH_SIZE) -> Section
     if not polygon.is_valid or polygon.area <= 0:
         raise ValueError("polygon must be a valid polygon of positive area")
     r = _fe(polygon, mesh_size, scale)
-    return SectionProperties(scale, min(x1 - x0, y1 - y0), "polygon", (), r["area"], r["centroid"], r["Ixx"],
-                             r["Iyy"], r["Ixy"], r["I_min"], r["I_max"], r["principal_angle"], r["J"], mesh_size,
-                             r["n_elements"], polygon, r["_qp"])
+    return SectionProperties(
+        scale,
+        min(x1 - x0, y1 - y0),
+        "polygon",
+        (),
+        r["area"],
+        r["centroid"],
+        r["Ixx"],
+        r["Iyy"],
+        r["Ixy"],
+        r["I_min"],
+        r["I_max"],
+        r["principal_angle"],
+        r["J"],
+        mesh_size,
+        r["n_elements"],
+        polygon,
+        r["_qp"],
+    )
 
 
 # --- beyond the section: pre-twist, a Drill, the measured torsional stiffness -----------------
@@ -397,8 +484,15 @@ def pretwist_stiffening(section: SectionProperties, pitch: float, E: float, mode
     return E * beta**2 * (m4 - m2**2 / m0)
 
 
-def drill_from_section(diameter_mm: float, web_mm: float, length_mm: float, pitch_mm: float, E_GPa: float = 210.0,
-                       flute: str = "circular", **geometry) -> Drill:
+def drill_from_section(
+    diameter_mm: float,
+    web_mm: float,
+    length_mm: float,
+    pitch_mm: float,
+    E_GPa: float = 210.0,
+    flute: str = "circular",
+    **geometry,
+) -> Drill:
     """A :class:`drillcore.params.Drill` whose I_zz = I_min, I_yy = I_max come from the fluted section.
 
     Thesis units in (mm, GPa). For ``flute="straight-lip"`` the helix angle defaults to the pitch's,
@@ -410,8 +504,15 @@ def drill_from_section(diameter_mm: float, web_mm: float, length_mm: float, pitc
     if flute == "straight-lip" and "helix_angle" not in geometry:
         geometry["helix_angle"] = 0.0 if math.isinf(P) else math.atan(math.pi * D / abs(P * MM))
     s = section_properties(D, require_positive("web_mm", web_mm) * MM, flute, **geometry)
-    return Drill(diameter=D, length=require_positive("length_mm", length_mm) * MM, pitch=P * MM, web=s.web,
-                 E=require_positive("E_GPa", E_GPa) * GPA, Izz=s.I_min, Iyy=s.I_max)
+    return Drill(
+        diameter=D,
+        length=require_positive("length_mm", length_mm) * MM,
+        pitch=P * MM,
+        web=s.web,
+        E=require_positive("E_GPa", E_GPa) * GPA,
+        Izz=s.I_min,
+        Iyy=s.I_max,
+    )
 
 
 @dataclass(frozen=True)
@@ -423,11 +524,11 @@ class KtRow:
     web_mm: float
     test_length_mm: float
     pitch_mm: float
-    J: float                    #: St Venant torsion constant [m^4]
-    kt_saint_venant: float      #: G J / L [N m/rad]
-    kt_pretwist: float          #: the pre-twist gain / L [N m/rad]
-    kt_predicted: float         #: (G J + gain) / L [N m/rad]
-    kt_measured: float          #: section 5.2, cutting direction [N m/rad]
+    J: float  #: St Venant torsion constant [m^4]
+    kt_saint_venant: float  #: G J / L [N m/rad]
+    kt_pretwist: float  #: the pre-twist gain / L [N m/rad]
+    kt_predicted: float  #: (G J + gain) / L [N m/rad]
+    kt_measured: float  #: section 5.2, cutting direction [N m/rad]
 
     @property
     def ratio(self) -> float:
@@ -462,15 +563,23 @@ class KtTable:
     def exponent(self, flute: str, which: str = "predicted") -> float:
         """n of the log-log fit K_t ~ D^n of the predicted (or measured) stiffnesses of one flute form."""
         from .torsion import power_law_fit
+
         rows = self.for_flute(flute)
         k = [r.kt_predicted if which == "predicted" else r.kt_measured for r in rows]
         return power_law_fit([r.diameter_mm for r in rows], k).exponent
 
 
-def predict_torsion_tests(flutes=FLUTES, web_ratio: float = THESIS_WEB_RATIO, test_length_mm=None,
-                          helix_angle: float = THESIS_HELIX_ANGLE, point_angle: float = DEFAULT_POINT_ANGLE,
-                          E_GPa: float = 210.0, nu: float = 0.3, pretwist: str = "small-twist",
-                          mesh_size: float = DEFAULT_MESH_SIZE) -> KtTable:
+def predict_torsion_tests(
+    flutes=FLUTES,
+    web_ratio: float = THESIS_WEB_RATIO,
+    test_length_mm=None,
+    helix_angle: float = THESIS_HELIX_ANGLE,
+    point_angle: float = DEFAULT_POINT_ANGLE,
+    E_GPa: float = 210.0,
+    nu: float = 0.3,
+    pretwist: str = "small-twist",
+    mesh_size: float = DEFAULT_MESH_SIZE,
+) -> KtTable:
     """K_t = (G J + pre-twist gain) / L_test of the four drills of section 5.2, against their cutting-direction K_t.
 
     Assumptions, none fitted to the measurement: web b = ``web_ratio`` D (the thesis's 2 mm / 13 mm);
@@ -501,8 +610,20 @@ def predict_torsion_tests(flutes=FLUTES, web_ratio: float = THESIS_WEB_RATIO, te
             g = dict(point_angle=point_angle, helix_angle=helix_angle) if flute == "straight-lip" else {}
             s = section_properties(D, br * D, flute, mesh_size=mesh_size, **g)
             gain = pretwist_stiffening(s, P, E, pretwist)
-            rows.append(KtRow(t.diameter_mm, flute, br * D / MM, L / MM, P / MM, s.J, G * s.J / L, gain / L,
-                              (G * s.J + gain) / L, t.stiffness))
+            rows.append(
+                KtRow(
+                    t.diameter_mm,
+                    flute,
+                    br * D / MM,
+                    L / MM,
+                    P / MM,
+                    s.J,
+                    G * s.J / L,
+                    gain / L,
+                    (G * s.J + gain) / L,
+                    t.stiffness,
+                )
+            )
     return KtTable(tuple(rows), br, float(helix_angle), float(point_angle), float(nu), E, pretwist)
 
 
@@ -527,9 +648,9 @@ class SectionDrill:
 
     section: str
     drill: Drill
-    properties: SectionProperties | None     #: None for the strip
-    density: float                           #: [kg/m^3]
-    mass_per_length: float                   #: [kg/m]
+    properties: SectionProperties | None  #: None for the strip
+    density: float  #: [kg/m^3]
+    mass_per_length: float  #: [kg/m]
 
     @property
     def equivalent_density(self) -> float:
@@ -539,13 +660,23 @@ class SectionDrill:
     def run_flags(self) -> str:
         """The papermill flags that run any chapter notebook on this section (``-p Izz_m4 .. -p Iyy_m4 ..
         -p density_kg_m3 ..``; the last makes the chapters' mass per length density D b equal to rho A)."""
-        return (f"-p Izz_m4 {self.drill.Izz:.6e} -p Iyy_m4 {self.drill.Iyy:.6e} "
-                f"-p density_kg_m3 {self.equivalent_density:.6g}")
+        return (
+            f"-p Izz_m4 {self.drill.Izz:.6e} -p Iyy_m4 {self.drill.Iyy:.6e} "
+            f"-p density_kg_m3 {self.equivalent_density:.6g}"
+        )
 
 
-def section_drill(section: str, diameter_mm: float = 13.0, web_mm: float = 2.0, length_mm: float = 96.0,
-                  pitch_mm: float = 56.0, E_GPa: float = 210.0, point_angle_deg: float = 118.0,
-                  density_kg_m3: float = 7850.0, mesh_size: float = DEFAULT_MESH_SIZE) -> SectionDrill:
+def section_drill(
+    section: str,
+    diameter_mm: float = 13.0,
+    web_mm: float = 2.0,
+    length_mm: float = 96.0,
+    pitch_mm: float = 56.0,
+    E_GPa: float = 210.0,
+    point_angle_deg: float = 118.0,
+    density_kg_m3: float = 7850.0,
+    mesh_size: float = DEFAULT_MESH_SIZE,
+) -> SectionDrill:
     """The drill (thesis units in) with the ``section`` of :data:`SECTIONS` (see :class:`SectionDrill`).
 
     The straight-lip flute takes the helix angle of the pitch, tan psi = pi D / |P| (0 untwisted), and
@@ -598,8 +729,17 @@ def chapter4_parameters(sd: SectionDrill, kt: float, model: str = "single-plane"
     return out
 
 
-def orbit_hole(alpha: float, k: float, omega_n: float, radius: float, rpm: float = 100.0, force: float = 0.2,
-               lam: float = 1.0, revolutions: float = 2.0, lip_angle: float = math.pi / 2):
+def orbit_hole(
+    alpha: float,
+    k: float,
+    omega_n: float,
+    radius: float,
+    rpm: float = 100.0,
+    force: float = 0.2,
+    lam: float = 1.0,
+    revolutions: float = 2.0,
+    lip_angle: float = math.pi / 2,
+):
     """One chapter-4 orbit (eqs 4.40/4.41, the rest of Table 4.1: xi, delta, mu) and the hole of its last
     full revolution, cut by lips of ``radius`` [m] at ``lip_angle`` from the force (section 4.2).
 
@@ -614,23 +754,34 @@ def orbit_hole(alpha: float, k: float, omega_n: float, radius: float, rpm: float
 
     p = orbit.OrbitParams(rpm=rpm, force=force, lam=lam, alpha=alpha, k=k, omega_n=omega_n)
     with warnings.catch_warnings():
-        warnings.simplefilter("ignore", orbit.UnboundedOrbitWarning)      # reported by "bounded"
+        warnings.simplefilter("ignore", orbit.UnboundedOrbitWarning)  # reported by "bounded"
         res = orbit.simulate(p, require_positive("revolutions", revolutions) * p.tau_per_rev)
-    m = {"f0": p.f0, "max_r": float(res.r.max()), "contact_fraction": float(res.contact_fraction()),
-         "bounded": bool(res.bounded)}
+    m = {
+        "f0": p.f0,
+        "max_r": float(res.r.max()),
+        "contact_fraction": float(res.contact_fraction()),
+        "bounded": bool(res.bounded),
+    }
     revs = orbit.revolutions(res)
     keys = ("lobes", "oversize_m", "ron_mz_m", "ron_lsc_m", "lobe_amplitude_m", "offset_m")
     if not revs:
         m.update(dict.fromkeys(keys))
         return p, res, m
     hm = orbit.hole_metrics(orbit.hole_profile(res, *revs[-1], radius=radius, lip_angle=lip_angle))
-    m.update(zip(keys, (hm["lobes"], hm["mean_deviation"], hm["ron_mz"], hm["ron_lsc"], hm["lobe_amplitude"],
-                        hm["offset"])))
+    m.update(
+        zip(keys, (hm["lobes"], hm["mean_deviation"], hm["ron_mz"], hm["ron_lsc"], hm["lobe_amplitude"], hm["offset"]))
+    )
     return p, res, m
 
 
-def web_sweep(diameter: float, web_ratios, flutes=FLUTES, point_angle: float = DEFAULT_POINT_ANGLE,
-              helix_angle: float = THESIS_HELIX_ANGLE, mesh_size: float = DEFAULT_MESH_SIZE) -> dict:
+def web_sweep(
+    diameter: float,
+    web_ratios,
+    flutes=FLUTES,
+    point_angle: float = DEFAULT_POINT_ANGLE,
+    helix_angle: float = THESIS_HELIX_ANGLE,
+    mesh_size: float = DEFAULT_MESH_SIZE,
+) -> dict:
     """Section properties against web / D: {"strip" and each flute: {"area", "I_min", "I_max", "J": arrays}}.
 
     The strip's are the D x b rectangle's closed forms (D b^3/12, b D^3/12, the series torsion constant
@@ -643,8 +794,15 @@ def web_sweep(diameter: float, web_ratios, flutes=FLUTES, point_angle: float = D
     if q.ndim != 1 or q.size == 0 or not np.all((q > 0) & (q < 1)):
         raise ValueError(f"web_ratios must be a 1-D list of web / D in (0, 1), got {web_ratios!r}")
     b = q * D
-    out = {"web_ratio": q, "strip": {"area": D * b, "I_min": D * b**3 / 12, "I_max": b * D**3 / 12,
-                                     "J": np.array([rect_torsion_constant(D, x) for x in b])}}
+    out = {
+        "web_ratio": q,
+        "strip": {
+            "area": D * b,
+            "I_min": D * b**3 / 12,
+            "I_max": b * D**3 / 12,
+            "J": np.array([rect_torsion_constant(D, x) for x in b]),
+        },
+    }
     for fl in flutes:
         g = dict(point_angle=point_angle, helix_angle=helix_angle) if fl == "straight-lip" else {}
         ss = [section_properties(D, x, fl, mesh_size=mesh_size, **g) for x in b]

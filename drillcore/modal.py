@@ -61,6 +61,7 @@ Sign convention as :mod:`drillcore.static`: a positive force pushes the tip
 down, so the static (omega -> 0) tip response of a unit force is negative
 and equals :func:`drillcore.static.tip_deflection`.
 """
+
 from __future__ import annotations
 
 import math
@@ -76,13 +77,38 @@ from .section import Izz_along, dIzz_dx, orientation
 from .numerics import gauss_legendre
 from .static import panel_count
 
-__all__ = ["STIFFNESS_FORMS", "RESPONSE_METHODS", "ELEMENTS_PER_MODE", "ELEMENTS_PER_HALF_PITCH", "MAX_ELEMENTS",
-           "MAX_MODES", "SHOOT_RTOL", "cantilever_beta_L", "uniform_cantilever_shape",
-           "uniform_cantilever_frequencies", "Segment", "Modes", "cantilever_modes", "modes",
-           "natural_frequencies", "first_natural_frequency_rad_s", "mode_shapes", "mass_for_frequency",
-           "scaled_drill", "characteristic_determinant", "PRINTED_FORMS", "printed_eq39_determinant",
-           "printed_eq39_resonances", "harmonic_tip_response", "harmonic_response", "resonance_mode_shape",
-           "refine_peaks", "refine_peak", "Sweep", "harmonic_sweep"]
+__all__ = [
+    "STIFFNESS_FORMS",
+    "RESPONSE_METHODS",
+    "ELEMENTS_PER_MODE",
+    "ELEMENTS_PER_HALF_PITCH",
+    "MAX_ELEMENTS",
+    "MAX_MODES",
+    "SHOOT_RTOL",
+    "cantilever_beta_L",
+    "uniform_cantilever_shape",
+    "uniform_cantilever_frequencies",
+    "Segment",
+    "Modes",
+    "cantilever_modes",
+    "modes",
+    "natural_frequencies",
+    "first_natural_frequency_rad_s",
+    "mode_shapes",
+    "mass_for_frequency",
+    "scaled_drill",
+    "characteristic_determinant",
+    "PRINTED_FORMS",
+    "printed_eq39_determinant",
+    "printed_eq39_resonances",
+    "harmonic_tip_response",
+    "harmonic_response",
+    "resonance_mode_shape",
+    "refine_peaks",
+    "refine_peak",
+    "Sweep",
+    "harmonic_sweep",
+]
 
 STIFFNESS_FORMS = ("flexibility", "cubic")
 RESPONSE_METHODS = ("shooting", "bvp")
@@ -114,8 +140,9 @@ def cantilever_beta_L(n_modes: int = 3) -> np.ndarray:
     def f(b):
         return math.cos(b) + 1.0 / math.cosh(b)
 
-    return np.array([brentq(f, max((k - 1) * math.pi, 0.1), k * math.pi, xtol=1e-15, rtol=1e-15)
-                     for k in range(1, n + 1)])
+    return np.array(
+        [brentq(f, max((k - 1) * math.pi, 0.1), k * math.pi, xtol=1e-15, rtol=1e-15) for k in range(1, n + 1)]
+    )
 
 
 def uniform_cantilever_shape(beta_L: float, xi) -> np.ndarray:
@@ -184,10 +211,12 @@ def _check_segments(segments) -> tuple:
 def _default_elements(segments, n_modes: int) -> int:
     """ELEMENTS_PER_MODE per mode (at least two modes' worth), and enough for every half pitch."""
     total = sum(s.length for s in segments)
-    half_pitches = max([total / (abs(s.drill.pitch) / 2.0) for s in segments
-                        if s.drill is not None and s.drill.twisted] or [0.0])
-    return min(MAX_ELEMENTS, max(ELEMENTS_PER_MODE * max(2, n_modes),
-                                 int(math.ceil(ELEMENTS_PER_HALF_PITCH * half_pitches))))
+    half_pitches = max(
+        [total / (abs(s.drill.pitch) / 2.0) for s in segments if s.drill is not None and s.drill.twisted] or [0.0]
+    )
+    return min(
+        MAX_ELEMENTS, max(ELEMENTS_PER_MODE * max(2, n_modes), int(math.ceil(ELEMENTS_PER_HALF_PITCH * half_pitches)))
+    )
 
 
 def _mesh(segments, n_elements: int):
@@ -200,11 +229,11 @@ def _element_integrals(segments, counts, Lt, EI0):
     """Per element, a_k = int_e (xi_e - s)^k r(s) ds for k = 0, 1, 2 (xi = x / Lt, r = EI0 / EI)."""
     h_all, a_all, m_all = [], [], []
     for seg, ne in zip(segments, counts):
-        h = seg.length / ne                      # physical element length
+        h = seg.length / ne  # physical element length
         s, w = gauss_legendre(0.0, h, seg.panels(h))
         starts = h * np.arange(ne)[:, None]
-        r = EI0 / seg.bending_stiffness(starts + s[None, :])   # (ne, q)
-        d = (h - s)[None, :] / Lt                # (xi_end - xi) in dimensionless units
+        r = EI0 / seg.bending_stiffness(starts + s[None, :])  # (ne, q)
+        d = (h - s)[None, :] / Lt  # (xi_end - xi) in dimensionless units
         wr = (w / Lt)[None, :] * r
         a_all.append(np.stack([wr.sum(1), (wr * d).sum(1), (wr * d * d).sum(1)], axis=1))
         h_all.append(np.full(ne, h / Lt))
@@ -243,13 +272,17 @@ def _flexibility_matrix(h, a):
 def _mass_matrix(h, mt):
     """Consistent Hermite-cubic mass matrix of the free nodes, DOFs [w_1..w_N, theta_1..theta_N]."""
     n = h.size
-    M = np.zeros((2 * n + 2, 2 * n + 2))      # local order (w0, t0, w1, t1, ...), clamp included
+    M = np.zeros((2 * n + 2, 2 * n + 2))  # local order (w0, t0, w1, t1, ...), clamp included
     for e in range(n):
         he, c = h[e], mt[e] * h[e] / 420.0
-        me = c * np.array([[156, 22 * he, 54, -13 * he],
-                           [22 * he, 4 * he**2, 13 * he, -3 * he**2],
-                           [54, 13 * he, 156, -22 * he],
-                           [-13 * he, -3 * he**2, -22 * he, 4 * he**2]])
+        me = c * np.array(
+            [
+                [156, 22 * he, 54, -13 * he],
+                [22 * he, 4 * he**2, 13 * he, -3 * he**2],
+                [54, 13 * he, 156, -22 * he],
+                [-13 * he, -3 * he**2, -22 * he, 4 * he**2],
+            ]
+        )
         sl = slice(2 * e, 2 * e + 4)
         M[sl, sl] += me
     order = np.r_[np.arange(2, 2 * n + 2, 2), np.arange(3, 2 * n + 2, 2)]
@@ -281,8 +314,8 @@ class Modes:
     """Result of the eigen route: frequencies [Hz] and mode shapes on a grid (SI)."""
 
     frequencies_Hz: np.ndarray
-    x: np.ndarray               #: stations from the clamp [m]
-    shapes: np.ndarray          #: (n_modes, n) normalised: max |y| = 1, tip value positive
+    x: np.ndarray  #: stations from the clamp [m]
+    shapes: np.ndarray  #: (n_modes, n) normalised: max |y| = 1, tip value positive
     n_elements: int
 
     @property
@@ -305,12 +338,17 @@ def _hermite(xq, xn, w, t):
     e = np.clip(np.searchsorted(xn, xq, side="right") - 1, 0, xn.size - 2)
     h = xn[e + 1] - xn[e]
     s = (xq - xn[e]) / h
-    return ((1 - 3 * s**2 + 2 * s**3) * w[..., e] + h * (s - 2 * s**2 + s**3) * t[..., e]
-            + (3 * s**2 - 2 * s**3) * w[..., e + 1] + h * (-s**2 + s**3) * t[..., e + 1])
+    return (
+        (1 - 3 * s**2 + 2 * s**3) * w[..., e]
+        + h * (s - 2 * s**2 + s**3) * t[..., e]
+        + (3 * s**2 - 2 * s**3) * w[..., e + 1]
+        + h * (-(s**2) + s**3) * t[..., e + 1]
+    )
 
 
-def cantilever_modes(segments, n_modes: int = 2, n_elements: int | None = None, n: int = 201,
-                     stiffness: str = "flexibility") -> Modes:
+def cantilever_modes(
+    segments, n_modes: int = 2, n_elements: int | None = None, n: int = 201, stiffness: str = "flexibility"
+) -> Modes:
     """Natural frequencies and mode shapes of a clamped-free beam made of ``segments``.
 
     The eigen route of this module (see the module docstring): Hermite-cubic
@@ -370,14 +408,27 @@ def _drill_segments(drill: Drill, mass_per_length, phase):
     return [Segment(drill.length, m, drill=drill, phase=phase)]
 
 
-def modes(drill: Drill, mass_per_length, n_modes: int = 2, phase=0.0, n: int = 201,
-          n_elements: int | None = None, stiffness: str = "flexibility") -> Modes:
+def modes(
+    drill: Drill,
+    mass_per_length,
+    n_modes: int = 2,
+    phase=0.0,
+    n: int = 201,
+    n_elements: int | None = None,
+    stiffness: str = "flexibility",
+) -> Modes:
     """Frequencies and mode shapes of the twisted drill (eq 3.1 with eq 2.14), the eigen route."""
     return cantilever_modes(_drill_segments(drill, mass_per_length, phase), n_modes, n_elements, n, stiffness)
 
 
-def natural_frequencies(drill: Drill, mass_per_length, n_modes: int = 2, phase=0.0,
-                        n_elements: int | None = None, stiffness: str = "flexibility") -> np.ndarray:
+def natural_frequencies(
+    drill: Drill,
+    mass_per_length,
+    n_modes: int = 2,
+    phase=0.0,
+    n_elements: int | None = None,
+    stiffness: str = "flexibility",
+) -> np.ndarray:
     """First ``n_modes`` natural frequencies [Hz] of the clamped-free twisted drill (eq 3.1, eq 2.14).
 
     Parameters
@@ -398,8 +449,9 @@ def first_natural_frequency_rad_s(drill: Drill, mass_per_length, phase=0.0) -> f
     return float(2.0 * math.pi * natural_frequencies(drill, mass_per_length, 1, phase)[0])
 
 
-def mode_shapes(drill: Drill, mass_per_length, n_modes: int = 2, phase=0.0, n: int = 201,
-                n_elements: int | None = None):
+def mode_shapes(
+    drill: Drill, mass_per_length, n_modes: int = 2, phase=0.0, n: int = 201, n_elements: int | None = None
+):
     """(x [m], shapes) of the first ``n_modes`` modes; shapes[k] normalised to max |y| = 1, tip positive."""
     md = modes(drill, mass_per_length, n_modes, phase, n, n_elements)
     return md.x, md.shapes
@@ -424,8 +476,14 @@ def scaled_drill(drill: Drill, diameter, length) -> Drill:
     """
     D = require_positive("diameter", diameter)
     k = D / drill.diameter
-    return drill.replace(diameter=D, length=require_positive("length", length), web=drill.web * k,
-                         pitch=drill.pitch * k, Izz=drill.Izz * k**4, Iyy=drill.Iyy * k**4)
+    return drill.replace(
+        diameter=D,
+        length=require_positive("length", length),
+        web=drill.web * k,
+        pitch=drill.pitch * k,
+        Izz=drill.Izz * k**4,
+        Iyy=drill.Iyy * k**4,
+    )
 
 
 # --- the harmonic response (thesis method, eqs 3.6-3.10) -----------------------------------
@@ -472,8 +530,16 @@ def _shoot(drill, phase, lam, xi_eval=None, rtol=SHOOT_RTOL):
         return out.ravel().copy()
 
     span = 2.0 * max(1, panel_count(drill, 0.0, L))
-    sol = solve_ivp(rhs, (0.0, 1.0), u0.ravel(), method="DOP853", rtol=rtol, atol=rtol * 1e-3,
-                    t_eval=None if xi_eval is None else xi_eval, max_step=1.0 / span)
+    sol = solve_ivp(
+        rhs,
+        (0.0, 1.0),
+        u0.ravel(),
+        method="DOP853",
+        rtol=rtol,
+        atol=rtol * 1e-3,
+        t_eval=None if xi_eval is None else xi_eval,
+        max_step=1.0 / span,
+    )
     if not sol.success:
         raise RuntimeError(f"shooting integration failed for {drill.describe()}: {sol.message}")
     if xi_eval is None:
@@ -524,7 +590,7 @@ def _eq39_bvp(drill, m, f, phase, force, n_eval=None, tol=1e-7):
         I = Izz_along(drill, x, phase)
         I1 = dIzz_dx(drill, x, phase)
         I2 = 2.0 * beta**2 * (drill.Iyy - drill.Izz) * np.cos(2.0 * orientation(drill, x, phase))
-        return 2.0 * I1 / I, I2 / I, drill.Izz / I      # j, g, h (x) Izz of eq 3.10
+        return 2.0 * I1 / I, I2 / I, drill.Izz / I  # j, g, h (x) Izz of eq 3.10
 
     def fun(xi, u):
         j, g, h = coeffs(xi)
@@ -534,7 +600,7 @@ def _eq39_bvp(drill, m, f, phase, force, n_eval=None, tol=1e-7):
         j, g, h = coeffs(xi)
         J = np.zeros((4, 4, xi.size))
         J[0, 1] = J[1, 2] = J[2, 3] = 1.0
-        J[3, 0], J[3, 2], J[3, 3] = lam * h, -L**2 * g, -L * j
+        J[3, 0], J[3, 2], J[3, 3] = lam * h, -(L**2) * g, -L * j
         return J
 
     tip = drill.Izz / float(Izz_along(drill, L, phase))
@@ -550,7 +616,7 @@ def _eq39_bvp(drill, m, f, phase, force, n_eval=None, tol=1e-7):
 
     n0 = max(41, 8 * panel_count(drill, 0.0, L) + 1)
     xi0 = np.linspace(0.0, 1.0, n0)
-    u0 = np.vstack([-xi0**2 * (3 - xi0) / 6, -xi0 * (2 - xi0) / 2, -(1 - xi0), np.ones_like(xi0)])
+    u0 = np.vstack([-(xi0**2) * (3 - xi0) / 6, -xi0 * (2 - xi0) / 2, -(1 - xi0), np.ones_like(xi0)])
     sol = solve_bvp(fun, bc, xi0, u0, fun_jac=jac, bc_jac=bc_jac, tol=tol, max_nodes=200000, bc_tol=1e-12)
     if not sol.success:
         raise RuntimeError(f"solve_bvp (eq 3.9) did not converge at {f:.3f} Hz: {sol.message}")
@@ -598,16 +664,18 @@ def printed_eq39_determinant(drill: Drill, mass_per_length, freq_Hz, phase=0.0, 
         return np.stack([u[1], u[2], u[3], y4]).ravel()
 
     span = 2.0 * max(1, panel_count(drill, 0.0, L))
-    sol = solve_ivp(rhs, (0.0, 1.0), u0.ravel(), method="DOP853", rtol=SHOOT_RTOL, atol=SHOOT_RTOL * 1e-3,
-                    max_step=1.0 / span)
+    sol = solve_ivp(
+        rhs, (0.0, 1.0), u0.ravel(), method="DOP853", rtol=SHOOT_RTOL, atol=SHOOT_RTOL * 1e-3, max_step=1.0 / span
+    )
     if not sol.success:
         raise RuntimeError(f"printed eq 3.9 integration failed: {sol.message}")
     U = sol.y[:, -1].reshape(4, 2, nl)
     return U[2, 0] * U[3, 1] - U[2, 1] * U[3, 0]
 
 
-def printed_eq39_resonances(drill: Drill, mass_per_length, f_max_Hz, phase=0.0, form: str = "literal",
-                            n: int = 601) -> np.ndarray:
+def printed_eq39_resonances(
+    drill: Drill, mass_per_length, f_max_Hz, phase=0.0, form: str = "literal", n: int = 601
+) -> np.ndarray:
     """Real resonances [Hz] below ``f_max_Hz`` of eq 3.9 with the printed inertia (:func:`printed_eq39_determinant`).
 
     The sign changes of D on ``n`` frequencies in (0, f_max], each refined by Brent's method.
@@ -629,8 +697,9 @@ def _check_method(method):
         raise ValueError(f"method must be one of {RESPONSE_METHODS}, got {method!r}")
 
 
-def harmonic_tip_response(drill: Drill, mass_per_length, freq_Hz, phase=0.0, force=1.0,
-                          method: str = "shooting") -> np.ndarray:
+def harmonic_tip_response(
+    drill: Drill, mass_per_length, freq_Hz, phase=0.0, force=1.0, method: str = "shooting"
+) -> np.ndarray:
     """Signed tip amplitude Y(L) [m] for a tip force ``force`` cos(2 pi f t), eqs 3.6-3.9.
 
     Y changes sign through each natural frequency (a pole of the undamped
@@ -651,8 +720,9 @@ def harmonic_tip_response(drill: Drill, mass_per_length, freq_Hz, phase=0.0, for
     return drill.length * Y
 
 
-def harmonic_response(drill: Drill, mass_per_length, freq_Hz, phase=0.0, force=1.0, n: int = 201,
-                      method: str = "shooting"):
+def harmonic_response(
+    drill: Drill, mass_per_length, freq_Hz, phase=0.0, force=1.0, n: int = 201, method: str = "shooting"
+):
     """(x [m], Y(x) [m]): the forced deflection along the drill at one forcing frequency."""
     m = require_positive("mass_per_length", mass_per_length)
     phase = require_finite("phase", phase)
@@ -666,7 +736,7 @@ def harmonic_response(drill: Drill, mass_per_length, freq_Hz, phase=0.0, force=1
         return _eq39_bvp(drill, m, float(f[0]), phase, force, n_eval=n)
     EI0, lam = _scales(drill, m, f)
     xi = np.linspace(0.0, 1.0, n)
-    U = _shoot(drill, phase, lam, xi_eval=xi)[:, :, 0, :]          # (4, 2, n)
+    U = _shoot(drill, phase, lam, xi_eval=xi)[:, :, 0, :]  # (4, 2, n)
     q = force * drill.length**2 / EI0
     Ma, Mb, Va, Vb = U[2, 0, -1], U[2, 1, -1], U[3, 0, -1], U[3, 1, -1]
     D = Ma * Vb - Mb * Va
@@ -709,7 +779,7 @@ def refine_peaks(drill: Drill, mass_per_length, f_lo, f_hi, phase=0.0, xtol_rel=
         raise ValueError("f_lo and f_hi must be finite frequencies of the same length")
     if np.any(a < 0) or np.any(b <= a):
         raise ValueError(f"each bracket needs 0 <= f_lo < f_hi, got f_lo={f_lo!r}, f_hi={f_hi!r}")
-    D = lambda f: characteristic_determinant(drill, m, f, phase)   # noqa: E731
+    D = lambda f: characteristic_determinant(drill, m, f, phase)  # noqa: E731
     Da, Db = D(a), D(b)
     if np.any(Da * Db > 0):
         bad = np.nonzero(Da * Db > 0)[0][0]
@@ -725,7 +795,7 @@ def refine_peaks(drill: Drill, mass_per_length, f_lo, f_hi, phase=0.0, xtol_rel=
         step = np.abs(c - b[i])
         flip = Dc * Db[i] < 0
         a[i] = np.where(flip, b[i], a[i])
-        Da[i] = np.where(flip, Db[i], 0.5 * Da[i])          # Illinois: halve the stale end
+        Da[i] = np.where(flip, Db[i], 0.5 * Da[i])  # Illinois: halve the stale end
         b[i], Db[i] = c, Dc
         done = (Dc == 0) | (step <= xtol_rel * c) | (np.abs(b[i] - a[i]) <= xtol_rel * c)
         root[i[done]] = c[done]
@@ -747,11 +817,11 @@ def refine_peak(drill: Drill, mass_per_length, f_lo, f_hi, phase=0.0, xtol_rel=1
 class Sweep:
     """A forcing-frequency sweep of the tip response (fig 3.1) and its peaks."""
 
-    freq_Hz: np.ndarray          #: the forcing frequencies [Hz]
-    tip: np.ndarray              #: signed tip amplitude Y(L) [m]
-    determinant: np.ndarray      #: D(f), dimensionless
-    peaks_grid_Hz: np.ndarray    #: grid frequency of the largest |Y(L)| at each peak
-    peaks_Hz: np.ndarray         #: the peaks refined to the zeros of D
+    freq_Hz: np.ndarray  #: the forcing frequencies [Hz]
+    tip: np.ndarray  #: signed tip amplitude Y(L) [m]
+    determinant: np.ndarray  #: D(f), dimensionless
+    peaks_grid_Hz: np.ndarray  #: grid frequency of the largest |Y(L)| at each peak
+    peaks_Hz: np.ndarray  #: the peaks refined to the zeros of D
 
     @property
     def amplitude(self) -> np.ndarray:
@@ -759,8 +829,9 @@ class Sweep:
         return np.abs(self.tip)
 
 
-def harmonic_sweep(drill: Drill, mass_per_length, f_max_Hz, n: int = 1201, phase=0.0, force=1.0,
-                   f_min_Hz=0.0, refine: bool = True) -> Sweep:
+def harmonic_sweep(
+    drill: Drill, mass_per_length, f_max_Hz, n: int = 1201, phase=0.0, force=1.0, f_min_Hz=0.0, refine: bool = True
+) -> Sweep:
     """Tip response on ``n`` evenly spaced forcing frequencies in [f_min, f_max] and its peaks.
 
     The thesis's method (section 3.3.1). Each peak is bracketed by the two grid
@@ -779,7 +850,7 @@ def harmonic_sweep(drill: Drill, mass_per_length, f_max_Hz, n: int = 1201, phase
     Y, D = _tip_from_fundamental(_shoot(drill, phase, lam), force * drill.length**2 / EI0)
     tip = drill.length * Y
     idx = np.nonzero(np.sign(D[:-1]) * np.sign(D[1:]) < 0)[0]
-    idx = np.union1d(idx, np.nonzero(D[:-1] == 0)[0])          # a grid point exactly on a root
+    idx = np.union1d(idx, np.nonzero(D[:-1] == 0)[0])  # a grid point exactly on a root
     grid = np.array([f[i] if abs(tip[i]) >= abs(tip[i + 1]) else f[i + 1] for i in idx])
     refined = refine_peaks(drill, m, f[idx], f[idx + 1], phase) if refine and idx.size else np.array([])
     return Sweep(f, tip, D, grid, refined)

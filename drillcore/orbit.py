@@ -57,6 +57,7 @@ the outer corner of each cutting lip is at the drill centre plus the lip
 radius R = D/2 turned with the drill; the hole is the envelope of both lips
 (at each polar angle the largest radius any lip reaches), per revolution.
 """
+
 from __future__ import annotations
 
 import cmath
@@ -70,16 +71,53 @@ from scipy.integrate import solve_ivp
 from .numerics import dop853 as _dop
 from scipy.optimize import brentq, linprog
 
-from .params import (MM, STEEL_DENSITY, Drill, require_finite, require_int, require_nonnegative,
-                     require_positive, rpm_to_rad_s)
+from .params import (
+    MM,
+    STEEL_DENSITY,
+    Drill,
+    require_finite,
+    require_int,
+    require_nonnegative,
+    require_positive,
+    rpm_to_rad_s,
+)
 
-__all__ = ["KT_SLOPE_NM_PER_DEG", "LIP_ANGLE", "UnboundedOrbitWarning", "OrbitParams", "self_a", "torsional_stiffness",
-           "lateral_stiffness", "work_stiffness", "stiffness_ratio", "equivalent_stiffness",
-           "natural_frequency", "DerivedParameters", "derived_parameters", "model_frequencies",
-           "OrbitResult", "compiled_available", "simulate", "WHIRL_CONTACT_PERIODS", "unbounded_cause",
-           "MAX_DEFAULT_N_OUT", "default_n_out", "rhs_4_40", "simulate_reference", "free_steady_state",
-           "LipLocus", "lip_radius", "lip_locus", "HoleProfile", "hole_profile", "revolutions",
-           "minimum_zone", "hole_metrics", "hole_history", "orbit_shape"]
+__all__ = [
+    "KT_SLOPE_NM_PER_DEG",
+    "LIP_ANGLE",
+    "UnboundedOrbitWarning",
+    "OrbitParams",
+    "self_a",
+    "torsional_stiffness",
+    "lateral_stiffness",
+    "work_stiffness",
+    "stiffness_ratio",
+    "equivalent_stiffness",
+    "natural_frequency",
+    "DerivedParameters",
+    "derived_parameters",
+    "model_frequencies",
+    "OrbitResult",
+    "compiled_available",
+    "simulate",
+    "WHIRL_CONTACT_PERIODS",
+    "unbounded_cause",
+    "MAX_DEFAULT_N_OUT",
+    "default_n_out",
+    "rhs_4_40",
+    "simulate_reference",
+    "free_steady_state",
+    "LipLocus",
+    "lip_radius",
+    "lip_locus",
+    "HoleProfile",
+    "hole_profile",
+    "revolutions",
+    "minimum_zone",
+    "hole_metrics",
+    "hole_history",
+    "orbit_shape",
+]
 
 # --- measured input (not a thesis result to reproduce) ---------------------------------------
 #: Slope of the torsion test curve of the 13 mm drill, cutting direction [N m / degree]:
@@ -145,8 +183,10 @@ class OrbitParams:
             "phi": require_finite("phi", self.phi),
         }
         if vals["xi"] ** 2 >= self_a(vals["alpha"]) * (1 - 1e-9):
-            raise ValueError(f"xi must be below sqrt(K_d/k) = {math.sqrt(self_a(vals['alpha'])):.4f} "
-                             f"(an under-damped free drill), got {self.xi!r}")
+            raise ValueError(
+                f"xi must be below sqrt(K_d/k) = {math.sqrt(self_a(vals['alpha'])):.4f} "
+                f"(an under-damped free drill), got {self.xi!r}"
+            )
         for name, v in vals.items():
             object.__setattr__(self, name, v)
 
@@ -191,12 +231,32 @@ class OrbitParams:
         return dataclasses.replace(self, **changes)
 
     @classmethod
-    def from_thesis_units(cls, rpm=100.0, force_N=0.2, lam=1.0, delta_mm=0.04, mu=0.25, xi=0.07,
-                          alpha=200.0, k_N_mm=129.9, omega_n=2000.0, phi=0.0) -> "OrbitParams":
+    def from_thesis_units(
+        cls,
+        rpm=100.0,
+        force_N=0.2,
+        lam=1.0,
+        delta_mm=0.04,
+        mu=0.25,
+        xi=0.07,
+        alpha=200.0,
+        k_N_mm=129.9,
+        omega_n=2000.0,
+        phi=0.0,
+    ) -> "OrbitParams":
         """Build from the units of Table 4.1 (k in N/mm, delta in mm, omega_n in rad/s)."""
-        return cls(xi=xi, alpha=alpha, k=require_positive("k_N_mm", k_N_mm) / MM,
-                   delta=require_positive("delta_mm", delta_mm) * MM, lam=lam, mu=mu,
-                   omega_n=omega_n, rpm=rpm, force=force_N, phi=phi)
+        return cls(
+            xi=xi,
+            alpha=alpha,
+            k=require_positive("k_N_mm", k_N_mm) / MM,
+            delta=require_positive("delta_mm", delta_mm) * MM,
+            lam=lam,
+            mu=mu,
+            omega_n=omega_n,
+            rpm=rpm,
+            force=force_N,
+            phi=phi,
+        )
 
     def label(self) -> str:
         """Short description of the case (used in warnings and notes)."""
@@ -216,6 +276,7 @@ def torsional_stiffness(slope_Nm_per_deg: float = KT_SLOPE_NM_PER_DEG) -> float:
 def lateral_stiffness(drill: Drill | None = None, phase: float = 0.0) -> float:
     """K_d = 1 N / |tip deflection| [N/m] of the twisted cantilever of chapter 2 (eq 4.43)."""
     from .static import tip_deflection
+
     return 1.0 / abs(tip_deflection(drill or Drill(), phase, 1.0))
 
 
@@ -244,16 +305,20 @@ def natural_frequency(drill: Drill | None = None, density: float = STEEL_DENSITY
     drill = drill or Drill()
     try:
         from . import modal
+
         f1 = modal.natural_frequencies(drill, drill.mass_per_length(density), 1, phase)[0]
     except (ImportError, AttributeError) as e:  # chapter 3 not available
-        raise RuntimeError("omega_n comes from chapter 3: drillcore.modal.natural_frequencies(drill, "
-                           f"mass_per_length, n_modes, phase) is needed ({e})") from e
+        raise RuntimeError(
+            "omega_n comes from chapter 3: drillcore.modal.natural_frequencies(drill, "
+            f"mass_per_length, n_modes, phase) is needed ({e})"
+        ) from e
     return 2.0 * math.pi * float(f1)
 
 
 @dataclass(frozen=True)
 class DerivedParameters:
     """Section 4.5 parameters derived from chapters 2, 3 and 5 (SI)."""
+
     Kt: float
     Kd: float
     Kw: float
@@ -266,9 +331,14 @@ class DerivedParameters:
         return dataclasses.asdict(self)
 
 
-def derived_parameters(drill: Drill | None = None, kt_slope_Nm_per_deg: float | None = None,
-                       density: float = STEEL_DENSITY, phase: float = 0.0, *,
-                       kt: float | None = None) -> DerivedParameters:
+def derived_parameters(
+    drill: Drill | None = None,
+    kt_slope_Nm_per_deg: float | None = None,
+    density: float = STEEL_DENSITY,
+    phase: float = 0.0,
+    *,
+    kt: float | None = None,
+) -> DerivedParameters:
     """K_t (eq 4.42), K_d (eq 4.43), K_w (eq 4.6), alpha (eq 4.26), k (eq 4.27) and omega_n (ch. 3).
 
     K_t comes from ``kt`` [N m/rad] when given, else from the torsion-test slope ``kt_slope_Nm_per_deg``
@@ -278,21 +348,26 @@ def derived_parameters(drill: Drill | None = None, kt_slope_Nm_per_deg: float | 
     """
     drill = drill or Drill()
     if kt is not None and kt_slope_Nm_per_deg is not None:
-        raise ValueError("give kt [N m/rad] or kt_slope_Nm_per_deg [N m/degree], not both "
-                         f"(got kt = {kt!r}, kt_slope_Nm_per_deg = {kt_slope_Nm_per_deg!r})")
+        raise ValueError(
+            "give kt [N m/rad] or kt_slope_Nm_per_deg [N m/degree], not both "
+            f"(got kt = {kt!r}, kt_slope_Nm_per_deg = {kt_slope_Nm_per_deg!r})"
+        )
     if kt is not None:
         Kt = require_positive("kt", kt)
     elif kt_slope_Nm_per_deg is not None:
         Kt = torsional_stiffness(kt_slope_Nm_per_deg)
     else:
         from .torsion import drill_torsional_stiffness
+
         Kt = drill_torsional_stiffness(drill.diameter / MM).kt
     Kd = lateral_stiffness(drill, phase)
     Kw = work_stiffness(Kt, Kd, drill.diameter / 2.0)
     if not Kw > 0.0:
-        raise ValueError(f"K_w = K_t/r^2 - K_d = {Kw:.4g} N/m is not positive for this drill (K_t = {Kt:.4g} N m/rad, "
-                         f"r = D/2 = {drill.diameter / 2 / MM:.4g} mm, K_d = {Kd:.4g} N/m): eq 4.6 gives no work "
-                         "stiffness; give alpha, k_N_mm and omega_n_rad_s instead of deriving them")
+        raise ValueError(
+            f"K_w = K_t/r^2 - K_d = {Kw:.4g} N/m is not positive for this drill (K_t = {Kt:.4g} N m/rad, "
+            f"r = D/2 = {drill.diameter / 2 / MM:.4g} mm, K_d = {Kd:.4g} N/m): eq 4.6 gives no work "
+            "stiffness; give alpha, k_N_mm and omega_n_rad_s instead of deriving them"
+        )
     try:
         wn, note = natural_frequency(drill, density, phase), "drillcore.modal, first mode"
     except RuntimeError as e:
@@ -310,8 +385,11 @@ def model_frequencies(params: OrbitParams) -> dict:
     wf, wc = math.sqrt(params.a), math.sqrt(params.a + params.b)
     per_rpm = params.omega_n * 60.0 / (2.0 * math.pi)
     return {
-        "free_tau": wf, "free_rad_s": wf * params.omega_n, "free_Hz": wf * params.omega_n / (2 * math.pi),
-        "contact_tau": wc, "contact_rad_s": wc * params.omega_n,
+        "free_tau": wf,
+        "free_rad_s": wf * params.omega_n,
+        "free_Hz": wf * params.omega_n / (2 * math.pi),
+        "contact_tau": wc,
+        "contact_rad_s": wc * params.omega_n,
         "resonance_rpm": {"rho": wf * per_rpm, "4rho": wf * per_rpm / 4.0, "2rho": wf * per_rpm / 2.0},
         "intended_resonance_rpm": {"rho": per_rpm, "4rho": per_rpm / 4.0, "2rho": per_rpm / 2.0},
         "whirl_growth_tau": params.mu * params.b / (2.0 * wc) - params.xi,
@@ -319,7 +397,7 @@ def model_frequencies(params: OrbitParams) -> dict:
 
 
 # --- the integrator ---------------------------------------------------------------------------
-_NS = _dop.N_STAGES                     # 12
+_NS = _dop.N_STAGES  # 12
 _A = [[float(c) for c in row] for row in _dop.A]
 _C = [float(c) for c in _dop.C]
 _B = [float(c) for c in _dop.B]
@@ -353,6 +431,7 @@ class OrbitResult:
     events : tau of every switch between free flight and contact.
     n_steps, n_rejected : Runge-Kutta steps in contact (free flight takes none).
     """
+
     params: OrbitParams
     tau: np.ndarray
     x: np.ndarray
@@ -401,7 +480,7 @@ class _Model:
         d = cmath.sqrt(p.xi**2 - self.a)
         self.s1, self.s2 = -p.xi + d, -p.xi - d
         wmax = max(4.0 * p.rho, abs(d.imag), 1e-3)
-        self.dt_scan = (2.0 * math.pi / wmax) / 16.0   # maxima of r between samples are found from dr/dt
+        self.dt_scan = (2.0 * math.pi / wmax) / 16.0  # maxima of r between samples are found from dr/dt
 
     # forcing and contact right-hand side
     def acc(self, t, z, v):
@@ -438,6 +517,7 @@ class _Model:
 
     def find_contact(self, t0, t_end, c1, c2):
         """First tau in (t0, t_end] where the free orbit reaches r = 1, else None."""
+
         def g(t):
             z, _ = self.free_scalar(t, t0, c1, c2)
             return z.real * z.real + z.imag * z.imag - 1.0
@@ -457,14 +537,14 @@ class _Model:
             if start == t0:
                 gs[0] = min(gs[0], -1e-300)  # leaving the wall: the start is not a new contact
             cross = (gs[1:] > _G_GRAZE) & (gs[:-1] < 0.0)
-            peak = (dgs[:-1] > 0.0) & (dgs[1:] <= 0.0)   # a local maximum of r inside
+            peak = (dgs[:-1] > 0.0) & (dgs[1:] <= 0.0)  # a local maximum of r inside
             for i in np.nonzero(cross | peak)[0]:
                 lo, hi = float(ts[i]), float(ts[i + 1])
                 if not cross[i]:
                     if dg(lo) <= 0.0 or dg(hi) > 0.0:
                         continue
                     hi = brentq(dg, lo, hi, xtol=1e-15, rtol=1e-15)
-                    if g(hi) <= _G_GRAZE:   # misses the wall, or grazes it by < 1e-13 clearance
+                    if g(hi) <= _G_GRAZE:  # misses the wall, or grazes it by < 1e-13 clearance
                         continue
                 if lo == t0:
                     # the orbit starts on the wall (r = 1 to rounding) moving inward: bracket the
@@ -566,7 +646,7 @@ def _poly(F, x):
 #: a free orbit whose r^2 - 1 peaks below this is taken as missing the wall (penetration < 5e-14 delta)
 _G_GRAZE = 1e-13
 _SAFETY, _MIN_FACTOR, _MAX_FACTOR = 0.9, 0.2, 10.0
-_XCHECK = (0.25, 0.5, 0.75, 1.0)   # where each contact step is checked for leaving the wall
+_XCHECK = (0.25, 0.5, 0.75, 1.0)  # where each contact step is checked for leaving the wall
 
 
 def _contact_phase(m: _Model, t, z, v, t_end, tol, r_limit, h, steps, counts):
@@ -577,7 +657,7 @@ def _contact_phase(m: _Model, t, z, v, t_end, tol, r_limit, h, steps, counts):
     rtol = atol = tol
     az = m.acc(t, z, v)
     if h is None or h <= 0:
-        h = 0.1 / math.sqrt(m.a + abs(m.B))   # a tenth of a radian of the contact oscillation
+        h = 0.1 / math.sqrt(m.a + abs(m.B))  # a tenth of a radian of the contact oscillation
     hmax = 1.0
     h = min(h, hmax)
     first = True
@@ -595,7 +675,7 @@ def _contact_phase(m: _Model, t, z, v, t_end, tol, r_limit, h, steps, counts):
             continue
         counts[0] += 1
         fac = _MAX_FACTOR if err == 0.0 else min(_MAX_FACTOR, _SAFETY * err ** (-1.0 / 8.0))
-        if rejected:             # no growth right after a rejection (as Hairer's DOP853)
+        if rejected:  # no growth right after a rejection (as Hairer's DOP853)
             fac = min(1.0, fac)
             rejected = False
         h_next = min(hh * fac, hmax)
@@ -610,12 +690,13 @@ def _contact_phase(m: _Model, t, z, v, t_end, tol, r_limit, h, steps, counts):
                 h = hh / 8.0
                 continue
 
-            def gx(x, z=z, Fz=Fz):       # this step's start and stage polynomial, bound
+            def gx(x, z=z, Fz=Fz):  # this step's start and stage polynomial, bound
                 return abs(z + _poly(Fz, x)) ** 2 - 1.0
+
             lo = _XCHECK[i - 1] if i else 0.0
-            if gx(lo) <= 0.0:      # the step starts on the wall (r = 1)
+            if gx(lo) <= 0.0:  # the step starts on the wall (r = 1)
                 lo = 1e-9
-            if gx(lo) <= 0.0:      # grazing entry that turns back at once
+            if gx(lo) <= 0.0:  # grazing entry that turns back at once
                 x_root = lo
             else:
                 x_root = brentq(gx, lo, _XCHECK[i], xtol=1e-15, rtol=1e-15)
@@ -635,15 +716,43 @@ def _contact_phase(m: _Model, t, z, v, t_end, tol, r_limit, h, steps, counts):
 def _contact_phase_compiled(m: _Model, t, z, v, t_end, tol, r_limit, chunks, counts):
     """The contact phase by the numba kernel of :mod:`drillcore._orbit_kernel` (same algorithm)."""
     from . import _orbit_kernel as K
+
     par = np.array([m.xi, m.a, m.rho, m.lam, m.c0, m.B], dtype=np.complex128)
     h = 0.1 / math.sqrt(m.a + abs(m.B))
     cap = 1024
     while True:
-        rec = (np.empty(cap), np.empty(cap), np.empty(cap, complex), np.empty(cap, complex),
-               np.empty((cap, 7), complex), np.empty((cap, 7), complex), np.empty(cap))
-        t, z, v, status, h, n, n_acc, n_rej = K.contact(t, z, v, t_end, tol, r_limit, h, par, rec[0], rec[1],
-                                                        rec[2], rec[3], rec[4], rec[5], rec[6],
-                                                        K.A, K.C, K.B, K.E3, K.E5, K.D)
+        rec = (
+            np.empty(cap),
+            np.empty(cap),
+            np.empty(cap, complex),
+            np.empty(cap, complex),
+            np.empty((cap, 7), complex),
+            np.empty((cap, 7), complex),
+            np.empty(cap),
+        )
+        t, z, v, status, h, n, n_acc, n_rej = K.contact(
+            t,
+            z,
+            v,
+            t_end,
+            tol,
+            r_limit,
+            h,
+            par,
+            rec[0],
+            rec[1],
+            rec[2],
+            rec[3],
+            rec[4],
+            rec[5],
+            rec[6],
+            K.A,
+            K.C,
+            K.B,
+            K.E3,
+            K.E5,
+            K.D,
+        )
         counts[0] += n_acc
         counts[1] += n_rej
         if n:
@@ -656,11 +765,20 @@ def compiled_available() -> bool:
     """True when numba can be imported (it is a dependency), so :func:`simulate` uses the compiled
     contact kernel; False only in a broken install, where the Python loop is the fallback."""
     from . import _orbit_kernel
+
     return _orbit_kernel.available()
 
 
-def simulate(params: OrbitParams, tau_end: float, n_out: int | None = None, *, tol: float = 1e-11,
-             r_limit: float = 50.0, warn: bool = True, compiled: bool | None = None) -> OrbitResult:
+def simulate(
+    params: OrbitParams,
+    tau_end: float,
+    n_out: int | None = None,
+    *,
+    tol: float = 1e-11,
+    r_limit: float = 50.0,
+    warn: bool = True,
+    compiled: bool | None = None,
+) -> OrbitResult:
     """Orbit of the drill tip from rest at the hole centre over [0, tau_end] (eqs 4.40/4.41).
 
     Parameters
@@ -725,22 +843,38 @@ def simulate(params: OrbitParams, tau_end: float, n_out: int | None = None, *, t
             events.append(t)
     bounded = status != "unbounded"
     tau_stop = t if not bounded else tau_end
-    res = OrbitResult(params=params, tau=np.empty(0), x=np.empty(0), y=np.empty(0), vx=np.empty(0),
-                      vy=np.empty(0), bounded=bounded, tau_end=tau_end, tau_stop=tau_stop,
-                      events=np.array(events), n_steps=counts[0], n_rejected=counts[1], tol=tol,
-                      _free=free, _steps=_pack_steps(steps) if not compiled else _pack_chunks(chunks))
+    res = OrbitResult(
+        params=params,
+        tau=np.empty(0),
+        x=np.empty(0),
+        y=np.empty(0),
+        vx=np.empty(0),
+        vy=np.empty(0),
+        bounded=bounded,
+        tau_end=tau_end,
+        tau_stop=tau_stop,
+        events=np.array(events),
+        n_steps=counts[0],
+        n_rejected=counts[1],
+        tol=tol,
+        _free=free,
+        _steps=_pack_steps(steps) if not compiled else _pack_chunks(chunks),
+    )
     tau = np.linspace(0.0, tau_end, n_out)
     tau = tau[tau <= tau_stop]
     zz, vv = _evaluate(res, tau)
     res.tau, res.x, res.y, res.vx, res.vy = tau, zz.real, zz.imag, vv.real, vv.imag
     if not bounded and warn:
-        warnings.warn(f"unbounded orbit ({params.label()}): r exceeded {r_limit:g} clearances at "
-                      f"tau = {tau_stop:.2f}; {unbounded_cause(res)}, integration stopped",
-                      UnboundedOrbitWarning, stacklevel=2)
+        warnings.warn(
+            f"unbounded orbit ({params.label()}): r exceeded {r_limit:g} clearances at "
+            f"tau = {tau_stop:.2f}; {unbounded_cause(res)}, integration stopped",
+            UnboundedOrbitWarning,
+            stacklevel=2,
+        )
     return res
 
 
-WHIRL_CONTACT_PERIODS = 5.0   # a last contact phase this many contact periods long counts as a whirl
+WHIRL_CONTACT_PERIODS = 5.0  # a last contact phase this many contact periods long counts as a whirl
 
 
 def unbounded_cause(result: OrbitResult) -> str | None:
@@ -758,7 +892,7 @@ def unbounded_cause(result: OrbitResult) -> str | None:
     return "unbounded"
 
 
-MAX_DEFAULT_N_OUT = 10_000_000   # 5 arrays of float64: 400 MB
+MAX_DEFAULT_N_OUT = 10_000_000  # 5 arrays of float64: 400 MB
 
 
 def default_n_out(params: OrbitParams, tau_end: float) -> int:
@@ -767,9 +901,11 @@ def default_n_out(params: OrbitParams, tau_end: float) -> int:
     dt = min(2.0 * math.pi / wc / 16.0, params.tau_per_rev / 720.0)
     n = math.ceil(require_positive("tau_end", tau_end) / dt) + 1
     if n > MAX_DEFAULT_N_OUT:
-        raise ValueError(f"tau_end = {tau_end:g} at {params.rpm:g} rpm needs {n:.3g} output points by default, "
-                         f"more than {MAX_DEFAULT_N_OUT:.0e}: pass n_out (e.g. n_out=2 and use result.evaluate) "
-                         "or a shorter tau_end")
+        raise ValueError(
+            f"tau_end = {tau_end:g} at {params.rpm:g} rpm needs {n:.3g} output points by default, "
+            f"more than {MAX_DEFAULT_N_OUT:.0e}: pass n_out (e.g. n_out=2 and use result.evaluate) "
+            "or a shorter tau_end"
+        )
     return int(n)
 
 
@@ -796,23 +932,29 @@ def _stopped(res: OrbitResult) -> str:
     """' (the orbit ..., unbounded, stopped at tau = ...)' for an unbounded result, '' otherwise."""
     if res.bounded:
         return ""
-    return (f" (the orbit {res.params.label()} is unbounded: it left the hole and stopped at "
-            f"tau = {res.tau_stop:.6g}; check result.bounded and result.tau_stop)")
+    return (
+        f" (the orbit {res.params.label()} is unbounded: it left the hole and stopped at "
+        f"tau = {res.tau_stop:.6g}; check result.bounded and result.tau_stop)"
+    )
 
 
 def _check_window(res: OrbitResult, tau0, tau1) -> None:
     """ValueError naming tau0/tau1 unless 0 <= tau0 < tau1 <= tau_stop."""
     tau0, tau1 = require_finite("tau0", tau0), require_finite("tau1", tau1)
     if not (0.0 <= tau0 < tau1 <= res.tau_stop * (1 + 1e-12)):
-        raise ValueError(f"tau0, tau1 must satisfy 0 <= tau0 < tau1 <= tau_stop = {res.tau_stop:.6g}, "
-                         f"got tau0 = {tau0:g}, tau1 = {tau1:g}{_stopped(res)}")
+        raise ValueError(
+            f"tau0, tau1 must satisfy 0 <= tau0 < tau1 <= tau_stop = {res.tau_stop:.6g}, "
+            f"got tau0 = {tau0:g}, tau1 = {tau1:g}{_stopped(res)}"
+        )
 
 
 def _evaluate(res: OrbitResult, tau: np.ndarray):
     tau = np.atleast_1d(np.asarray(tau, dtype=float))
     if tau.size and (tau.min() < 0 or tau.max() > res.tau_stop * (1 + 1e-12) + 1e-12):
-        raise ValueError(f"tau must lie in [0, tau_stop = {res.tau_stop:.6g}], got tau from {tau.min():g} to "
-                         f"{tau.max():g}{_stopped(res)}")
+        raise ValueError(
+            f"tau must lie in [0, tau_stop = {res.tau_stop:.6g}], got tau from {tau.min():g} to "
+            f"{tau.max():g}{_stopped(res)}"
+        )
     m = _Model(res.params)
     f_t0 = np.array([s.t0 for s in res._free])
     nf = f_t0.size
@@ -864,15 +1006,22 @@ def rhs_4_40(params: OrbitParams, region: str = "heaviside"):
         m = f0 * (1.0 - lam * math.sin(3.0 * rho * t))
         fx = m * math.cos(rho * t + phi)
         fy = m * math.sin(rho * t + phi)
-        return [vx, vy,
-                fx - 2 * xi * vx - a * x - g * x + g * mu * y,
-                fy - 2 * xi * vy - a * y - g * y - g * mu * x]
+        return [vx, vy, fx - 2 * xi * vx - a * x - g * x + g * mu * y, fy - 2 * xi * vy - a * y - g * y - g * mu * x]
+
     return rhs
 
 
-def simulate_reference(params: OrbitParams, tau_end: float, tau_out=None, *, method: str = "DOP853",
-                       rtol: float = 1e-10, atol: float | None = None, events: bool = True,
-                       r_limit: float = 50.0):
+def simulate_reference(
+    params: OrbitParams,
+    tau_end: float,
+    tau_out=None,
+    *,
+    method: str = "DOP853",
+    rtol: float = 1e-10,
+    atol: float | None = None,
+    events: bool = True,
+    r_limit: float = 50.0,
+):
     """Reference orbit by ``scipy.integrate.solve_ivp`` on eqs 4.40/4.41 (independent of :func:`simulate`).
 
     With ``events=True`` the switch r = 1 is located by solve_ivp's event finder and the
@@ -888,20 +1037,31 @@ def simulate_reference(params: OrbitParams, tau_end: float, tau_out=None, *, met
 
     def big(t, s):
         return math.hypot(s[0], s[1]) - r_limit
+
     big.terminal = True
 
     t, s = 0.0, np.zeros(4)
     ts, ys, nfev, nsteps, bounded = [], [], 0, 0, True
-    inside = False              # the drill starts at rest at the centre
+    inside = False  # the drill starts at rest at the centre
 
     while t < tau_end:
+
         def ev(t, s):
             return math.hypot(s[0], s[1]) - 1.0
+
         ev.terminal = True
-        ev.direction = -1.0 if inside else 1.0   # the next switch: leaving or reaching the wall
+        ev.direction = -1.0 if inside else 1.0  # the next switch: leaving or reaching the wall
         rhs = (rhs_contact if inside else rhs_free) if events else rhs_h
-        sol = solve_ivp(rhs, (t, tau_end), s, method=method, rtol=rtol, atol=atol,
-                        events=[ev, big] if events else [big], dense_output=tau_out is not None)
+        sol = solve_ivp(
+            rhs,
+            (t, tau_end),
+            s,
+            method=method,
+            rtol=rtol,
+            atol=atol,
+            events=[ev, big] if events else [big],
+            dense_output=tau_out is not None,
+        )
         nfev += sol.nfev
         nsteps += sol.t.size - 1
         if tau_out is not None:
@@ -924,8 +1084,16 @@ def simulate_reference(params: OrbitParams, tau_end: float, tau_out=None, *, met
             t = sol.t[-1]
     tt = np.concatenate(ts) if ts else np.empty(0)
     yy = np.concatenate(ys, axis=1) if ys else np.empty((4, 0))
-    return {"tau": tt, "x": yy[0], "y": yy[1], "vx": yy[2], "vy": yy[3], "nfev": nfev,
-            "n_steps": nsteps, "bounded": bounded}
+    return {
+        "tau": tt,
+        "x": yy[0],
+        "y": yy[1],
+        "vx": yy[2],
+        "vy": yy[3],
+        "nfev": nfev,
+        "n_steps": nsteps,
+        "bounded": bounded,
+    }
 
 
 # --- steady state of the no-contact oscillator (analytic check) --------------------------------
@@ -943,6 +1111,7 @@ class LipLocus:
     turned to rho tau + phi + lip_angle + k pi. ``deviation`` [m] = |lip position| - R, the radial
     departure from the nominal circle (computed without cancellation); ``angle`` its polar angle.
     """
+
     tau: np.ndarray
     x: np.ndarray
     y: np.ndarray
@@ -957,17 +1126,25 @@ def lip_radius(radius: float | None = None, drill: Drill | None = None) -> float
     no default drill here: a 10 mm drill must not be cut with the 13 mm drill's 6.5 mm lips)."""
     if radius is not None:
         if drill is not None and not math.isclose(radius, drill.diameter / 2.0, rel_tol=1e-12):
-            raise ValueError(f"radius = {radius!r} m contradicts drill.diameter / 2 = {drill.diameter / 2.0!r} m: "
-                             "give one of them")
+            raise ValueError(
+                f"radius = {radius!r} m contradicts drill.diameter / 2 = {drill.diameter / 2.0!r} m: give one of them"
+            )
         return require_positive("radius", radius)
     if drill is not None:
         return require_positive("drill.diameter", drill.diameter) / 2.0
-    raise ValueError("give the lip radius: radius=D/2 [m] or drill=<the Drill> (e.g. radius=6.5e-3 for the "
-                     "thesis's 13 mm drill)")
+    raise ValueError(
+        "give the lip radius: radius=D/2 [m] or drill=<the Drill> (e.g. radius=6.5e-3 for the thesis's 13 mm drill)"
+    )
 
 
-def lip_locus(result: OrbitResult, tau=None, *, radius: float | None = None, drill: Drill | None = None,
-              lip_angle: float = LIP_ANGLE) -> LipLocus:
+def lip_locus(
+    result: OrbitResult,
+    tau=None,
+    *,
+    radius: float | None = None,
+    drill: Drill | None = None,
+    lip_angle: float = LIP_ANGLE,
+) -> LipLocus:
     """Lip-corner positions over ``tau`` (default: the result's output points).
 
     radius : lip radius R = D/2 [m]; or ``drill``, whose D/2 it is (one of the two is required).
@@ -1001,6 +1178,7 @@ def lip_locus(result: OrbitResult, tau=None, *, radius: float | None = None, dri
 class HoleProfile:
     """Radius of the hole cut over [tau0, tau1] (one revolution): at each polar angle the largest
     radius either lip reached. ``deviation`` [m] from the nominal radius R on the ``theta`` grid."""
+
     theta: np.ndarray
     deviation: np.ndarray
     tau0: float
@@ -1008,9 +1186,17 @@ class HoleProfile:
     radius: float
 
 
-def hole_profile(result: OrbitResult, tau0: float, tau1: float | None = None, *, n_theta: int = 720,
-                 samples_per_bin: int = 6, radius: float | None = None, drill: Drill | None = None,
-                 lip_angle: float = LIP_ANGLE) -> HoleProfile:
+def hole_profile(
+    result: OrbitResult,
+    tau0: float,
+    tau1: float | None = None,
+    *,
+    n_theta: int = 720,
+    samples_per_bin: int = 6,
+    radius: float | None = None,
+    drill: Drill | None = None,
+    lip_angle: float = LIP_ANGLE,
+) -> HoleProfile:
     """Hole profile cut by both lips between ``tau0`` and ``tau1`` (default: one revolution later).
 
     radius : lip radius R = D/2 [m]; or ``drill``, whose D/2 it is (one of the two is required).
@@ -1030,8 +1216,10 @@ def hole_profile(result: OrbitResult, tau0: float, tau1: float | None = None, *,
     empty = ~np.isfinite(dev)
     if empty.any():
         if empty.mean() > 0.05:
-            raise ValueError(f"{int(empty.sum())} of {n_theta} angle bins not reached by a lip between "
-                             f"tau = {tau0} and {tau1}: give at least one revolution")
+            raise ValueError(
+                f"{int(empty.sum())} of {n_theta} angle bins not reached by a lip between "
+                f"tau = {tau0} and {tau1}: give at least one revolution"
+            )
         dev[empty] = np.interp(theta[empty], theta[~empty], dev[~empty], period=2 * math.pi)
     return HoleProfile(theta, dev, float(tau0), float(tau1), radius)
 
@@ -1053,12 +1241,12 @@ def minimum_zone(theta, deviation):
     scale = float(np.max(np.abs(deviation - mean)))
     if scale == 0.0:
         return 0.0, 0.0, 0.0
-    d = (deviation - mean) / scale       # O(1) data for the solver
-    A_ub = np.vstack([np.column_stack([c, s, np.ones(n), np.zeros(n)]),
-                      np.column_stack([-c, -s, -np.ones(n), -np.ones(n)])])
+    d = (deviation - mean) / scale  # O(1) data for the solver
+    A_ub = np.vstack(
+        [np.column_stack([c, s, np.ones(n), np.zeros(n)]), np.column_stack([-c, -s, -np.ones(n), -np.ones(n)])]
+    )
     b_ub = np.concatenate([d, -d])
-    res = linprog([0, 0, 0, 1], A_ub=A_ub, b_ub=b_ub, bounds=[(None, None)] * 3 + [(0, None)],
-                  method="highs")
+    res = linprog([0, 0, 0, 1], A_ub=A_ub, b_ub=b_ub, bounds=[(None, None)] * 3 + [(0, None)], method="highs")
     if not res.success:
         raise RuntimeError(f"minimum-zone fit failed: {res.message}")
     cx, cy, _, w = res.x
@@ -1078,7 +1266,7 @@ def hole_metrics(profile: HoleProfile, minimum_zone_fit: bool = True) -> dict:
     C = np.fft.rfft(d) / n
     amp = np.abs(C) * 2.0
     amp[0] = abs(C[0].real)
-    lobes = int(np.argmax(amp[2:n // 4]) + 2)
+    lobes = int(np.argmax(amp[2 : n // 4]) + 2)
     G = np.column_stack([np.ones(n), np.cos(th), np.sin(th)])
     coef, *_ = np.linalg.lstsq(G, d, rcond=None)
     resid = d - G @ coef
@@ -1100,9 +1288,15 @@ def hole_metrics(profile: HoleProfile, minimum_zone_fit: bool = True) -> dict:
     return out
 
 
-def hole_history(result: OrbitResult, *, n_theta: int = 720, radius: float | None = None,
-                 drill: Drill | None = None, lip_angle: float = LIP_ANGLE,
-                 max_revolutions: int | None = None) -> dict:
+def hole_history(
+    result: OrbitResult,
+    *,
+    n_theta: int = 720,
+    radius: float | None = None,
+    drill: Drill | None = None,
+    lip_angle: float = LIP_ANGLE,
+    max_revolutions: int | None = None,
+) -> dict:
     """Per-revolution hole metrics over the whole orbit (minimum zone only for the last revolution).
 
     Returns arrays ``lobes``, ``ron_lsc``, ``lobe_amplitude``, ``a3``, ``offset``, ``centre`` (m) and
@@ -1112,8 +1306,10 @@ def hole_history(result: OrbitResult, *, n_theta: int = 720, radius: float | Non
     radius = lip_radius(radius, drill)
     revs = revolutions(result)
     if not revs:
-        raise ValueError(f"the orbit ({result.params.label()}) spans less than one revolution "
-                         f"(tau_stop = {result.tau_stop:.4g} < {result.params.tau_per_rev:.4g})")
+        raise ValueError(
+            f"the orbit ({result.params.label()}) spans less than one revolution "
+            f"(tau_stop = {result.tau_stop:.4g} < {result.params.tau_per_rev:.4g})"
+        )
     if max_revolutions is not None and len(revs) > max_revolutions:
         idx = np.unique(np.linspace(0, len(revs) - 1, max_revolutions).round().astype(int))
         revs = [revs[i] for i in idx]
@@ -1162,5 +1358,4 @@ def orbit_shape(result: OrbitResult, tau0: float, tau1: float, n_bins: int = 90)
         shape = "circular"
     else:
         shape = {2: "elliptical", 3: "three-lobed"}.get(k, f"{k}-lobed")
-    return {"centroid": [float(c.real), float(c.imag)], "mean_radius": float(r0), "harmonics": rel,
-            "shape": shape}
+    return {"centroid": [float(c.real), float(c.imag)], "mean_radius": float(r0), "harmonics": rel, "shape": shape}

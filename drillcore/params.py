@@ -4,6 +4,7 @@ drillcore works in SI throughout (metres, newtons, pascals, radians, seconds).
 Thesis units (mm, degrees, rpm, GPa) appear only at the edges: in notebook
 parameters and in the helpers below that convert them.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -12,13 +13,26 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["MM", "GPA", "STEEL_DENSITY", "deg", "to_deg", "rpm_to_rad_s", "require_finite", "require_positive",
-           "require_nonnegative", "require_int", "Drill", "THESIS_DRILL", "THESIS_SECTION_MM",
-           "section_inertias"]
+__all__ = [
+    "MM",
+    "GPA",
+    "STEEL_DENSITY",
+    "deg",
+    "to_deg",
+    "rpm_to_rad_s",
+    "require_finite",
+    "require_positive",
+    "require_nonnegative",
+    "require_int",
+    "Drill",
+    "THESIS_DRILL",
+    "THESIS_SECTION_MM",
+    "section_inertias",
+]
 
 # --- unit conversions -------------------------------------------------------
-MM = 1e-3            #: one millimetre in metres
-GPA = 1e9            #: one gigapascal in pascals
+MM = 1e-3  #: one millimetre in metres
+GPA = 1e9  #: one gigapascal in pascals
 STEEL_DENSITY = 7850.0  #: kg/m^3, plain carbon / high-speed steel
 
 
@@ -169,16 +183,18 @@ class Drill:
 
     def is_close(self, other: "Drill", rtol: float = 1e-12) -> bool:
         """True when every field agrees with ``other``'s to ``rtol`` (thesis-unit inputs round in binary)."""
-        return all(math.isclose(getattr(self, f.name), getattr(other, f.name), rel_tol=rtol)
-                   for f in dataclasses.fields(self))
+        return all(
+            math.isclose(getattr(self, f.name), getattr(other, f.name), rel_tol=rtol) for f in dataclasses.fields(self)
+        )
 
     def replace(self, **changes) -> "Drill":
         """A copy with some fields changed (validated again)."""
         return dataclasses.replace(self, **changes)
 
     @classmethod
-    def from_thesis_units(cls, length_mm=96.0, pitch_mm=56.0, diameter_mm=13.0, web_mm=2.0,
-                          E_GPa=210.0, Izz_m4=None, Iyy_m4=None) -> "Drill":
+    def from_thesis_units(
+        cls, length_mm=96.0, pitch_mm=56.0, diameter_mm=13.0, web_mm=2.0, E_GPa=210.0, Izz_m4=None, Iyy_m4=None
+    ) -> "Drill":
         """Build a Drill from the thesis's units (mm, GPa, m^4) as the notebooks' parameters give them.
 
         An inertia left as None follows from the section (:func:`section_inertias`): the thesis's stated
@@ -186,15 +202,24 @@ class Drill:
         other, never the 13 mm drill's values for another drill.
         """
         Izz, Iyy, _ = section_inertias(diameter_mm, web_mm, Izz_m4, Iyy_m4)
-        return cls(diameter=diameter_mm * MM, length=length_mm * MM, pitch=float(pitch_mm) * MM,
-                   web=web_mm * MM, E=E_GPa * GPA, Izz=Izz, Iyy=Iyy)
+        return cls(
+            diameter=diameter_mm * MM,
+            length=length_mm * MM,
+            pitch=float(pitch_mm) * MM,
+            web=web_mm * MM,
+            E=E_GPa * GPA,
+            Izz=Izz,
+            Iyy=Iyy,
+        )
 
     def describe(self) -> str:
         """One line in thesis units, for notebooks."""
         p = "inf (untwisted)" if math.isinf(self.pitch) else f"{self.pitch / MM:.6g} mm"
-        return (f"D = {self.diameter / MM:.6g} mm, L = {self.length / MM:.6g} mm, P = {p}, "
-                f"b = {self.web / MM:.6g} mm, E = {self.E / GPA:.6g} GPa, "
-                f"Izz = {self.Izz:.4e} m^4, Iyy = {self.Iyy:.4e} m^4")
+        return (
+            f"D = {self.diameter / MM:.6g} mm, L = {self.length / MM:.6g} mm, P = {p}, "
+            f"b = {self.web / MM:.6g} mm, E = {self.E / GPA:.6g} GPa, "
+            f"Izz = {self.Izz:.4e} m^4, Iyy = {self.Iyy:.4e} m^4"
+        )
 
 
 THESIS_DRILL = Drill()
@@ -215,7 +240,9 @@ def section_inertias(diameter_mm, web_mm, Izz_m4=None, Iyy_m4=None) -> tuple[flo
     thesis = (THESIS_DRILL.Izz, THESIS_DRILL.Iyy)
     at_thesis = math.isclose(D, THESIS_SECTION_MM[0]) and math.isclose(b, THESIS_SECTION_MM[1])
     base = thesis if at_thesis else strip
-    where = "the thesis's stated values (section 2.3)" if at_thesis else f"the {D:g} x {b:g} mm strip (D b^3/12, b D^3/12)"
+    where = (
+        "the thesis's stated values (section 2.3)" if at_thesis else f"the {D:g} x {b:g} mm strip (D b^3/12, b D^3/12)"
+    )
     out = [given if given is not None else dflt for given, dflt in zip((Izz_m4, Iyy_m4), base)]
     if Izz_m4 is not None and Iyy_m4 is not None:
         where = "given"

@@ -7,6 +7,7 @@ the thesis's figure list must be registered in ``drillcore/data/extra_figures.ts
 ("beyond the thesis" figures, ids such as ``B2.1``), so no notebook can write a
 figure the catalogue does not know. PNGs from Agg are byte-identical across runs.
 """
+
 from __future__ import annotations
 
 import os
@@ -24,8 +25,8 @@ __all__ = ["STYLE", "use_style", "catalogue_caption", "title_for", "figure", "fi
 
 STYLE = {
     "figure.figsize": (6.4, 4.4),
-    "figure.dpi": 72,            # inline display in the notebooks (keeps them small)
-    "savefig.dpi": 110,          # the files in figures/
+    "figure.dpi": 72,  # inline display in the notebooks (keeps them small)
+    "savefig.dpi": 110,  # the files in figures/
     "savefig.bbox": "standard",
     "font.size": 9.5,
     "axes.titlesize": 9.5,
@@ -60,8 +61,9 @@ def catalogue_caption(number: str) -> str:
         return thesis.caption(number)
     if number in _extra():
         return _extra()[number]["caption"]
-    raise ValueError(f"figure number {number!r} is neither a thesis figure nor registered in "
-                     "drillcore/data/extra_figures.tsv")
+    raise ValueError(
+        f"figure number {number!r} is neither a thesis figure nor registered in drillcore/data/extra_figures.tsv"
+    )
 
 
 def title_for(number: str, note: str = "") -> str:

@@ -7,6 +7,7 @@ within tolerance. ``record.write()`` saves ``build/results/<notebook stem>.json`
 which the tests read. Output folders are resolved here, once, for the whole
 project (see :func:`figures_dir`, :func:`results_dir`).
 """
+
 from __future__ import annotations
 
 import json
@@ -88,9 +89,20 @@ class Record:
         """
         self.data["values"][key] = _plain(value)
 
-    def check(self, key: str, ours: float, rtol: float, ref: float | None = None, *,
-              number_id: str | None = None, label: str = "", unit: str = "", applies: bool = True,
-              digits: int = 5, atol: float | None = None) -> bool:
+    def check(
+        self,
+        key: str,
+        ours: float,
+        rtol: float,
+        ref: float | None = None,
+        *,
+        number_id: str | None = None,
+        label: str = "",
+        unit: str = "",
+        applies: bool = True,
+        digits: int = 5,
+        atol: float | None = None,
+    ) -> bool:
         """Compare ``ours`` with a thesis reference and print one fixed-precision line.
 
         ``ref`` defaults to ``thesis.value(number_id or key)``. With ``applies=False``
@@ -113,21 +125,32 @@ class Record:
             return True
         err = rel_err(ours, ref)
         ok = abs(ours - ref) <= atol if atol is not None else abs(err) <= rtol
-        self.data["checks"][key] = {"ours": ours, "thesis": ref, "rel_err": err, "rtol": rtol,
-                                    "ok": ok, "number_id": nid, "skipped": False}
+        self.data["checks"][key] = {
+            "ours": ours,
+            "thesis": ref,
+            "rel_err": err,
+            "rtol": rtol,
+            "ok": ok,
+            "number_id": nid,
+            "skipped": False,
+        }
         tol = f"abs tol {atol:g} {unit}".rstrip() if atol is not None else f"tol {rtol:.0e}"
         if atol is not None:
             self.data["checks"][key]["atol"] = atol
-        print(f"{name:<44s} ours {fmt(ours, digits)} thesis {fmt(ref, digits)} {unit:<6s} "
-              f"rel err {err:+.2e} {'ok' if ok else 'DIFFERS'} ({tol})")
+        print(
+            f"{name:<44s} ours {fmt(ours, digits)} thesis {fmt(ref, digits)} {unit:<6s} "
+            f"rel err {err:+.2e} {'ok' if ok else 'DIFFERS'} ({tol})"
+        )
         return ok
 
     def summary(self) -> None:
         """Print one line: how many thesis comparisons were made and which differ (or that all were skipped)."""
         made = [k for k, c in self.data["checks"].items() if not c.get("skipped")]
         if made:
-            print(f"{len(made)} thesis comparisons; differing (explained in REPRODUCTION.md): "
-                  f"{', '.join(self.failed) or 'none'}")
+            print(
+                f"{len(made)} thesis comparisons; differing (explained in REPRODUCTION.md): "
+                f"{', '.join(self.failed) or 'none'}"
+            )
         elif self.data["checks"]:
             why = self.run.differs_text() if self.run is not None and self.run.differs else "the parameters differ"
             print(f"thesis comparisons skipped ({len(self.data['checks'])}): {why}")

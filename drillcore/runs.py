@@ -27,6 +27,7 @@ The parameters of one drill (``length_mm``, ``pitch_mm``, ``diameter_mm``, ``web
 ``Izz_m4``, ``Iyy_m4``, ``density_kg_m3``, ``kt_Nm_per_rad``) have one meaning in every chapter
 (:data:`DRILL_PARAMETERS`), so one set of ``-p`` flags describes one drill everywhere.
 """
+
 from __future__ import annotations
 
 import contextlib
@@ -43,9 +44,27 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["Param", "number", "integer", "flag", "choice", "text", "table", "SPECS", "DRILL_PARAMETERS",
-           "check_parameters", "parameters", "Run", "start", "current", "project_root", "thesis_figures_dir",
-           "thesis_results_dir", "runs_dir", "write_json_atomic"]
+__all__ = [
+    "Param",
+    "number",
+    "integer",
+    "flag",
+    "choice",
+    "text",
+    "table",
+    "SPECS",
+    "DRILL_PARAMETERS",
+    "check_parameters",
+    "parameters",
+    "Run",
+    "start",
+    "current",
+    "project_root",
+    "thesis_figures_dir",
+    "thesis_results_dir",
+    "runs_dir",
+    "write_json_atomic",
+]
 
 # --- the parameter specification ------------------------------------------------------------------
 
@@ -75,8 +94,8 @@ class Param:
     choices: tuple = ()
     neutral: bool = False
     doc: str = ""
-    columns: tuple = ()          #: a table's columns: one Param per entry of a row (names like "rpm")
-    rows: int | None = None      #: a table's number of rows, when fixed
+    columns: tuple = ()  #: a table's columns: one Param per entry of a row (names like "rpm")
+    rows: int | None = None  #: a table's number of rows, when fixed
 
     def __post_init__(self):
         if self.kind not in _KINDS:
@@ -93,11 +112,13 @@ class Param:
             return "a text"
         if self.kind == "table":
             return "a list of rows of numbers"
-        parts = [f"> {_num(self.gt)}" if self.gt is not None else None,
-                 f">= {_num(self.ge)}" if self.ge is not None else None,
-                 f"< {_num(self.lt)}" if self.lt is not None else None,
-                 f"<= {_num(self.le)}" if self.le is not None else None,
-                 "not 0" if self.nonzero else None]
+        parts = [
+            f"> {_num(self.gt)}" if self.gt is not None else None,
+            f">= {_num(self.ge)}" if self.ge is not None else None,
+            f"< {_num(self.lt)}" if self.lt is not None else None,
+            f"<= {_num(self.le)}" if self.le is not None else None,
+            "not 0" if self.nonzero else None,
+        ]
         what = "an integer" if self.kind == "integer" else "a number"
         bounds = " and ".join(p for p in parts if p)
         extra = [e for e in ("inf" if self.inf else None, "None" if self.none else None) if e]
@@ -134,8 +155,12 @@ class Param:
         if self.kind == "integer":
             if not v.is_integer():
                 raise ValueError(f"{n} must be an integer, got {value!r}")
-        for bound, ok, op in ((self.gt, lambda b: v > b, ">"), (self.ge, lambda b: v >= b, ">="),
-                              (self.lt, lambda b: v < b, "<"), (self.le, lambda b: v <= b, "<=")):
+        for bound, ok, op in (
+            (self.gt, lambda b: v > b, ">"),
+            (self.ge, lambda b: v >= b, ">="),
+            (self.lt, lambda b: v < b, "<"),
+            (self.le, lambda b: v <= b, "<="),
+        ):
             if bound is not None and not ok(bound):
                 raise ValueError(f"{n} must be {op} {_num(bound)}, got {_num(value)}")
         if self.nonzero and v == 0.0:
@@ -152,8 +177,9 @@ class Param:
         for row in value:
             if not isinstance(row, (list, tuple)) or (self.columns and len(row) != len(self.columns)):
                 raise ValueError(f"{self.name} must be {what}, got the row {row!r}")
-            if not self.columns and not all(isinstance(x, (int, float)) and not isinstance(x, bool)
-                                            and math.isfinite(x) for x in row):
+            if not self.columns and not all(
+                isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in row
+            ):
                 raise ValueError(f"{self.name} must be a list of rows of finite numbers, got the row {row!r}")
             out = []
             for col, x in zip(self.columns, row) if self.columns else ():
@@ -209,21 +235,41 @@ RUN_NAME = text("run_name", "", doc="name of your run: outputs go to build/runs/
 # The one drill, the same names and meanings in every chapter (thesis section 2.3).
 DRILL_PARAMETERS = {
     "length_mm": number("length_mm", 96.0, gt=0, doc="fluted length L [mm]"),
-    "pitch_mm": number("pitch_mm", 56.0, inf=True, nonzero=True,
-                       doc="flute pitch P [mm]; inf: untwisted strip, negative: left-hand twist"),
+    "pitch_mm": number(
+        "pitch_mm",
+        56.0,
+        inf=True,
+        nonzero=True,
+        doc="flute pitch P [mm]; inf: untwisted strip, negative: left-hand twist",
+    ),
     "diameter_mm": number("diameter_mm", 13.0, gt=0, doc="drill diameter D [mm] (strip width, lip radius D/2)"),
     "web_mm": number("web_mm", 2.0, gt=0, doc="web thickness b [mm] (strip thickness); < diameter_mm"),
     "E_GPa": number("E_GPa", 210.0, gt=0, doc="Young's modulus [GPa]"),
-    "Izz_m4": number("Izz_m4", None, gt=0, none=True,
-                     doc="weak principal second moment [m^4]; None: the thesis's 8.0e-12 for its 13 x 2 mm "
-                         "section, else the D x b strip's D b^3/12"),
-    "Iyy_m4": number("Iyy_m4", None, gt=0, none=True,
-                     doc="strong principal second moment [m^4]; None: the thesis's 357e-12 for its 13 x 2 mm "
-                         "section, else the D x b strip's b D^3/12"),
+    "Izz_m4": number(
+        "Izz_m4",
+        None,
+        gt=0,
+        none=True,
+        doc="weak principal second moment [m^4]; None: the thesis's 8.0e-12 for its 13 x 2 mm "
+        "section, else the D x b strip's D b^3/12",
+    ),
+    "Iyy_m4": number(
+        "Iyy_m4",
+        None,
+        gt=0,
+        none=True,
+        doc="strong principal second moment [m^4]; None: the thesis's 357e-12 for its 13 x 2 mm "
+        "section, else the D x b strip's b D^3/12",
+    ),
     "density_kg_m3": number("density_kg_m3", 7850.0, gt=0, doc="steel density [kg/m^3] (mass per length: density D b)"),
-    "kt_Nm_per_rad": number("kt_Nm_per_rad", None, gt=0, none=True,
-                            doc="torsional stiffness K_t [N m/rad]; None: measured (chapter 5) at a tested "
-                                "diameter, the chapter-5 fit K_t = c D^n at any other"),
+    "kt_Nm_per_rad": number(
+        "kt_Nm_per_rad",
+        None,
+        gt=0,
+        none=True,
+        doc="torsional stiffness K_t [N m/rad]; None: measured (chapter 5) at a tested "
+        "diameter, the chapter-5 fit K_t = c D^n at any other",
+    ),
 }
 
 
@@ -242,42 +288,73 @@ _ALL_DRILL = ("length_mm", "pitch_mm", "diameter_mm", "web_mm", "E_GPa", "Izz_m4
 #: notebook's parameters cell states the same defaults)
 SPECS: dict[str, tuple[Param, ...]] = {
     "ch01_introduction": (
-        RUN_NAME, *_drill("length_mm", "pitch_mm", "diameter_mm", "web_mm"),
+        RUN_NAME,
+        *_drill("length_mm", "pitch_mm", "diameter_mm", "web_mm"),
         number("phase_deg", 30.0, doc="phase angle drawn [deg]"),
         number("elev_deg", 28.0, doc="3-D view elevation [deg]"),
         number("azim_deg", -64.0, doc="3-D view azimuth [deg]"),
         integer("n_stations", 241, ge=2, doc="stations along the length for the 3-D surface"),
     ),
     "ch02_static_bending": (
-        RUN_NAME, *_drill(*_ALL_DRILL),
+        RUN_NAME,
+        *_drill(*_ALL_DRILL),
         number("phase_deg", 0.0, doc="phase angle Phi at the fixed end [deg]"),
         number("force_N", 1.0, gt=0, doc="tip load [N], downward"),
     ),
     "ch03_modal": (
-        RUN_NAME, *_drill(*_ALL_DRILL, "density_kg_m3", length_mm=100.0),
+        RUN_NAME,
+        *_drill(*_ALL_DRILL, "density_kg_m3", length_mm=100.0),
         number("phase_deg", 0.0, doc="phase angle Phi at the fixed end [deg]"),
         number("mass_per_length_kg_m", 0.0, ge=0, doc="mass per length [kg/m]; 0: the D x b strip at density_kg_m3"),
         number("force_N", 1.0, gt=0, doc="tip force amplitude [N]"),
         number("sweep_max_Hz", 3000.0, ge=0, doc="upper end of the fig 3.1 sweep [Hz]; 0: automatic"),
-        integer("sweep_points", 1201, ge=11, doc="forcing frequencies in the sweep (>= 11: the grid brackets the peaks)"),
+        integer(
+            "sweep_points", 1201, ge=11, doc="forcing frequencies in the sweep (>= 11: the grid brackets the peaks)"
+        ),
     ),
     "ch04_orbit": (
         RUN_NAME,
-        choice("cases", "figures", ("figures", "single"),
-               doc="figures: the thesis's 102 figure cases; single: one orbit at rpm, force_N, lam"),
+        choice(
+            "cases",
+            "figures",
+            ("figures", "single"),
+            doc="figures: the thesis's 102 figure cases; single: one orbit at rpm, force_N, lam",
+        ),
         flag("show_inline", True, neutral=True, doc="show every figure inline too (display only)"),
         number("xi", 0.07, ge=0, lt=1, doc="damping ratio (Table 4.1)"),
-        number("alpha", None, gt=0, none=True,
-               doc="stiffness ratio K_w/K_d; None: Table 4.1's 200 at the thesis drill, derived from the drill otherwise"),
-        number("k_N_mm", None, gt=0, none=True,
-               doc="equivalent stiffness k [N/mm]; None: Table 4.1's 129.9 at the thesis drill, derived otherwise"),
-        number("omega_n_rad_s", None, gt=0, none=True,
-               doc="time scale omega_n [rad/s]; None: Table 4.1's 2000 at the thesis drill, derived otherwise"),
+        number(
+            "alpha",
+            None,
+            gt=0,
+            none=True,
+            doc="stiffness ratio K_w/K_d; None: Table 4.1's 200 at the thesis drill, derived from the drill otherwise",
+        ),
+        number(
+            "k_N_mm",
+            None,
+            gt=0,
+            none=True,
+            doc="equivalent stiffness k [N/mm]; None: Table 4.1's 129.9 at the thesis drill, derived otherwise",
+        ),
+        number(
+            "omega_n_rad_s",
+            None,
+            gt=0,
+            none=True,
+            doc="time scale omega_n [rad/s]; None: Table 4.1's 2000 at the thesis drill, derived otherwise",
+        ),
         number("delta_mm", 0.04, gt=0, doc="radial clearance [mm]"),
         number("mu", 0.25, ge=0, doc="friction coefficient at the wall"),
         number("phi_rad", 0.0, doc="phase of the rotating force [rad]"),
-        flag("use_derived", False, doc="True: alpha, k, omega_n derived from chapters 2, 3, 5 even at the thesis drill"),
-        number("rpm", 100.0, gt=0, doc="spindle speed [rev/min] of the force, lambda and combined sweeps and the single case"),
+        flag(
+            "use_derived", False, doc="True: alpha, k, omega_n derived from chapters 2, 3, 5 even at the thesis drill"
+        ),
+        number(
+            "rpm",
+            100.0,
+            gt=0,
+            doc="spindle speed [rev/min] of the force, lambda and combined sweeps and the single case",
+        ),
         number("force_N", 1.0, gt=0, doc="imbalance force [N] of the speed sweep and the single case"),
         number("lam", 1.0, ge=0, doc="force modulation lambda of the force and speed sweeps and the single case"),
         number("tau_end", 2400.0, gt=0, doc="simulated span in tau = omega_n t"),
@@ -305,7 +382,9 @@ SPECS: dict[str, tuple[Param, ...]] = {
         number("J_kg_m2", None, gt=0, none=True, doc="tip inertia [kg m^2]; None: the drill lumped at its tip"),
         choice("inertia_section", "strip", ("strip", "cylinder"), doc="section for J"),
         number("zeta", 0.07, ge=0, lt=1, doc="torsional damping ratio"),
-        number("torque_Nm", None, gt=0, none=True, doc="mean cutting torque [N m]; None: specific-cutting-force estimate"),
+        number(
+            "torque_Nm", None, gt=0, none=True, doc="mean cutting torque [N m]; None: specific-cutting-force estimate"
+        ),
         number("feed_mm_rev", 0.2, gt=0, doc="feed per revolution [mm]"),
         number("kc1_N_mm2", 1350.0, gt=0, doc="specific cutting force at h = 1 mm [N/mm^2]"),
         number("mc", 0.21, ge=0, lt=1, doc="chip-thickness exponent"),
@@ -317,9 +396,13 @@ SPECS: dict[str, tuple[Param, ...]] = {
         *_drill("diameter_mm", "web_mm", "length_mm", "pitch_mm", "E_GPa", "Izz_m4", "Iyy_m4", "density_kg_m3"),
         number("force_N", 0.2, gt=0, doc="orbit imbalance force [N] of figs 6.10-6.14"),
         number("lam_orbit", 1.0, ge=0, doc="orbit force modulation of figs 6.10-6.14"),
-        table("coupled_cases", [[200.0, 0.3, 1.5], [200.0, 0.2, 2.0], [200.0, 0.2, 3.0]], rows=3,
-              columns=(number("rpm", None, gt=0), number("F_N", None, gt=0), number("lambda", None, ge=0)),
-              doc="[rpm, F_N, lambda] rows of figs 6.15-6.17, 6.18-6.20, 6.21"),
+        table(
+            "coupled_cases",
+            [[200.0, 0.3, 1.5], [200.0, 0.2, 2.0], [200.0, 0.2, 3.0]],
+            rows=3,
+            columns=(number("rpm", None, gt=0), number("F_N", None, gt=0), number("lambda", None, ge=0)),
+            doc="[rpm, F_N, lambda] rows of figs 6.15-6.17, 6.18-6.20, 6.21",
+        ),
         integer("n_out", 4001, ge=2, doc="output samples per time plot"),
     ),
     "ch07_conclusions": (
@@ -327,7 +410,7 @@ SPECS: dict[str, tuple[Param, ...]] = {
         text("results_path", "", doc="folder of the results records (empty: the thesis run's, or your run's)"),
         text("figures_path", "", doc="folder of the figures (empty: the thesis run's, or your run's)"),
     ),
-    "explore": (       # writes nothing: runs.parameters checks it, no run folder
+    "explore": (  # writes nothing: runs.parameters checks it, no run folder
         *_drill(*_ALL_DRILL),
         number("phase_deg", 0.0, doc="root phase Phi of the static view [deg]"),
         number("force_N", 1.0, gt=0, doc="tip load of the static view [N]"),
@@ -337,7 +420,8 @@ SPECS: dict[str, tuple[Param, ...]] = {
         number("delta_mm", 0.04, gt=0, doc="radial clearance of the orbit view [mm]"),
     ),
     "ch08_two_plane": (
-        RUN_NAME, *_drill(*_ALL_DRILL, "density_kg_m3", "kt_Nm_per_rad"),
+        RUN_NAME,
+        *_drill(*_ALL_DRILL, "density_kg_m3", "kt_Nm_per_rad"),
         number("force_N", 1.0, gt=0, doc="tip load for the stiffness K_d = F / delta [N]"),
         number("phase_deg", 0.0, doc="root phase for K_d and the single-plane omega_n [deg]"),
         integer("n_modes", 4, ge=1, le=12, doc="two-plane modes shown"),
@@ -348,12 +432,18 @@ SPECS: dict[str, tuple[Param, ...]] = {
         number("orbit_revs", 6.0, gt=0, doc="revolutions simulated"),
     ),
     "ch10_fluted_section": (
-        RUN_NAME, *_drill("diameter_mm", "web_mm", "length_mm", "pitch_mm", "E_GPa"),
+        RUN_NAME,
+        *_drill("diameter_mm", "web_mm", "length_mm", "pitch_mm", "E_GPa"),
         number("nu", 0.3, gt=0, lt=0.5, doc="Poisson's ratio (G = E / 2(1 + nu))"),
         choice("flute", "both", ("both", "circular", "straight-lip"), doc="flute forms computed downstream"),
         number("point_angle_deg", 118.0, gt=0, lt=180, doc="point angle of the straight-lip flute [deg]"),
-        number("test_length_mm", None, gt=0, none=True,
-               doc="twisted length of the torsion tests [mm]; None: the DIN 338 flute length of each diameter"),
+        number(
+            "test_length_mm",
+            None,
+            gt=0,
+            none=True,
+            doc="twisted length of the torsion tests [mm]; None: the DIN 338 flute length of each diameter",
+        ),
         *_drill("density_kg_m3", "kt_Nm_per_rad"),
         number("phase_deg", 0.0, doc="root phase of K_d and the single-plane omega_n [deg] (eq 4.43: 0)"),
         number("orbit_rpm", 100.0, gt=0, doc="spindle speed [rev/min] of the orbit (fig 4.6: 100)"),
@@ -383,23 +473,31 @@ def check_parameters(stem: str, values: dict) -> dict:
     spec = {p.name: p for p in SPECS[stem]}
     unknown = sorted(set(values) - set(spec))
     if unknown:
-        raise ValueError(f"unknown parameter{'s' if len(unknown) > 1 else ''} {', '.join(unknown)} for {stem}; "
-                         f"it takes: {', '.join(spec)}")
+        raise ValueError(
+            f"unknown parameter{'s' if len(unknown) > 1 else ''} {', '.join(unknown)} for {stem}; "
+            f"it takes: {', '.join(spec)}"
+        )
     out = {name: p.check(values.get(name, p.default)) for name, p in spec.items()}
     if "web_mm" in out and "diameter_mm" in out and not out["web_mm"] < out["diameter_mm"]:
-        raise ValueError(f"web_mm must be < diameter_mm ({_num(values.get('diameter_mm', 13.0))}), "
-                         f"got {_num(values.get('web_mm'))}")
+        raise ValueError(
+            f"web_mm must be < diameter_mm ({_num(values.get('diameter_mm', 13.0))}), got {_num(values.get('web_mm'))}"
+        )
     if "lam_A" in out and "lam_B" in out and not out["lam_A"] > out["lam_B"]:
-        raise ValueError(f"lam_A must be > lam_B ({_num(values.get('lam_B', 0.2))}): type A fluctuates more than "
-                         f"type B, got {_num(values.get('lam_A'))}")
+        raise ValueError(
+            f"lam_A must be > lam_B ({_num(values.get('lam_B', 0.2))}): type A fluctuates more than "
+            f"type B, got {_num(values.get('lam_A'))}"
+        )
     if out.get("run_name"):
         if not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9._-]{0,99}", out["run_name"]):
-            raise ValueError(f"run_name must be letters, digits, '.', '_' or '-' (a folder name, at most 100 "
-                             f"characters, not starting with '.' or '-'), got {out['run_name']!r}")
+            raise ValueError(
+                f"run_name must be letters, digits, '.', '_' or '-' (a folder name, at most 100 "
+                f"characters, not starting with '.' or '-'), got {out['run_name']!r}"
+            )
     return out
 
 
 # --- where outputs go ---------------------------------------------------------------------------
+
 
 def project_root() -> Path:
     """The checkout this package lives in (editable install), else the working directory."""
@@ -516,15 +614,20 @@ class Run:
     def where(self) -> str:
         """The folder line a notebook prints first (paths relative to the project)."""
         if self.is_thesis:
-            return (f"thesis run: figures -> figures/, record -> build/results/{self.stem}.json "
-                    "(your runs go to build/runs/<run_name>/)")
+            return (
+                f"thesis run: figures -> figures/, record -> build/results/{self.stem}.json "
+                "(your runs go to build/runs/<run_name>/)"
+            )
         rel = _rel(self.folder)
         return f"your run '{self.name}': figures -> {rel}/figures/, record -> {rel}/results/{self.stem}.json"
 
     def banner(self) -> str:
         lines = [self.where()]
-        lines.append("thesis comparisons apply (the thesis's parameters)" if self.compare
-                     else f"thesis comparisons skipped: {self.differs_text()}")
+        lines.append(
+            "thesis comparisons apply (the thesis's parameters)"
+            if self.compare
+            else f"thesis comparisons skipped: {self.differs_text()}"
+        )
         return "\n".join(lines)
 
     # -- the drill of this run --------------------------------------------------------------------
@@ -603,8 +706,12 @@ def _parameters_in(namespace: dict, stem: str) -> dict:
     values = {k: v for k, v in namespace.items() if k in spec}
     if not namespace.get("_drillcore_parameters_checked"):
         for k, v in namespace.items():
-            if (k in spec or k.startswith("_") or k in _IPYTHON_NAMES
-                    or isinstance(v, (types.ModuleType, types.FunctionType, type))):
+            if (
+                k in spec
+                or k.startswith("_")
+                or k in _IPYTHON_NAMES
+                or isinstance(v, (types.ModuleType, types.FunctionType, type))
+            ):
                 continue
             if v is None or isinstance(v, (bool, int, float, str, list, tuple, dict)):
                 values[k] = v
@@ -631,16 +738,20 @@ def start(stem: str, namespace: dict | None = None, **values) -> Run:
     if namespace is not None:
         namespace["_drillcore_parameters_checked"] = True
     spec = SPECS[stem]
-    differs = tuple((p.name, checked[p.name], p.default) for p in spec
-                    if p.name != "run_name" and not p.neutral and not _same(checked[p.name], p.default))
+    differs = tuple(
+        (p.name, checked[p.name], p.default)
+        for p in spec
+        if p.name != "run_name" and not p.neutral and not _same(checked[p.name], p.default)
+    )
     name = checked.get("run_name", "")
     if not name and differs:
         name = f"{stem}-{_hash(checked)}"
     run = Run(stem, checked, name, differs)
     if not run.is_thesis:
         _clear_previous(run)
-        run._update_status(state="running", error=None, figures=[],
-                           parameters={k: _canon_json(v) for k, v in checked.items()})
+        run._update_status(
+            state="running", error=None, figures=[], parameters={k: _canon_json(v) for k, v in checked.items()}
+        )
     _CURRENT = run
     _hook_failures(run)
     print(run.banner())

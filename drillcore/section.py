@@ -10,15 +10,28 @@ y axis, ``Izy`` the product. A frame UV turned by ``theta`` from YZ has
 
 which is R^T I R with R = [[cos, sin], [-sin, cos]] (eq 2.4).
 """
+
 from __future__ import annotations
 
 import numpy as np
 
 from .params import Drill, require_int, require_positive
 
-__all__ = ["rotation_matrix", "inertia_matrix", "rotate_inertia", "rotate_inertia_matrix", "fluted_inertia",
-           "fluted_inertia_closed_form", "orientation", "Izz_along", "Iyy_along", "inertia_tensor_along",
-           "dIzz_dx", "singularity_distance", "strip_section_outline"]
+__all__ = [
+    "rotation_matrix",
+    "inertia_matrix",
+    "rotate_inertia",
+    "rotate_inertia_matrix",
+    "fluted_inertia",
+    "fluted_inertia_closed_form",
+    "orientation",
+    "Izz_along",
+    "Iyy_along",
+    "inertia_tensor_along",
+    "dIzz_dx",
+    "singularity_distance",
+    "strip_section_outline",
+]
 
 
 def rotation_matrix(theta):

@@ -23,6 +23,7 @@ is solved two independent ways:
 Sign convention: a positive ``force`` pushes the tip down, so deflections of a
 unit load are negative, as the thesis prints them.
 """
+
 from __future__ import annotations
 
 import math
@@ -37,12 +38,30 @@ from .numerics import GL_ORDER, gauss_legendre
 from .params import Drill, require_finite, require_int, require_positive
 from .section import Izz_along, singularity_distance
 
-__all__ = ["METHODS", "cantilever_tip_deflection", "uniform_cantilever_curve", "panel_count", "curvature",
-           "tip_deflection", "LargeDeflectionWarning", "SMALL_DEFLECTION_LIMIT", "check_small_deflection",
-           "tip_deflection_quadrature", "tip_deflection_bvp", "tip_deflection_vs_phase", "DeflectionCurve",
-           "deflection_curve", "phase_extremes", "CHARACTERISTIC_DEFINITIONS", "characteristic_phase",
-           "characteristic_tip_deflection", "eq217_G", "eq217_tip_deflection", "local_extrema",
-           "critical_lengths"]
+__all__ = [
+    "METHODS",
+    "cantilever_tip_deflection",
+    "uniform_cantilever_curve",
+    "panel_count",
+    "curvature",
+    "tip_deflection",
+    "LargeDeflectionWarning",
+    "SMALL_DEFLECTION_LIMIT",
+    "check_small_deflection",
+    "tip_deflection_quadrature",
+    "tip_deflection_bvp",
+    "tip_deflection_vs_phase",
+    "DeflectionCurve",
+    "deflection_curve",
+    "phase_extremes",
+    "CHARACTERISTIC_DEFINITIONS",
+    "characteristic_phase",
+    "characteristic_tip_deflection",
+    "eq217_G",
+    "eq217_tip_deflection",
+    "local_extrema",
+    "critical_lengths",
+]
 
 METHODS = ("quad", "bvp")
 
@@ -119,7 +138,7 @@ class LargeDeflectionWarning(UserWarning):
     """A deflection outside small-deflection beam theory (the models of chapters 2-4 are linear)."""
 
 
-SMALL_DEFLECTION_LIMIT = 0.10   #: |tip deflection| / length above which small-deflection theory is not trusted
+SMALL_DEFLECTION_LIMIT = 0.10  #: |tip deflection| / length above which small-deflection theory is not trusted
 
 
 def check_small_deflection(deflection: float, length: float, limit: float = SMALL_DEFLECTION_LIMIT) -> bool:
@@ -130,9 +149,13 @@ def check_small_deflection(deflection: float, length: float, limit: float = SMAL
     """
     ratio = abs(float(deflection)) / require_positive("length", length)
     if ratio > limit:
-        warnings.warn(f"tip deflection {abs(deflection) * 1e3:.4g} mm is {100 * ratio:.3g} % of the length "
-                      f"{length * 1e3:.4g} mm: outside small-deflection theory (limit {100 * limit:g} %); "
-                      "the result is the linear model's, not the drill's", LargeDeflectionWarning, stacklevel=2)
+        warnings.warn(
+            f"tip deflection {abs(deflection) * 1e3:.4g} mm is {100 * ratio:.3g} % of the length "
+            f"{length * 1e3:.4g} mm: outside small-deflection theory (limit {100 * limit:g} %); "
+            "the result is the linear model's, not the drill's",
+            LargeDeflectionWarning,
+            stacklevel=2,
+        )
         return False
     return True
 
@@ -209,10 +232,10 @@ def deflection_curve(drill: Drill, phase=0.0, force=1.0, n=401, method="quad") -
     per = panel_count(drill, 0.0, L / (n - 1))
     t, w = gauss_legendre(0.0, 1.0, per)  # reference panel layout on [0, 1]
     a, h = xs[:-1, None], np.diff(xs)[:, None]
-    s = a + h * t[None, :]                       # quadrature nodes inside each interval
+    s = a + h * t[None, :]  # quadrature nodes inside each interval
     k = curvature(drill, s, phase, force)
-    dslope = (h * w[None, :] * k).sum(axis=1)                         # int_a^b k
-    dmoment = (h * w[None, :] * (a + h - s) * k).sum(axis=1)          # int_a^b (b - s) k
+    dslope = (h * w[None, :] * k).sum(axis=1)  # int_a^b k
+    dmoment = (h * w[None, :] * (a + h - s) * k).sum(axis=1)  # int_a^b (b - s) k
     slope = np.concatenate([[0.0], np.cumsum(dslope)])
     y = np.zeros(n)
     for i in range(n - 1):  # y(b) = y(a) + slope(a) h + int_a^b (b - s) k ds
@@ -252,16 +275,21 @@ def phase_extremes(drill: Drill, force=1.0, n_grid=721):
     deflections signed as :func:`tip_deflection` gives them.
     """
     if drill.Izz == drill.Iyy:
-        raise ValueError("phase extremes are undefined for a square section (Izz == Iyy): "
-                         "the tip deflection does not depend on the phase")
+        raise ValueError(
+            "phase extremes are undefined for a square section (Izz == Iyy): "
+            "the tip deflection does not depend on the phase"
+        )
     grid = np.linspace(0.0, np.pi, n_grid, endpoint=False)
     mag = np.abs(tip_deflection_vs_phase(drill, grid, force))
     step = grid[1] - grid[0]
     out = []
     for sign, i in ((-1.0, int(np.argmax(mag))), (1.0, int(np.argmin(mag)))):
-        res = minimize_scalar(lambda p, sign=sign: sign * abs(tip_deflection(drill, p, force)),
-                              bounds=(grid[i] - step, grid[i] + step), method="bounded",
-                              options={"xatol": 1e-10})
+        res = minimize_scalar(
+            lambda p, sign=sign: sign * abs(tip_deflection(drill, p, force)),
+            bounds=(grid[i] - step, grid[i] + step),
+            method="bounded",
+            options={"xatol": 1e-10},
+        )
         out.append(float(res.x % np.pi))
     return out[0], out[1], tip_deflection(drill, out[0], force), tip_deflection(drill, out[1], force)
 
@@ -372,7 +400,11 @@ def critical_lengths(drill: Drill, lengths, definition="thesis", force=1.0):
 
     out = []
     for sign, xs in ((-1.0, xmx), (1.0, xmn)):
-        pol = [minimize_scalar(lambda L, sign=sign: sign * f(L), bounds=(x - h, x + h), method="bounded",
-                               options={"xatol": 1e-10}).x for x in xs]
+        pol = [
+            minimize_scalar(
+                lambda L, sign=sign: sign * f(L), bounds=(x - h, x + h), method="bounded", options={"xatol": 1e-10}
+            ).x
+            for x in xs
+        ]
         out += [np.array(pol), np.array([f(L) for L in pol])]
     return tuple(out)

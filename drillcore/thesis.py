@@ -4,6 +4,7 @@
 from the thesis (every figure with its caption and kind; every number the text
 states). They are references for checks only: no thesis number is an output.
 """
+
 from __future__ import annotations
 
 import csv
@@ -58,4 +59,6 @@ def value(number_id: str, index: int = 0) -> float:
     try:
         return float(found[index])
     except IndexError:
-        raise ValueError(f"numbers.tsv entry {number_id!r} has {len(found)} values, not index {index}: {raw!r}") from None
+        raise ValueError(
+            f"numbers.tsv entry {number_id!r} has {len(found)} values, not index {index}: {raw!r}"
+        ) from None

@@ -42,6 +42,7 @@ Readings of the thesis (see discrepancies/ch06.md):
 * Eq 6.13 repeats the K_c term on theta_c where the first should act on theta;
   we integrate K_s(t) (theta + theta_c), i.e. eq 6.11 expanded correctly.
 """
+
 from __future__ import annotations
 
 import math
@@ -53,20 +54,64 @@ from scipy import stats
 from scipy.integrate import solve_ivp
 from scipy.interpolate import CubicSpline
 
-from .params import (MM, STEEL_DENSITY, THESIS_DRILL, Drill, require_finite, require_int,
-                     require_nonnegative, require_positive)
+from .params import (
+    MM,
+    STEEL_DENSITY,
+    THESIS_DRILL,
+    Drill,
+    require_finite,
+    require_int,
+    require_nonnegative,
+    require_positive,
+)
 
-__all__ = ["TorsionTest", "TORSION_TESTS", "DIFFERENCE_BASES", "slope_to_stiffness", "measured_test", "measured_kt",
-           "DrillStiffness", "drill_torsional_stiffness", "direction_difference", "PowerLawFit",
-           "power_law_fit", "shear_modulus", "rect_torsion_constant", "rect_torsion_constant_roark",
-           "PRETWIST_MODELS", "pretwist_stiffening", "strip_torsional_stiffness",
-           "equivalent_strip_thickness", "solid_shaft_stiffness", "INERTIA_SECTIONS", "polar_moment",
-           "tip_inertia", "damping_coefficient", "natural_frequency", "drilling_torque",
-           "drilling_torque_catalogue", "MODELS", "system_stiffness", "torque", "quasi_static",
-           "ENGAGEMENT_READINGS", "quasi_static_peak_suppression", "TorsionResult", "METHODS",
-           "MIN_STEPS_PER_REV", "simulate", "Extremes", "response_extremes", "simulate_exact",
-           "coupling_twist", "coupling_callable", "CoupledResult", "simulate_coupled", "CouplingDifference",
-           "coupling_difference"]
+__all__ = [
+    "TorsionTest",
+    "TORSION_TESTS",
+    "DIFFERENCE_BASES",
+    "slope_to_stiffness",
+    "measured_test",
+    "measured_kt",
+    "DrillStiffness",
+    "drill_torsional_stiffness",
+    "direction_difference",
+    "PowerLawFit",
+    "power_law_fit",
+    "shear_modulus",
+    "rect_torsion_constant",
+    "rect_torsion_constant_roark",
+    "PRETWIST_MODELS",
+    "pretwist_stiffening",
+    "strip_torsional_stiffness",
+    "equivalent_strip_thickness",
+    "solid_shaft_stiffness",
+    "INERTIA_SECTIONS",
+    "polar_moment",
+    "tip_inertia",
+    "damping_coefficient",
+    "natural_frequency",
+    "drilling_torque",
+    "drilling_torque_catalogue",
+    "MODELS",
+    "system_stiffness",
+    "torque",
+    "quasi_static",
+    "ENGAGEMENT_READINGS",
+    "quasi_static_peak_suppression",
+    "TorsionResult",
+    "METHODS",
+    "MIN_STEPS_PER_REV",
+    "simulate",
+    "Extremes",
+    "response_extremes",
+    "simulate_exact",
+    "coupling_twist",
+    "coupling_callable",
+    "CoupledResult",
+    "simulate_coupled",
+    "CouplingDifference",
+    "coupling_difference",
+]
 
 # --- chapter 5: the measured stiffnesses ----------------------------------------
 
@@ -76,10 +121,10 @@ class TorsionTest:
     """One torque-twist test of section 5.2: drill diameter, twist direction, measured slope."""
 
     diameter_mm: float
-    direction: str            #: "cutting" or "opposite"
-    slope_Nm_per_deg: float   #: slope of the torque v/s twist plot (the measured datum)
-    equation: str             #: where the thesis reports it
-    number_id: str            #: its id in numbers.tsv (reference for checks)
+    direction: str  #: "cutting" or "opposite"
+    slope_Nm_per_deg: float  #: slope of the torque v/s twist plot (the measured datum)
+    equation: str  #: where the thesis reports it
+    number_id: str  #: its id in numbers.tsv (reference for checks)
 
     @property
     def stiffness(self) -> float:
@@ -135,13 +180,14 @@ def measured_kt(diameter_mm: float = 13.0, direction: str = "cutting") -> float:
 class DrillStiffness:
     """The torsional stiffness a chapter uses for a drill, and where it comes from."""
 
-    kt: float            #: K_t [N m/rad]
-    source: str          #: 'given', 'measured' or 'fit'
-    note: str            #: one line for the notebook, saying which
+    kt: float  #: K_t [N m/rad]
+    source: str  #: 'given', 'measured' or 'fit'
+    note: str  #: one line for the notebook, saying which
 
 
-def drill_torsional_stiffness(diameter_mm: float, kt_Nm_per_rad: float | None = None,
-                              direction: str = "cutting") -> DrillStiffness:
+def drill_torsional_stiffness(
+    diameter_mm: float, kt_Nm_per_rad: float | None = None, direction: str = "cutting"
+) -> DrillStiffness:
     """K_t of a drill of diameter ``diameter_mm`` for chapters 4, 6 and 8.
 
     Given (``kt_Nm_per_rad``): used as it is. Otherwise, at a tested diameter (10.5, 11, 12, 13 mm) the
@@ -157,17 +203,23 @@ def drill_torsional_stiffness(diameter_mm: float, kt_Nm_per_rad: float | None = 
     tested = [t for t in TORSION_TESTS if t.direction == direction and math.isclose(t.diameter_mm, D)]
     if tested:
         t = tested[0]
-        return DrillStiffness(t.stiffness, "measured",
-                              f"K_t = {t.stiffness:.4f} N m/rad: measured, {D:g} mm drill, {direction} direction "
-                              f"(eq {t.equation})")
+        return DrillStiffness(
+            t.stiffness,
+            "measured",
+            f"K_t = {t.stiffness:.4f} N m/rad: measured, {D:g} mm drill, {direction} direction (eq {t.equation})",
+        )
     rows = [t for t in TORSION_TESTS if t.direction == direction]
     fit = power_law_fit([t.diameter_mm for t in rows], [t.stiffness for t in rows])
     kt = float(fit.predict(D))
     lo, hi = min(t.diameter_mm for t in rows), max(t.diameter_mm for t in rows)
     where = "within" if lo <= D <= hi else "an extrapolation beyond"
-    return DrillStiffness(kt, "fit", f"K_t = {kt:.4f} N m/rad: the chapter-5 fit K_t = c D^{fit.exponent:.3f} of the "
-                                     f"four measured drills ({direction} direction) at D = {D:g} mm, {where} the "
-                                     f"tested {lo:g}-{hi:g} mm")
+    return DrillStiffness(
+        kt,
+        "fit",
+        f"K_t = {kt:.4f} N m/rad: the chapter-5 fit K_t = c D^{fit.exponent:.3f} of the "
+        f"four measured drills ({direction} direction) at D = {D:g} mm, {where} the "
+        f"tested {lo:g}-{hi:g} mm",
+    )
 
 
 def direction_difference(k_cutting, k_opposite, base: str = "cutting"):
@@ -188,13 +240,13 @@ def direction_difference(k_cutting, k_opposite, base: str = "cutting"):
 class PowerLawFit:
     """K = c D^n fitted by least squares on log K vs log D."""
 
-    exponent: float          #: n
-    exponent_se: float       #: standard error of n
-    ci: tuple                #: (low, high) confidence interval of n
+    exponent: float  #: n
+    exponent_se: float  #: standard error of n
+    ci: tuple  #: (low, high) confidence interval of n
     confidence: float
-    prefactor: float         #: c, in the units of K over the units of D^n
-    dof: int                 #: residual degrees of freedom
-    residual_std: float      #: standard deviation of the log residuals
+    prefactor: float  #: c, in the units of K over the units of D^n
+    dof: int  #: residual degrees of freedom
+    residual_std: float  #: standard deviation of the log residuals
 
     def predict(self, D):
         return self.prefactor * np.asarray(D, dtype=float) ** self.exponent
@@ -226,9 +278,15 @@ def power_law_fit(D, K, confidence: float = 0.95) -> PowerLawFit:
     dof = D.size - 2
     q = stats.t.ppf(0.5 + confidence / 2.0, dof)
     resid = np.log(K) - (r.intercept + r.slope * np.log(D))
-    return PowerLawFit(float(r.slope), float(r.stderr), (float(r.slope - q * r.stderr), float(r.slope + q * r.stderr)),
-                       float(confidence), float(math.exp(r.intercept)), int(dof),
-                       float(np.sqrt(np.sum(resid**2) / dof)) if dof > 0 else 0.0)
+    return PowerLawFit(
+        float(r.slope),
+        float(r.stderr),
+        (float(r.slope - q * r.stderr), float(r.slope + q * r.stderr)),
+        float(confidence),
+        float(math.exp(r.intercept)),
+        int(dof),
+        float(np.sqrt(np.sum(resid**2) / dof)) if dof > 0 else 0.0,
+    )
 
 
 # --- chapter 5, beyond the thesis: what the strip idealisation implies ----------
@@ -376,8 +434,9 @@ def natural_frequency(k: float, J: float) -> float:
     return math.sqrt(require_positive("k", k) / require_positive("J", J))
 
 
-def drilling_torque(diameter: float, feed: float, kc1: float, mc: float,
-                    point_angle: float = math.radians(118.0), rake: float = 0.0) -> float:
+def drilling_torque(
+    diameter: float, feed: float, kc1: float, mc: float, point_angle: float = math.radians(118.0), rake: float = 0.0
+) -> float:
     """Mean cutting torque [N m] of a two-lip drill from the specific cutting force (Sandvik Coromant).
 
     M_c = k_c f D^2 / 8 (each lip cuts a chip f/2 thick and D/2 wide at a mean arm of
@@ -568,8 +627,8 @@ class TorsionResult:
     quasi_static: np.ndarray
     model: str
     coupled: bool
-    natural_frequency: float       #: sqrt(K_t / J) [rad/s]
-    omega: float                   #: spindle speed [rad/s]
+    natural_frequency: float  #: sqrt(K_t / J) [rad/s]
+    omega: float  #: spindle speed [rad/s]
     method: str
     nsteps: int = 0
     info: dict = field(default_factory=dict)
@@ -581,10 +640,17 @@ class TorsionResult:
 
 def _validate_common(t_end, mean_torque, lam, omega, kt, kc, J, C, model, n_out):
     _check_model(model)
-    return (require_positive("t_end", t_end), require_finite("mean_torque", mean_torque),
-            require_nonnegative("lam", lam), require_positive("omega", omega), require_positive("kt", kt),
-            require_nonnegative("kc", kc), require_positive("J", J), require_nonnegative("C", C),
-            require_int("n_out", n_out, minimum=2))
+    return (
+        require_positive("t_end", t_end),
+        require_finite("mean_torque", mean_torque),
+        require_nonnegative("lam", lam),
+        require_positive("omega", omega),
+        require_positive("kt", kt),
+        require_nonnegative("kc", kc),
+        require_positive("J", J),
+        require_nonnegative("C", C),
+        require_int("n_out", n_out, minimum=2),
+    )
 
 
 def _switch_times(t_end, omega, model):
@@ -597,7 +663,7 @@ def _switch_times(t_end, omega, model):
     e = e[(e >= 0.0) & (e <= t_end)]
     keep = np.concatenate([[True], np.diff(e) > 1e-12 * max(t_end, 1.0)])
     e = e[keep]
-    e[-1] = t_end          # a switch within rounding of t_end must not replace it (the last samples)
+    e[-1] = t_end  # a switch within rounding of t_end must not replace it (the last samples)
     return e
 
 
@@ -644,8 +710,10 @@ def _expm2(M):
 def _solve2(M, v):
     """M^-1 v for stacks of 2x2 matrices and 2-vectors."""
     det = M[:, 0, 0] * M[:, 1, 1] - M[:, 0, 1] * M[:, 1, 0]
-    return np.stack([(M[:, 1, 1] * v[:, 0] - M[:, 0, 1] * v[:, 1]) / det,
-                     (-M[:, 1, 0] * v[:, 0] + M[:, 0, 0] * v[:, 1]) / det], axis=1)
+    return np.stack(
+        [(M[:, 1, 1] * v[:, 0] - M[:, 0, 1] * v[:, 1]) / det, (-M[:, 1, 0] * v[:, 0] + M[:, 0, 0] * v[:, 1]) / det],
+        axis=1,
+    )
 
 
 def _mv(M, v):
@@ -663,12 +731,12 @@ def _affine_scan(E, g, y0):
     P = np.empty_like(Ep)
     Q = np.empty_like(gp)
     P[:, 0], Q[:, 0] = Ep[:, 0], gp[:, 0]
-    for j in range(1, B):                       # prefix maps inside every block at once
+    for j in range(1, B):  # prefix maps inside every block at once
         P[:, j] = Ep[:, j] @ P[:, j - 1]
         Q[:, j] = _mv(Ep[:, j], Q[:, j - 1]) + gp[:, j]
     starts = np.empty((nb, 2))
     cur = np.asarray(y0, dtype=float)
-    for i in range(nb):                         # carry the state from block to block
+    for i in range(nb):  # carry the state from block to block
         starts[i] = cur
         cur = P[i, -1] @ cur + Q[i, -1]
     y = np.empty((n + 1, 2))
@@ -708,10 +776,10 @@ def _magnus_steps(nodes, kfun, ffun, J, C, y0):
     bd = np.zeros((n, 2))
     bm[:, 1] = 0.5 * (f1 + f2)
     bd[:, 1] = (f2 - f1) / (2.0 * c * h)
-    b0 = bm - 0.5 * h[:, None] * bd            # b(t_n + s) = b0 + s bd
-    p1b0 = _solve2(Z, _mv(E, b0) - b0)         # phi_1(Z) b0 = Z^-1 (e^Z - I) b0
+    b0 = bm - 0.5 * h[:, None] * bd  # b(t_n + s) = b0 + s bd
+    p1b0 = _solve2(Z, _mv(E, b0) - b0)  # phi_1(Z) b0 = Z^-1 (e^Z - I) b0
     p1bd = _solve2(Z, _mv(E, bd) - bd)
-    p2bd = _solve2(Z, p1bd - bd)               # phi_2(Z) bd = Z^-1 (phi_1(Z) - I) bd
+    p2bd = _solve2(Z, p1bd - bd)  # phi_2(Z) bd = Z^-1 (phi_1(Z) - I) bd
     g = h[:, None] * p1b0 + h[:, None] ** 2 * p2bd
     return _affine_scan(E, g, y0)
 
@@ -726,9 +794,25 @@ def _initial_twist(theta0, T, K0, thc0):
     return require_finite("theta0", theta0)
 
 
-def simulate(t_end, mean_torque, lam, omega, kt, kc, J, C, model="half-sine", coupling=None,
-             theta0="static", dtheta0=0.0, n_out=4001, method="magnus", step_factor=1.0,
-             rtol=1e-9, steps_per_rev=400) -> TorsionResult:
+def simulate(
+    t_end,
+    mean_torque,
+    lam,
+    omega,
+    kt,
+    kc,
+    J,
+    C,
+    model="half-sine",
+    coupling=None,
+    theta0="static",
+    dtheta0=0.0,
+    n_out=4001,
+    method="magnus",
+    step_factor=1.0,
+    rtol=1e-9,
+    steps_per_rev=400,
+) -> TorsionResult:
     """Integrate J theta'' + C theta' + K_s(t) (theta + theta_c(t)) = T (1 - lambda sin wt).
 
     Eq 6.6 when ``coupling`` is None; eq 6.11 (6.13 as intended) when ``coupling`` gives
@@ -760,8 +844,9 @@ def simulate(t_end, mean_torque, lam, omega, kt, kc, J, C, model="half-sine", co
     theta_c(0): the thesis's "initial displacement"), "rest" (0) or a number [rad];
     dtheta0 [rad/s]; n_out output samples evenly spaced on [0, t_end].
     """
-    t_end, T, lam, omega, kt, kc, J, C, n_out = _validate_common(t_end, mean_torque, lam, omega, kt, kc, J, C,
-                                                               model, n_out)
+    t_end, T, lam, omega, kt, kc, J, C, n_out = _validate_common(
+        t_end, mean_torque, lam, omega, kt, kc, J, C, model, n_out
+    )
     if method not in METHODS:
         raise ValueError(f"method must be one of {METHODS}, got {method!r}")
     dtheta0 = require_finite("dtheta0", dtheta0)
@@ -779,19 +864,46 @@ def simulate(t_end, mean_torque, lam, omega, kt, kc, J, C, model="half-sine", co
         if step_factor > 8.0:
             raise ValueError(f"step_factor (h omega_t) must satisfy 0 < step_factor <= 8, got {step_factor!r}")
         h_max = min(step_factor / wn, 2.0 * math.pi / (omega * MIN_STEPS_PER_REV))
-        theta, dtheta, nsteps = _run_magnus(t_out, edges, T, lam, omega, kt, kc, J, C, model, thc, th0, dtheta0,
-                                            h_max)
+        theta, dtheta, nsteps = _run_magnus(t_out, edges, T, lam, omega, kt, kc, J, C, model, thc, th0, dtheta0, h_max)
         info = {"step_factor": step_factor, "segments": len(edges) - 1, "theta0": th0}
     else:
-        theta, dtheta, nsteps = _run_radau(t_out, edges, T, lam, omega, kt, kc, J, C, model, thc, th0, dtheta0,
-                                           require_positive("rtol", rtol),
-                                           require_int("steps_per_rev", steps_per_rev, minimum=8),
-                                           max(abs(T) / kt, float(np.max(np.abs(theta_c_out))), abs(th0), 1e-300))
+        theta, dtheta, nsteps = _run_radau(
+            t_out,
+            edges,
+            T,
+            lam,
+            omega,
+            kt,
+            kc,
+            J,
+            C,
+            model,
+            thc,
+            th0,
+            dtheta0,
+            require_positive("rtol", rtol),
+            require_int("steps_per_rev", steps_per_rev, minimum=8),
+            max(abs(T) / kt, float(np.max(np.abs(theta_c_out))), abs(th0), 1e-300),
+        )
         info = {"rtol": rtol, "steps_per_rev": steps_per_rev, "segments": len(edges) - 1, "theta0": th0}
     K_out = system_stiffness(t_out, omega, kt, kc, model)
     qs = quasi_static(t_out, T, lam, omega, kt, kc, model, theta_c=None if thc is None else theta_c_out)
-    return TorsionResult(t_out, theta, dtheta, K_out, torque(t_out, T, lam, omega), theta_c_out, qs, model,
-                         thc is not None, wn, omega, method, nsteps, info)
+    return TorsionResult(
+        t_out,
+        theta,
+        dtheta,
+        K_out,
+        torque(t_out, T, lam, omega),
+        theta_c_out,
+        qs,
+        model,
+        thc is not None,
+        wn,
+        omega,
+        method,
+        nsteps,
+        info,
+    )
 
 
 def _stiffness_fun(omega, kt, kc, model):
@@ -851,8 +963,9 @@ def _run_radau(t_out, edges, T, lam, omega, kt, kc, J, C, model, thc, th0, dth0,
         def jac(t, u, Kfun=Kfun):
             return [[0.0, wn], [-Kfun(t) / (J * wn), -C / J]]
 
-        sol = solve_ivp(rhs, (a, b), y, method="Radau", jac=jac, rtol=rtol, atol=rtol * 1e-2,
-                        max_step=max_step, dense_output=True)
+        sol = solve_ivp(
+            rhs, (a, b), y, method="Radau", jac=jac, rtol=rtol, atol=rtol * 1e-2, max_step=max_step, dense_output=True
+        )
         if not sol.success:
             raise RuntimeError(f"Radau failed on [{a}, {b}] s: {sol.message}")
         nsteps += sol.t.size - 1
@@ -923,13 +1036,28 @@ class Extremes:
     t_max: float
     min: float
     t_min: float
-    t: np.ndarray        #: merged samples: the output grid plus the dense windows [s]
-    theta: np.ndarray    #: theta at ``t`` [rad]
+    t: np.ndarray  #: merged samples: the output grid plus the dense windows [s]
+    theta: np.ndarray  #: theta at ``t`` [rad]
 
 
-def response_extremes(t_end, mean_torque, lam, omega, kt, kc, J, C, model="half-sine", coupling=None,
-                      theta0="static", dtheta0=0.0, n_out=4001, t_from=0.0, samples_per_period=64,
-                      window_decays=30.0) -> Extremes:
+def response_extremes(
+    t_end,
+    mean_torque,
+    lam,
+    omega,
+    kt,
+    kc,
+    J,
+    C,
+    model="half-sine",
+    coupling=None,
+    theta0="static",
+    dtheta0=0.0,
+    n_out=4001,
+    t_from=0.0,
+    samples_per_period=64,
+    window_decays=30.0,
+) -> Extremes:
     """max and min of theta(t) on [t_from, t_end] of :func:`simulate`, not limited by the output spacing.
 
     The torsional ringing (period 2 pi / omega_t ~ 0.1 ms for the thesis drill) that follows every
@@ -941,8 +1069,21 @@ def response_extremes(t_end, mean_torque, lam, omega, kt, kc, J, C, model="half-
     (theta, theta') between the dense samples. ``Extremes.t, .theta`` hold the merged samples
     (the envelope of the ringing for a plot).
     """
-    r = simulate(t_end, mean_torque, lam, omega, kt, kc, J, C, model, coupling=coupling, theta0=theta0,
-                 dtheta0=dtheta0, n_out=n_out)
+    r = simulate(
+        t_end,
+        mean_torque,
+        lam,
+        omega,
+        kt,
+        kc,
+        J,
+        C,
+        model,
+        coupling=coupling,
+        theta0=theta0,
+        dtheta0=dtheta0,
+        n_out=n_out,
+    )
     t_from = require_nonnegative("t_from", t_from)
     if t_from >= t_end:
         raise ValueError(f"t_from must be below t_end = {t_end} s, got {t_from!r}")
@@ -972,8 +1113,9 @@ def response_extremes(t_end, mean_torque, lam, omega, kt, kc, J, C, model="half-
     return Extremes(vmax, tmax, vmin, tmin, tt, th)
 
 
-def simulate_exact(t_end, mean_torque, lam, omega, kt, kc, J, C, model="linear", theta0="static", dtheta0=0.0,
-                   n_out=4001) -> TorsionResult:
+def simulate_exact(
+    t_end, mean_torque, lam, omega, kt, kc, J, C, model="linear", theta0="static", dtheta0=0.0, n_out=4001
+) -> TorsionResult:
     """Closed-form response of eq 6.6 for piecewise-constant stiffness ("linear", "bilinear"), uncoupled.
 
     On each half revolution K_s is constant, so theta = T/K + Im(-T lambda H e^{i w t})
@@ -981,8 +1123,9 @@ def simulate_exact(t_end, mean_torque, lam, omega, kt, kc, J, C, model="linear",
     theta' at the segment start. Exact to rounding: the independent route for
     :func:`simulate`. Needs an underdamped system (zeta < 1 at every K_s).
     """
-    t_end, T, lam, omega, kt, kc, J, C, n_out = _validate_common(t_end, mean_torque, lam, omega, kt, kc, J, C,
-                                                               model, n_out)
+    t_end, T, lam, omega, kt, kc, J, C, n_out = _validate_common(
+        t_end, mean_torque, lam, omega, kt, kc, J, C, model, n_out
+    )
     if model == "half-sine":
         raise ValueError("simulate_exact needs piecewise-constant stiffness: model must be 'linear' or 'bilinear'")
     dtheta0 = require_finite("dtheta0", dtheta0)
@@ -1011,7 +1154,7 @@ def simulate_exact(t_end, mean_torque, lam, omega, kt, kc, J, C, model="linear",
         A = th - pa
         B = (dth - pda + sig * A) / wd
 
-        def state(t, a=a, sig=sig, wd=wd, K=K, A=A, B=B):    # this segment's constants, bound
+        def state(t, a=a, sig=sig, wd=wd, K=K, A=A, B=B):  # this segment's constants, bound
             tau = np.asarray(t) - a
             e = np.exp(-sig * tau)
             c, s = np.cos(wd * tau), np.sin(wd * tau)
@@ -1024,8 +1167,22 @@ def simulate_exact(t_end, mean_torque, lam, omega, kt, kc, J, C, model="linear",
         th, dth = (float(v) for v in state(b))
     K_out = system_stiffness(t_out, omega, kt, kc, model)
     qs = quasi_static(t_out, T, lam, omega, kt, kc, model)
-    return TorsionResult(t_out, theta, dtheta, K_out, torque(t_out, T, lam, omega), np.zeros(n_out), qs, model,
-                         False, math.sqrt(kt / J), omega, "exact", 0, {"segments": len(edges) - 1})
+    return TorsionResult(
+        t_out,
+        theta,
+        dtheta,
+        K_out,
+        torque(t_out, T, lam, omega),
+        np.zeros(n_out),
+        qs,
+        model,
+        False,
+        math.sqrt(kt / J),
+        omega,
+        "exact",
+        0,
+        {"segments": len(edges) - 1},
+    )
 
 
 # --- chapter 6: bending-torsion coupling ----------------------------------------------
@@ -1066,6 +1223,7 @@ def coupling_callable(orbit_result, orbit_params, radius: float = THESIS_DRILL.d
         def exact(tt):
             tau = np.minimum(np.asarray(tt, dtype=float) * wn, tau_stop)
             return k * np.abs(orbit_result.evaluate(tau)[0]).reshape(np.shape(tt))
+
         return exact
     t = np.asarray(orbit_result.tau, dtype=float) / float(orbit_params.omega_n)
     x = np.asarray(orbit_result.x, dtype=float)
@@ -1081,17 +1239,30 @@ class CoupledResult:
     """The orbit (chapter 4), and the torsional response with and without the coupling."""
 
     orbit: object
-    coupled: TorsionResult | None   #: None when the orbit is unbounded
+    coupled: TorsionResult | None  #: None when the orbit is unbounded
     uncoupled: TorsionResult
-    t_c: np.ndarray        #: orbit sample times [s]
-    theta_c: np.ndarray    #: theta_c at t_c [rad]
+    t_c: np.ndarray  #: orbit sample times [s]
+    theta_c: np.ndarray  #: theta_c at t_c [rad]
     bounded: bool
-    inputs: dict = field(default_factory=dict)   #: the torsional model's inputs (for :func:`coupling_difference`)
+    inputs: dict = field(default_factory=dict)  #: the torsional model's inputs (for :func:`coupling_difference`)
 
 
-def simulate_coupled(orbit_params, t_end, mean_torque, lam, kt, kc, J, C, model="half-sine",
-                     radius: float = THESIS_DRILL.diameter / 2.0, n_out=4001, orbit_samples_per_tau=4.0,
-                     warn: bool = True, **kwargs) -> CoupledResult:
+def simulate_coupled(
+    orbit_params,
+    t_end,
+    mean_torque,
+    lam,
+    kt,
+    kc,
+    J,
+    C,
+    model="half-sine",
+    radius: float = THESIS_DRILL.diameter / 2.0,
+    n_out=4001,
+    orbit_samples_per_tau=4.0,
+    warn: bool = True,
+    **kwargs,
+) -> CoupledResult:
     """The coupled model of section 6.5: eqs 4.40/4.41 (the orbit) with eq 6.11.
 
     The coupling is one-way (the text: "twisting does not induce any additional
@@ -1109,22 +1280,57 @@ def simulate_coupled(orbit_params, t_end, mean_torque, lam, kt, kc, J, C, model=
     from .params import rpm_to_rad_s
 
     t_end = require_positive("t_end", t_end)
-    n_orbit = max(2001, int(math.ceil(require_positive("orbit_samples_per_tau", orbit_samples_per_tau)
-                                      * float(orbit_params.omega_n) * t_end)) + 1)
+    n_orbit = max(
+        2001,
+        int(
+            math.ceil(
+                require_positive("orbit_samples_per_tau", orbit_samples_per_tau) * float(orbit_params.omega_n) * t_end
+            )
+        )
+        + 1,
+    )
     res = orbit.simulate(orbit_params, float(orbit_params.omega_n) * t_end, n_out=n_orbit, warn=False)
     bounded = bool(getattr(res, "bounded", True))
     omega = float(rpm_to_rad_s(orbit_params.rpm))
     unc = simulate(t_end, mean_torque, lam, omega, kt, kc, J, C, model, n_out=n_out, **kwargs)
-    inputs = dict(t_end=t_end, mean_torque=mean_torque, lam=lam, omega=omega, kt=kt, kc=kc, J=J, C=C, model=model,
-                  radius=radius, orbit_params=orbit_params, kwargs=dict(kwargs))
+    inputs = dict(
+        t_end=t_end,
+        mean_torque=mean_torque,
+        lam=lam,
+        omega=omega,
+        kt=kt,
+        kc=kc,
+        J=J,
+        C=C,
+        model=model,
+        radius=radius,
+        orbit_params=orbit_params,
+        kwargs=dict(kwargs),
+    )
     if not bounded and warn:
-        warnings.warn(f"the orbit is unbounded ({orbit_params}): theta_c grows without limit, so the "
-                      "coupled torsional response is not computed", RuntimeWarning, stacklevel=2)
+        warnings.warn(
+            f"the orbit is unbounded ({orbit_params}): theta_c grows without limit, so the "
+            "coupled torsional response is not computed",
+            RuntimeWarning,
+            stacklevel=2,
+        )
     t_c, th_c = coupling_twist(res, orbit_params, radius)
     if not bounded:
         return CoupledResult(res, None, unc, t_c, th_c, False, inputs)
-    cpl = simulate(t_end, mean_torque, lam, omega, kt, kc, J, C, model,
-                   coupling=coupling_callable(res, orbit_params, radius), n_out=n_out, **kwargs)
+    cpl = simulate(
+        t_end,
+        mean_torque,
+        lam,
+        omega,
+        kt,
+        kc,
+        J,
+        C,
+        model,
+        coupling=coupling_callable(res, orbit_params, radius),
+        n_out=n_out,
+        **kwargs,
+    )
     return CoupledResult(res, cpl, unc, t_c, th_c, True, inputs)
 
 
@@ -1132,22 +1338,23 @@ def simulate_coupled(orbit_params, t_end, mean_torque, lam, kt, kc, J, C, model=
 class CouplingDifference:
     """theta_coupled - theta_uncoupled = d(t) after ``t_from``, resolved on a dense grid (SI, rad)."""
 
-    bound: float            #: max |d + theta_c|: how closely d follows -theta_c
-    excursion: float        #: max d (> 0: the coupled twist exceeds the uncoupled one there)
-    t_excursion: float      #: where [s]
+    bound: float  #: max |d + theta_c|: how closely d follows -theta_c
+    excursion: float  #: max d (> 0: the coupled twist exceeds the uncoupled one there)
+    t_excursion: float  #: where [s]
     theta_c_at_excursion: float
-    n_positive: int         #: dense samples with d > 0
-    min: float              #: min d
-    dt: float               #: spacing of the dense windows [s]
-    n_windows: int          #: centre passages (local minima of theta_c) resolved
+    n_positive: int  #: dense samples with d > 0
+    min: float  #: min d
+    dt: float  #: spacing of the dense windows [s]
+    n_windows: int  #: centre passages (local minima of theta_c) resolved
 
     @property
     def always_smaller(self) -> bool:
         return self.excursion < 0.0
 
 
-def coupling_difference(cr: CoupledResult, t_from: float = 0.02, dt: float = 1e-6,
-                        half_window: float = 2e-4) -> CouplingDifference:
+def coupling_difference(
+    cr: CoupledResult, t_from: float = 0.02, dt: float = 1e-6, half_window: float = 2e-4
+) -> CouplingDifference:
     """The coupled-minus-uncoupled twist d(t) of a :func:`simulate_coupled` run, on a dense grid.
 
     By linearity d obeys J d'' + C_d d' + K_s(t) d = -K_s(t) theta_c(t) (eq 6.11 minus eq 6.6), whatever
@@ -1166,8 +1373,9 @@ def coupling_difference(cr: CoupledResult, t_from: float = 0.02, dt: float = 1e-
     thc = coupling_callable(cr.orbit, a["orbit_params"], a["radius"])
     wt = math.sqrt(a["kt"] / a["J"])
     n_mid = int(math.ceil(a["t_end"] * wt)) + 1
-    d = simulate(a["t_end"], 0.0, 0.0, a["omega"], a["kt"], a["kc"], a["J"], a["C"], a["model"], coupling=thc,
-                 n_out=n_mid)
+    d = simulate(
+        a["t_end"], 0.0, 0.0, a["omega"], a["kt"], a["kc"], a["J"], a["C"], a["model"], coupling=thc, n_out=n_mid
+    )
     late = np.flatnonzero(d.t >= t_from)
     th = d.theta_c
     mins = [k for k in late[1:-1] if th[k] <= th[k - 1] and th[k] < th[k + 1]]
@@ -1180,5 +1388,13 @@ def coupling_difference(cr: CoupledResult, t_from: float = 0.02, dt: float = 1e-
     tt, dd = tt[sel], dd[sel]
     tc = np.asarray(thc(tt), dtype=float)
     k = int(np.argmax(dd))
-    return CouplingDifference(float(np.max(np.abs(dd + tc))), float(dd[k]), float(tt[k]), float(tc[k]),
-                              int(np.count_nonzero(dd > 0)), float(dd.min()), dt, len(windows))
+    return CouplingDifference(
+        float(np.max(np.abs(dd + tc))),
+        float(dd[k]),
+        float(tt[k]),
+        float(tc[k]),
+        int(np.count_nonzero(dd > 0)),
+        float(dd.min()),
+        dt,
+        len(windows),
+    )

@@ -62,6 +62,7 @@ free-end conditions of the harmonic ODE, swept in frequency and polished with
 brentq. Both are written in the dimensionless variables xi = x/L,
 I/Izz, lambda = omega^2 m L^4 / (E Izz), so any consistent unit system works.
 """
+
 from __future__ import annotations
 
 import math
@@ -79,12 +80,33 @@ from .section import inertia_tensor_along, singularity_distance
 from .numerics import gauss_legendre
 from .static import characteristic_phase, panel_count
 
-__all__ = ["STATIC_METHODS", "MODAL_METHODS", "MIN_ELEMENTS", "ELEMENTS_PER_HALF_PITCH", "FE_GAUSS",
-           "inertia_in_load_frame", "curvature", "tip_displacement", "tip_displacement_vs_phase",
-           "compliance_matrix", "DeflectionCurve2", "deflection_curve", "characteristic_tip_displacement",
-           "lateral_stiffness", "lumped_parameters", "anisotropy", "default_elements", "fe_matrices",
-           "ModeShapes", "natural_frequencies", "mode_shapes", "tip_receptance", "ritz_eigenvalues",
-           "shooting_eigenvalues", "uniform_cantilever_roots"]
+__all__ = [
+    "STATIC_METHODS",
+    "MODAL_METHODS",
+    "MIN_ELEMENTS",
+    "ELEMENTS_PER_HALF_PITCH",
+    "FE_GAUSS",
+    "inertia_in_load_frame",
+    "curvature",
+    "tip_displacement",
+    "tip_displacement_vs_phase",
+    "compliance_matrix",
+    "DeflectionCurve2",
+    "deflection_curve",
+    "characteristic_tip_displacement",
+    "lateral_stiffness",
+    "lumped_parameters",
+    "anisotropy",
+    "default_elements",
+    "fe_matrices",
+    "ModeShapes",
+    "natural_frequencies",
+    "mode_shapes",
+    "tip_receptance",
+    "ritz_eigenvalues",
+    "shooting_eigenvalues",
+    "uniform_cantilever_roots",
+]
 
 STATIC_METHODS = ("quad", "bvp", "closed")
 MODAL_METHODS = ("fe", "ritz", "shooting")
@@ -133,7 +155,7 @@ def inertia_in_load_frame(drill: Drill, x, phase=0.0, load_angle=0.0, coupling=T
 def _compliance_density(drill: Drill, x, rel_phase, coupling):
     """Entries (a11, a22, a12) of I(x)^{-1} [1/m^4] in the load frame."""
     I11, I22, I12 = inertia_in_load_frame(drill, x, rel_phase, 0.0, coupling)
-    det = I11 * I22 - I12**2          # = Izz Iyy when coupled, an invariant of the rotation
+    det = I11 * I22 - I12**2  # = Izz Iyy when coupled, an invariant of the rotation
     return I22 / det, I11 / det, -I12 / det
 
 
@@ -153,12 +175,15 @@ def curvature(drill: Drill, x, phase=0.0, force=1.0, load_angle=0.0, coupling=Tr
 # --- statics -------------------------------------------------------------------
 def _static_args(drill, phase, force, load_angle, coupling):
     _check_drill(drill)
-    return (require_finite("phase", phase), require_finite("force", force),
-            require_finite("load_angle", load_angle), _check_bool("coupling", coupling))
+    return (
+        require_finite("phase", phase),
+        require_finite("force", force),
+        require_finite("load_angle", load_angle),
+        _check_bool("coupling", coupling),
+    )
 
 
-def tip_displacement(drill: Drill, phase=0.0, force=1.0, load_angle=0.0, coupling=True,
-                     method="quad") -> np.ndarray:
+def tip_displacement(drill: Drill, phase=0.0, force=1.0, load_angle=0.0, coupling=True, method="quad") -> np.ndarray:
     """Tip displacement [m] along and across the load, numpy array (2,).
 
     The two-plane generalisation of eqs 2.14-2.16: u(L) = (1/E) int_0^L (L-x)^2
@@ -191,8 +216,10 @@ def tip_displacement(drill: Drill, phase=0.0, force=1.0, load_angle=0.0, couplin
         return force * _solve_bvp_unit(drill, rel, coupling).sol(1.0)[:2] * _bvp_scale(drill)
     if method == "closed":
         if not coupling:
-            raise ValueError("method='closed' needs coupling=True (the single-plane integral has no "
-                             "simple closed form); use method='quad' or 'bvp'")
+            raise ValueError(
+                "method='closed' needs coupling=True (the single-plane integral has no "
+                "simple closed form); use method='quad' or 'bvp'"
+            )
         C = compliance_matrix(drill, rel, method="closed")
         return force * C[:, 0]
     return tip_displacement_vs_phase(drill, [rel], force, 0.0, coupling)[0]
@@ -282,8 +309,18 @@ def _solve_bvp_unit(drill: Drill, rel_phase: float, coupling: bool, tol: float =
 
     def rhs(xi, s):
         a11, a22, a12 = tensor(xi)
-        return np.vstack([s[2], s[3], a11 * s[4] + a12 * s[5], a12 * s[4] + a22 * s[5],
-                          s[6], s[7], np.zeros_like(xi), np.zeros_like(xi)])
+        return np.vstack(
+            [
+                s[2],
+                s[3],
+                a11 * s[4] + a12 * s[5],
+                a12 * s[4] + a22 * s[5],
+                s[6],
+                s[7],
+                np.zeros_like(xi),
+                np.zeros_like(xi),
+            ]
+        )
 
     def jac(xi, s):
         a11, a22, a12 = tensor(xi)
@@ -303,8 +340,7 @@ def _solve_bvp_unit(drill: Drill, rel_phase: float, coupling: bool, tol: float =
     xi = np.linspace(0.0, 1.0, n0)
     s0 = np.zeros((8, n0))
     s0[4], s0[6] = 1.0 - xi, -1.0
-    sol = solve_bvp(rhs, bc, xi, s0, fun_jac=jac, bc_jac=lambda a, b: (Ja, Jb), tol=tol,
-                    max_nodes=200000, bc_tol=1e-12)
+    sol = solve_bvp(rhs, bc, xi, s0, fun_jac=jac, bc_jac=lambda a, b: (Ja, Jb), tol=tol, max_nodes=200000, bc_tol=1e-12)
     if not sol.success:
         raise RuntimeError(f"solve_bvp did not converge for {drill.describe()}, phase={rel_phase}: {sol.message}")
     return sol
@@ -317,16 +353,17 @@ class DeflectionCurve2:
     x: np.ndarray
     v: np.ndarray
     w: np.ndarray
-    slope: np.ndarray       # (2, n): v', w'
-    curvature: np.ndarray   # (2, n): v'', w''
+    slope: np.ndarray  # (2, n): v', w'
+    curvature: np.ndarray  # (2, n): v'', w''
 
     @property
     def tip(self) -> np.ndarray:
         return np.array([self.v[-1], self.w[-1]])
 
 
-def deflection_curve(drill: Drill, phase=0.0, force=1.0, load_angle=0.0, coupling=True, n=401,
-                     method="quad") -> DeflectionCurve2:
+def deflection_curve(
+    drill: Drill, phase=0.0, force=1.0, load_angle=0.0, coupling=True, n=401, method="quad"
+) -> DeflectionCurve2:
     """Deflection, slope and curvature in both planes at ``n`` evenly spaced stations.
 
     ``method="quad"`` integrates the curvature interval by interval on
@@ -348,7 +385,7 @@ def deflection_curve(drill: Drill, phase=0.0, force=1.0, load_angle=0.0, couplin
     a, h = xs[:-1, None], np.diff(xs)[:, None]
     sq = a + h * t[None, :]
     k = curvature(drill, sq.ravel(), phase, force, load_angle, coupling).reshape(2, *sq.shape)
-    dslope = (h * wq * k).sum(axis=2)                       # (2, n-1)
+    dslope = (h * wq * k).sum(axis=2)  # (2, n-1)
     dmom = (h * wq * (a + h - sq) * k).sum(axis=2)
     slope = np.concatenate([np.zeros((2, 1)), np.cumsum(dslope, axis=1)], axis=1)
     u = np.zeros((2, n))
@@ -357,8 +394,7 @@ def deflection_curve(drill: Drill, phase=0.0, force=1.0, load_angle=0.0, couplin
     return DeflectionCurve2(xs, u[0], u[1], slope, kappa)
 
 
-def characteristic_tip_displacement(drill: Drill, lengths, definition="thesis", force=1.0,
-                                    coupling=True) -> np.ndarray:
+def characteristic_tip_displacement(drill: Drill, lengths, definition="thesis", force=1.0, coupling=True) -> np.ndarray:
     """Tip displacement (along, across) [m] at the characteristic phase of each length, shape (n, 2).
 
     The phase is chapter 2's :func:`drillcore.static.characteristic_phase`
@@ -411,10 +447,17 @@ def lumped_parameters(Kt: float, Kd: float, f1_Hz: float, radius: float, model: 
             f"K_d = {Kd:.4g} N/m, so chapter 4's lumped model has no work stiffness (alpha = K_w/K_d <= 0). "
             f"K_t is kt_Nm_per_rad (or the chapter-5 value at diameter_mm), r is diameter_mm/2 and K_d follows "
             f"from length_mm, pitch_mm, E_GPa and the section: give kt_Nm_per_rad > K_d r^2 = {Kd * r**2:.4g} "
-            f"N m/rad, or a drill with a smaller K_d (a longer length_mm)")
-    return {"Kd_N_per_m": Kd, "omega_n_rad_s": 2 * math.pi * f1, "f1_Hz": f1,
-            "Kw_N_per_m": Kw, "alpha": orbit.stiffness_ratio(Kw, Kd),
-            "k_N_per_m": orbit.equivalent_stiffness(Kd, Kw), "lumped_mass_kg": Kd / (2 * math.pi * f1) ** 2}
+            f"N m/rad, or a drill with a smaller K_d (a longer length_mm)"
+        )
+    return {
+        "Kd_N_per_m": Kd,
+        "omega_n_rad_s": 2 * math.pi * f1,
+        "f1_Hz": f1,
+        "Kw_N_per_m": Kw,
+        "alpha": orbit.stiffness_ratio(Kw, Kd),
+        "k_N_per_m": orbit.equivalent_stiffness(Kd, Kw),
+        "lumped_mass_kg": Kd / (2 * math.pi * f1) ** 2,
+    }
 
 
 # --- vibration: Hermite finite elements -----------------------------------------------
@@ -447,7 +490,7 @@ def default_elements(drill: Drill, coupling=True) -> int:
 def _hermite(h: float, s):
     """Hermite cubic shape functions on an element of length h at local s in [0, 1]: (N, N'')."""
     s = np.asarray(s, dtype=float)
-    N = np.stack([1 - 3 * s**2 + 2 * s**3, h * (s - 2 * s**2 + s**3), 3 * s**2 - 2 * s**3, h * (-s**2 + s**3)], -1)
+    N = np.stack([1 - 3 * s**2 + 2 * s**3, h * (s - 2 * s**2 + s**3), 3 * s**2 - 2 * s**3, h * (-(s**2) + s**3)], -1)
     N2 = np.stack([-6 + 12 * s, h * (-4 + 6 * s), 6 - 12 * s, h * (-2 + 6 * s)], -1) / h**2
     return N, N2
 
@@ -476,9 +519,9 @@ class _FEModel:
     M: sp.csc_matrix
     n_elements: int
     per_node: int
-    B: np.ndarray          # (g, p, 4p) curvature rows at the Gauss points
-    weights: np.ndarray    # (g,) Gauss weights times h
-    Ihat: np.ndarray       # (e, g, p, p) section tensor / Izz
+    B: np.ndarray  # (g, p, 4p) curvature rows at the Gauss points
+    weights: np.ndarray  # (g,) Gauss weights times h
+    Ihat: np.ndarray  # (e, g, p, p) section tensor / Izz
 
     def element_dofs(self, q):
         """Element DOF arrays (e, 4p, ...) of global vectors q (clamped DOFs excluded)."""
@@ -508,13 +551,13 @@ def _fe_model(drill: Drill, phase=0.0, coupling=True, n_elements=None, planes=2)
     h = 1.0 / ne
     t, wg = np.polynomial.legendre.leggauss(FE_GAUSS)
     s, wg = 0.5 * (t + 1.0), 0.5 * wg
-    N, N2 = _hermite(h, s)                           # (g, 4), ordered (node, k): k = 0 value, 1 slope
+    N, N2 = _hermite(h, s)  # (g, 4), ordered (node, k): k = 0 value, 1 slope
     eye = np.eye(p)
     # B[g, a, j]: component a at Gauss point g from element DOF j = (node, plane, k)
     B = np.einsum("gnk,ab->ganbk", N2.reshape(-1, 2, 2), eye).reshape(len(s), p, 4 * p)
     Nm = np.einsum("gnk,ab->ganbk", N.reshape(-1, 2, 2), eye).reshape(len(s), p, 4 * p)
-    xi = (np.arange(ne)[:, None] + s[None, :]) * h   # (e, g)
-    Ihat = _plane_tensor(drill, xi, phase, coupling, p)      # (e, g, p, p)
+    xi = (np.arange(ne)[:, None] + s[None, :]) * h  # (e, g)
+    Ihat = _plane_tensor(drill, xi, phase, coupling, p)  # (e, g, p, p)
     Ke = h * np.einsum("g,gai,egab,gbj->eij", wg, B, Ihat, B)
     Me = h * np.einsum("g,gai,gaj->ij", wg, Nm, Nm)
     per = 2 * p
@@ -560,7 +603,7 @@ def _lowest_modes(model: _FEModel, n_modes):
         mu, q = eigh(M.toarray(), K.toarray())
         q = q[:, ::-1][:, :n_modes]
     else:
-        lam, q = eigsh(K, n_modes, M, sigma=0.0, which="LM", tol=0.0, v0=np.ones(n))   # deterministic start
+        lam, q = eigsh(K, n_modes, M, sigma=0.0, which="LM", tol=0.0, v0=np.ones(n))  # deterministic start
         q = q[:, np.argsort(lam)]
     q = q / np.sqrt(np.einsum("ij,ij->j", q, M @ q))
     lam = model.rayleigh(q)
@@ -570,8 +613,12 @@ def _lowest_modes(model: _FEModel, n_modes):
 
 def _modal_args(drill, mass_per_length, n_modes, phase, coupling):
     _check_drill(drill)
-    return (require_positive("mass_per_length", mass_per_length), require_int("n_modes", n_modes, minimum=1),
-            require_finite("phase", phase), _check_bool("coupling", coupling))
+    return (
+        require_positive("mass_per_length", mass_per_length),
+        require_int("n_modes", n_modes, minimum=1),
+        require_finite("phase", phase),
+        _check_bool("coupling", coupling),
+    )
 
 
 @dataclass(frozen=True)
@@ -603,8 +650,9 @@ def _fe_solve(drill, mass_per_length, n_modes, phase, coupling, n_elements):
     return omega / (2.0 * math.pi), q, model.n_elements, planes
 
 
-def natural_frequencies(drill: Drill, mass_per_length, n_modes=4, phase=0.0, coupling=True,
-                        n_elements=None, method="fe", n_terms=None) -> np.ndarray:
+def natural_frequencies(
+    drill: Drill, mass_per_length, n_modes=4, phase=0.0, coupling=True, n_elements=None, method="fe", n_terms=None
+) -> np.ndarray:
     """The first ``n_modes`` natural frequencies [Hz] of the clamped-free twisted drill.
 
     The two-plane form of eq 3.1, m u_tt + (E I(x) u'')'' = 0 with the full
@@ -650,7 +698,7 @@ def mode_shapes(drill: Drill, mass_per_length, n_modes=4, phase=0.0, coupling=Tr
     mass_per_length, n_modes, phase, coupling = _modal_args(drill, mass_per_length, n_modes, phase, coupling)
     f, q, ne, planes = _fe_solve(drill, mass_per_length, n_modes, phase, coupling, n_elements)
     per = 2 * planes
-    full = np.vstack([np.zeros((per, n_modes)), q])          # the clamped root
+    full = np.vstack([np.zeros((per, n_modes)), q])  # the clamped root
     v = full[0::per].T
     w = full[2::per].T if planes == 2 else np.zeros_like(v)
     amp = np.hypot(v, w).max(axis=1, keepdims=True)
@@ -660,8 +708,16 @@ def mode_shapes(drill: Drill, mass_per_length, n_modes=4, phase=0.0, coupling=Tr
     return ModeShapes(f, x, sign * v / amp, sign * w / amp)
 
 
-def tip_receptance(drill: Drill, mass_per_length, frequencies_hz, phase=0.0, load_angle=0.0, coupling=True,
-                   n_elements=None, loss_factor=0.0) -> np.ndarray:
+def tip_receptance(
+    drill: Drill,
+    mass_per_length,
+    frequencies_hz,
+    phase=0.0,
+    load_angle=0.0,
+    coupling=True,
+    n_elements=None,
+    loss_factor=0.0,
+) -> np.ndarray:
     """Tip displacement per unit harmonic tip force [m/N], along and across the load.
 
     The forced problem of eqs 3.6-3.9 (the sweep of thesis fig 3.1) on the
@@ -682,7 +738,7 @@ def tip_receptance(drill: Drill, mass_per_length, frequencies_hz, phase=0.0, loa
     K, M, _ = fe_matrices(drill, phase - load_angle, coupling, n_elements, planes)
     per = 2 * planes
     rhs = np.zeros(K.shape[0])
-    rhs[-per] = 1.0                                            # unit load along e1 at the tip
+    rhs[-per] = 1.0  # unit load along e1 at the tip
     lam_f = (2.0 * math.pi * f / _omega_scale(drill, mass_per_length)) ** 2
     Kc = K * (1.0 + 1j * eta) if eta > 0 else K
     out = np.zeros((f.size, 2), dtype=complex if eta > 0 else float)
@@ -691,7 +747,7 @@ def tip_receptance(drill: Drill, mass_per_length, frequencies_hz, phase=0.0, loa
         out[i, 0] = q[-per]
         if planes == 2:
             out[i, 1] = q[-per + 2]
-    return out * _bvp_scale(drill)                             # dimensionless -> m/N
+    return out * _bvp_scale(drill)  # dimensionless -> m/N
 
 
 # --- vibration: Legendre-Ritz (spectral) ------------------------------------------------
@@ -717,8 +773,10 @@ def ritz_eigenvalues(drill: Drill, n_modes=4, phase=0.0, coupling=True, n_terms=
     phase = require_finite("phase", phase)
     coupling = _check_bool("coupling", coupling)
     if not coupling:
-        raise ValueError("method='ritz' needs coupling=True (the single-plane curvature is not smooth enough "
-                         "for a global polynomial basis); use method='fe' or 'shooting'")
+        raise ValueError(
+            "method='ritz' needs coupling=True (the single-plane curvature is not smooth enough "
+            "for a global polynomial basis); use method='fe' or 'shooting'"
+        )
     half_pitches = abs(drill.beta) * drill.length / math.pi
     nt = (24 + int(math.ceil(4 * half_pitches))) if n_terms is None else require_int("n_terms", n_terms, minimum=2)
     p = 2 if coupling else 1
@@ -727,10 +785,10 @@ def ritz_eigenvalues(drill: Drill, n_modes=4, phase=0.0, coupling=True, n_terms=
     nq = 2 * nt + 2 * int(math.ceil(abs(drill.beta) * drill.length)) + 24
     t, wq = np.polynomial.legendre.leggauss(nq)
     xi, wq = 0.5 * (t + 1.0), 0.5 * wq
-    P = np.polynomial.legendre.legvander(t, nt - 1)                      # (q, k) curvature basis
-    ints = np.polynomial.legendre.legint(np.eye(nt), m=2, lbnd=-1, axis=0) / 4.0   # d xi = dt / 2, twice
-    Phi = np.polynomial.legendre.legval(t, ints).T                       # (q, k) displacement basis
-    Ihat = _plane_tensor(drill, xi, phase, coupling, p)                 # (q, p, p)
+    P = np.polynomial.legendre.legvander(t, nt - 1)  # (q, k) curvature basis
+    ints = np.polynomial.legendre.legint(np.eye(nt), m=2, lbnd=-1, axis=0) / 4.0  # d xi = dt / 2, twice
+    Phi = np.polynomial.legendre.legval(t, ints).T  # (q, k) displacement basis
+    Ihat = _plane_tensor(drill, xi, phase, coupling, p)  # (q, p, p)
     K = np.einsum("q,qi,qab,qj->aibj", wq, P, Ihat, P).reshape(p * nt, p * nt)
     M1 = np.einsum("q,qi,qj->ij", wq, Phi, Phi)
     M = np.kron(np.eye(p), M1)
@@ -748,11 +806,11 @@ def _shoot_matrix(drill, lams, rel_phase, coupling, planes, rtol=1e-11):
     lams = np.atleast_1d(np.asarray(lams, dtype=float))
     nl, p = lams.size, planes
     y0 = np.zeros((nl, 4 * p, 2 * p))
-    y0[:, 2 * p:, :] = np.eye(2 * p)
+    y0[:, 2 * p :, :] = np.eye(2 * p)
 
     def rhs(xi, y):
         Y = y.reshape(nl, 4 * p, 2 * p)
-        u, pp, m, q = Y[:, :p], Y[:, p:2 * p], Y[:, 2 * p:3 * p], Y[:, 3 * p:]
+        u, pp, m, q = Y[:, :p], Y[:, p : 2 * p], Y[:, 2 * p : 3 * p], Y[:, 3 * p :]
         A = np.linalg.inv(_plane_tensor(drill, np.array(xi), rel_phase, coupling, p))
         dp = np.einsum("ab,lbj->laj", A, m)
         return np.concatenate([pp, dp, q, lams[:, None, None] * u], axis=1).ravel()
@@ -760,7 +818,7 @@ def _shoot_matrix(drill, lams, rel_phase, coupling, planes, rtol=1e-11):
     sol = solve_ivp(rhs, (0.0, 1.0), y0.ravel(), method="DOP853", rtol=rtol, atol=1e-14)
     if not sol.success:
         raise RuntimeError(f"shooting integration failed: {sol.message}")
-    return sol.y[:, -1].reshape(nl, 4 * p, 2 * p)[:, 2 * p:, :]
+    return sol.y[:, -1].reshape(nl, 4 * p, 2 * p)[:, 2 * p :, :]
 
 
 def _shoot_det(drill, lams, rel_phase, coupling, planes):
@@ -786,14 +844,19 @@ def shooting_eigenvalues(drill: Drill, n_modes=4, phase=0.0, coupling=True, step
         lam = shooting_eigenvalues(drill, (n_modes + 1) // 2, phase, False, step)
         return np.repeat(lam, 2)[:n_modes]
     roots = []
-    lo = 0.5 * min(1.0, (min(drill.Izz, drill.Iyy) / drill.Izz) ** 0.25)   # below the weakest first root
+    lo = 0.5 * min(1.0, (min(drill.Izz, drill.Iyy) / drill.Izz) ** 0.25)  # below the weakest first root
     while len(roots) < n_modes:
         grid = np.arange(lo, lo + 4.0 + 0.5 * step, step)
         dets = _shoot_det(drill, grid**4, phase, coupling, planes)
         flips = np.nonzero(np.sign(dets[:-1]) * np.sign(dets[1:]) < 0)[0]
         for i in flips:
-            r = brentq(lambda b: float(_shoot_det(drill, [b**4], phase, coupling, planes)[0]),
-                       grid[i], grid[i + 1], xtol=1e-13, rtol=1e-13)
+            r = brentq(
+                lambda b: float(_shoot_det(drill, [b**4], phase, coupling, planes)[0]),
+                grid[i],
+                grid[i + 1],
+                xtol=1e-13,
+                rtol=1e-13,
+            )
             roots.append(r**4)
         lo = grid[-1]
         if lo > 400.0:

@@ -5,6 +5,7 @@ have run. Under `make test` (which runs it first and sets
 DRILLCORE_REQUIRE_RESULTS=1) a missing file is a failure; when pytest is run by
 hand without them, those tests are skipped with a message saying so.
 """
+
 import hashlib
 import json
 import os
@@ -24,6 +25,7 @@ def pytest_sessionstart(session):
 @pytest.fixture
 def results():
     """results('ch02_static_bending') -> the notebook's results record (dict)."""
+
     def load(stem):
         try:
             return report.load(stem)
@@ -31,6 +33,7 @@ def results():
             if os.environ.get("DRILLCORE_REQUIRE_RESULTS"):
                 raise
             pytest.skip(str(e))
+
     return load
 
 
@@ -42,9 +45,14 @@ def execute(stem, out_dir, **parameters):
     import papermill as pm
 
     out_dir.mkdir(parents=True, exist_ok=True)
-    pm.execute_notebook(str(ROOT / "notebooks" / f"{stem}.ipynb"), str(out_dir / f"{stem}.out.ipynb"),
-                        parameters=parameters, kernel_name="python3", cwd=str(ROOT / "notebooks"),
-                        progress_bar=False)
+    pm.execute_notebook(
+        str(ROOT / "notebooks" / f"{stem}.ipynb"),
+        str(out_dir / f"{stem}.out.ipynb"),
+        parameters=parameters,
+        kernel_name="python3",
+        cwd=str(ROOT / "notebooks"),
+        progress_bar=False,
+    )
 
 
 @pytest.fixture
@@ -92,6 +100,7 @@ def thesis_checks():
     """thesis_checks(record, ids, known_differences, log) asserts a notebook's thesis comparisons:
     every numbers.tsv id in ``ids`` is checked, none was skipped, the ``known_differences``
     (explained in discrepancies/``log``) still differ, and every other check is within tolerance."""
+
     def check(rec, ids, known_differences, log):
         checks = rec["checks"]
         missing = set(ids) - {c["number_id"] for c in checks.values()}
@@ -103,20 +112,30 @@ def thesis_checks():
             else:
                 assert c["ok"], f"{key}: ours {c['ours']} vs thesis {c['thesis']} ({c['rel_err']:+.2e})"
         return checks
+
     return check
 
 
 def chapter_ids(*prefixes):
     """The numbers.tsv ids whose section starts with one of ``prefixes`` ('2.', '4.')."""
     from drillcore import thesis
+
     return {k for k, row in thesis.numbers().items() if row["section"].startswith(prefixes)}
 
 
 # --- your own drill through every chapter (tests/test_own_drill.py and the chapters' own tests) ---
 
 OWN_DRILL = dict(diameter_mm=10.0, pitch_mm=45.0, length_mm=80.0, web_mm=1.5)
-CHAPTERS = ("ch01_introduction", "ch02_static_bending", "ch03_modal", "ch04_orbit", "ch05_torsion_tests",
-            "ch06_torsional_vibration", "ch08_two_plane", "ch10_fluted_section")
+CHAPTERS = (
+    "ch01_introduction",
+    "ch02_static_bending",
+    "ch03_modal",
+    "ch04_orbit",
+    "ch05_torsion_tests",
+    "ch06_torsional_vibration",
+    "ch08_two_plane",
+    "ch10_fluted_section",
+)
 #: extra parameters that keep the runs short (chapter 4 at its single case; its figure cases run at 2 N below)
 EXTRA = {"ch04_orbit": dict(cases="single")}
 

@@ -6,6 +6,7 @@ tests skip and say why. A chapter whose notebook has not landed yet fails under 
 unless it is listed in DRILLCORE_PENDING_CHAPTERS (e.g. "3,4"), which turns its checks into
 skips that name it.
 """
+
 import math
 import os
 import re
@@ -55,7 +56,7 @@ def test_figure_numbers_are_contiguous_per_chapter():
     for num in nums:
         parts = num.split(".")
         for depth in range(2, len(parts) + 1):
-            groups.setdefault(tuple(parts[:depth - 1]), set()).add(int(parts[depth - 1]))
+            groups.setdefault(tuple(parts[: depth - 1]), set()).add(int(parts[depth - 1]))
     for prefix, seq in groups.items():
         assert sorted(seq) == list(range(1, len(seq) + 1)), f"figures {'.'.join(prefix)}.*: {sorted(seq)}"
     chapters = sorted({int(n.split(".")[0]) for n in nums})
@@ -128,8 +129,10 @@ def test_every_reproducible_figure_is_written(chapter):
         pytest.skip(f"chapter {chapter} is listed as pending in DRILLCORE_PENDING_CHAPTERS")
     expected = [e for e in catalogue.entries() if e.chapter == chapter and e.expected]
     if not catalogue.chapter_notebook(chapter):
-        pytest.skip(f"chapter {chapter} has no notebook yet, so its {len(expected)} figures are not drawn "
-                    "(test_chapter_has_a_notebook reports it)")
+        pytest.skip(
+            f"chapter {chapter} has no notebook yet, so its {len(expected)} figures are not drawn "
+            "(test_chapter_has_a_notebook reports it)"
+        )
     missing = [e.number for e in expected if not catalogue.written(e)]
     nb = catalogue.chapter_notebook(chapter)
     if missing and not (report.results_dir() / f"{nb}.json").is_file():
@@ -188,26 +191,35 @@ def _chk(nid, ours, ref, ok, skipped=False):
 
 
 def test_number_statuses():
-    item = catalogue.Item(2, "discrepancies/ch02.md", "The phase of the extremes (fig 2.18)",
-                          "the thesis says 72 deg; we compute 161.5 deg; `fig2.9` is named here")
-    res = _rec("ch02_static_bending", {
-        "fig2.6": _chk("fig2.6", -2.69212e-5, -2.6921e-5, True),
-        "fig2.7": _chk("fig2.7", -2.2e-5, -2.1577e-5, False),             # differs, no item names it
-        "fig2.9": _chk("fig2.9", -3.2e-5, -3.0811e-5, False),             # differs, named in backticks
-        "p-max": _chk("2.5-phase", 161.46, 72.0, False),                  # differs, item heading names fig 2.18
-        "p-min": _chk("2.5-phase", 114.2, 112.0, True),
-        "fig2.8": _chk("fig2.8", -2.6e-5, -2.5859e-5, None, skipped=True),
-    })
+    item = catalogue.Item(
+        2,
+        "discrepancies/ch02.md",
+        "The phase of the extremes (fig 2.18)",
+        "the thesis says 72 deg; we compute 161.5 deg; `fig2.9` is named here",
+    )
+    res = _rec(
+        "ch02_static_bending",
+        {
+            "fig2.6": _chk("fig2.6", -2.69212e-5, -2.6921e-5, True),
+            "fig2.7": _chk("fig2.7", -2.2e-5, -2.1577e-5, False),  # differs, no item names it
+            "fig2.9": _chk("fig2.9", -3.2e-5, -3.0811e-5, False),  # differs, named in backticks
+            "p-max": _chk("2.5-phase", 161.46, 72.0, False),  # differs, item heading names fig 2.18
+            "p-min": _chk("2.5-phase", 114.2, 112.0, True),
+            "fig2.8": _chk("fig2.8", -2.6e-5, -2.5859e-5, None, skipped=True),
+        },
+    )
     rows = {r.id: r for r in catalogue.number_rows(res, [item])}
     assert rows["fig2.6"].status == catalogue.REPRODUCED
     assert rows["fig2.7"].status == catalogue.DIFFERS_UNEXPLAINED
     assert rows["fig2.9"].status == catalogue.DIFFERS_EXPLAINED and rows["fig2.9"].why == [item]
     assert rows["2.5-phase"].status == catalogue.DIFFERS_EXPLAINED and len(rows["2.5-phase"].checks) == 2
     assert rows["fig2.8"].status == catalogue.NOT_COMPARED
-    assert rows["fig2.10"].status == catalogue.NOT_CHECKED          # chapter 2 ran, nothing checks it
-    assert rows["3.3a"].status == catalogue.PENDING                 # no chapter-3 record
+    assert rows["fig2.10"].status == catalogue.NOT_CHECKED  # chapter 2 ran, nothing checks it
+    assert rows["3.3a"].status == catalogue.PENDING  # no chapter-3 record
     # a number nobody can compute, with the reason logged
-    why = catalogue.Item(4, "discrepancies/ch04.md", "Basile's table", "T4.1-phi is Basile's value; nothing computes it")
+    why = catalogue.Item(
+        4, "discrepancies/ch04.md", "Basile's table", "T4.1-phi is Basile's value; nothing computes it"
+    )
     rows = {r.id: r for r in catalogue.number_rows(_rec("ch04_orbits", {}), [why])}
     assert rows["T4.1-phi"].status == catalogue.NOT_REPRODUCIBLE
     assert rows["T4.1-mu"].status == catalogue.NOT_CHECKED
@@ -262,7 +274,9 @@ def test_ch07_scorecard_matches_the_catalogue(results):
     own = (resdir / "ch07_conclusions.json").stat().st_mtime
     later = [p.stem for p in resdir.glob("ch0[1-6]*.json") if p.stat().st_mtime > own]
     if later and not REQUIRE:
-        pytest.skip(f"ch07_conclusions ran before {', '.join(sorted(later))}: its scorecard is older than their results")
+        pytest.skip(
+            f"ch07_conclusions ran before {', '.join(sorted(later))}: its scorecard is older than their results"
+        )
     card = rec["values"]["scorecard"]
     live = {s.chapter: s for s in catalogue.scorecard()}
     for ch in range(1, 7):

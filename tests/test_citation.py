@@ -1,4 +1,5 @@
 """CITATION.cff (validated against the CFF 1.2.0 schema by cffconvert when it was written) and the Binder files."""
+
 from pathlib import Path
 
 import yaml

@@ -10,6 +10,7 @@ class of every drillcore module.
 Skips with the reason when build/docs/html is missing, chromium or playwright is not installed;
 with DRILLCORE_REQUIRE_RESULTS set those are failures.
 """
+
 from __future__ import annotations
 
 import functools
@@ -28,8 +29,15 @@ ROOT = Path(__file__).resolve().parent.parent
 HTML = ROOT / "build" / "docs" / "html"
 REQUIRE = bool(os.environ.get("DRILLCORE_REQUIRE_RESULTS"))
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
-CHROMIUM_FLAGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-                  "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+CHROMIUM_FLAGS = [
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+]
 
 sys.path.insert(0, str(ROOT / "tools"))
 import docs as docs_tool  # noqa: E402
@@ -85,7 +93,9 @@ def test_every_internal_link_resolves():
                 target = target / "index.html"
             if not target.is_file() or HTML.resolve() not in target.resolve().parents:
                 bad.append(f"{page.relative_to(HTML)}: <{tag}> {ref} (no such file)")
-            elif u.fragment and target.suffix == ".html" and urllib.parse.unquote(u.fragment) not in _parsed(target).ids:
+            elif (
+                u.fragment and target.suffix == ".html" and urllib.parse.unquote(u.fragment) not in _parsed(target).ids
+            ):
                 bad.append(f"{page.relative_to(HTML)}: <{tag}> {ref} (no such id)")
     assert not bad, f"{len(bad)} broken internal links:\n" + "\n".join(bad[:40])
 
@@ -94,8 +104,15 @@ def test_site_has_every_page():
     """Landing page, one page per chapter notebook, the report with its discrepancy log, gallery,
     architecture, API."""
     have = {p.relative_to(HTML).as_posix() for p in pages()}
-    want = {"index.html", "reproduction.html", "gallery.html", "architecture.html", "api/index.html",
-            "chapters/index.html", "search.html"}
+    want = {
+        "index.html",
+        "reproduction.html",
+        "gallery.html",
+        "architecture.html",
+        "api/index.html",
+        "chapters/index.html",
+        "search.html",
+    }
     want |= {f"chapters/{stem}.html" for stem in docs_tool.chapter_notebooks(None)}
     assert not want - have, f"missing pages: {sorted(want - have)}"
     report = (HTML / "reproduction.html").read_text(encoding="utf-8")
@@ -161,11 +178,19 @@ def test_every_page_loads_without_errors_and_its_images_load(site):
     ctx = browser.new_context()
     page = ctx.new_page()
     errors = []
-    page.on("console", lambda m: errors.append(f"{page.url}: console {m.type}: {m.text}") if m.type == "error" else None)
+    page.on(
+        "console", lambda m: errors.append(f"{page.url}: console {m.type}: {m.text}") if m.type == "error" else None
+    )
     page.on("pageerror", lambda e: errors.append(f"{page.url}: {e}"))
     # (a request still in flight when the test moves on to the next page ends as net::ERR_ABORTED)
-    page.on("requestfailed", lambda r: None if "ERR_ABORTED" in (r.failure or "") else
-            errors.append(f"{page.url}: request failed {r.url} {r.failure}"))
+    page.on(
+        "requestfailed",
+        lambda r: (
+            None
+            if "ERR_ABORTED" in (r.failure or "")
+            else errors.append(f"{page.url}: request failed {r.url} {r.failure}")
+        ),
+    )
     page.on("response", lambda r: errors.append(f"{page.url}: HTTP {r.status} {r.url}") if r.status >= 400 else None)
     broken = []
     for path in pages():

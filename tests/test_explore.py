@@ -1,4 +1,5 @@
 """drillcore.explore: the views the explorer draws, and its sliders redrawing."""
+
 import math
 
 import matplotlib
@@ -29,7 +30,7 @@ def test_orbit_view_measures_the_last_revolution():
     assert v.result.bounded and v.profile is not None
     t1 = (explore.ORBIT_SETTLE_REVOLUTIONS + 1) * p.tau_per_rev
     assert (v.profile.tau0, v.profile.tau1) == pytest.approx((t1 - p.tau_per_rev, t1), rel=1e-12)
-    assert v.metrics["lobes"] == 3                          # chapter 4: three-lobed holes at 100 rpm
+    assert v.metrics["lobes"] == 3  # chapter 4: three-lobed holes at 100 rpm
     assert v.metrics == orbit.hole_metrics(v.profile)
     fig, axes = plt.subplots(1, 2)
     explore.draw_orbit(v, axes)
@@ -64,5 +65,8 @@ def test_sliders_redraw(monkeypatch):
     pitch, phase, length = explore.drill_explorer(Drill()).children[0].children
     phase.value = 45.0
     length.value = 120.0
-    assert [(d.length, ph) for d, ph in seen] == [(0.096, 0.0), (0.096, math.radians(45)),
-                                                  (pytest.approx(0.12), math.radians(45))]
+    assert [(d.length, ph) for d, ph in seen] == [
+        (0.096, 0.0),
+        (0.096, math.radians(45)),
+        (pytest.approx(0.12), math.radians(45)),
+    ]

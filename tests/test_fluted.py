@@ -1,4 +1,5 @@
 """drillcore.fluted: the two-flute section by FE against closed forms, its limits, the K_t table, the Drill."""
+
 import math
 
 import numpy as np
@@ -19,8 +20,9 @@ def circ():
 
 @pytest.fixture(scope="module")
 def lip():
-    return fluted.section_properties(D, B, "straight-lip", point_angle=math.radians(118.0),
-                                     helix_angle=fluted.THESIS_HELIX_ANGLE)
+    return fluted.section_properties(
+        D, B, "straight-lip", point_angle=math.radians(118.0), helix_angle=fluted.THESIS_HELIX_ANGLE
+    )
 
 
 @pytest.fixture(scope="module")
@@ -30,6 +32,7 @@ def rect():
 
 
 # --- the FE path against closed forms ------------------------------------------------------------
+
 
 def test_rectangle_inertias_and_torsion_constant(rect):
     assert rect.area == pytest.approx(D * B, rel=1e-12)
@@ -42,7 +45,8 @@ def test_rectangle_inertias_and_torsion_constant(rect):
 def test_pretwist_on_the_rectangle_is_the_strips(rect):
     for model in ("small-twist", "helical-fibre"):
         assert fluted.pretwist_stiffening(rect, THESIS_DRILL.pitch, THESIS_DRILL.E, model) == pytest.approx(
-            torsion.pretwist_stiffening(THESIS_DRILL, model), rel=1e-8)
+            torsion.pretwist_stiffening(THESIS_DRILL, model), rel=1e-8
+        )
     assert fluted.pretwist_stiffening(rect, math.inf, 210e9) == 0.0
     assert fluted.pretwist_stiffening(rect, 56e-3, 210e9, "none") == 0.0
     with pytest.raises(ValueError, match="model"):
@@ -72,6 +76,7 @@ def test_mesh_convergence(flute, circ, lip):
 
 # --- the sections -------------------------------------------------------------------------------
 
+
 def test_thirteen_by_two_values(circ, lip):
     # the issue's rough estimate for the circular flutes: I ~ 2e-10, 1.1e-9, J ~ 2.5e-10 m^4
     assert 2.0e-10 < circ.I_min < 3.0e-10 and 1.0e-9 < circ.I_max < 1.25e-9 and 2.0e-10 < circ.J < 2.8e-10
@@ -85,7 +90,7 @@ def test_thirteen_by_two_values(circ, lip):
 
 def test_semicircular_rule():
     rf, c = fluted.semicircular_flute(D, B)
-    assert c - rf == pytest.approx(B / 2, rel=1e-12)          # tangent to the web line
+    assert c - rf == pytest.approx(B / 2, rel=1e-12)  # tangent to the web line
     assert c**2 + rf**2 == pytest.approx((D / 2) ** 2, rel=1e-12)  # meets the rim at the ends of a diameter
     assert rf == pytest.approx(4.069e-3, rel=1e-3)
 
@@ -139,20 +144,23 @@ def test_scaling_and_cache(circ):
     assert fluted.section_properties(D, B) == circ
 
 
-@pytest.mark.parametrize("kwargs, name", [
-    (dict(diameter=D, web=D), "web"),
-    (dict(diameter=D, web=1.2 * D), "web"),
-    (dict(diameter=D, web=0.0), "web"),
-    (dict(diameter=D, web=-1e-3), "web"),
-    (dict(diameter=-D, web=B), "diameter"),
-    (dict(diameter=D, web=B, flute="elliptic"), "flute"),
-    (dict(diameter=D, web=B, flute="circular", flute_radius=1e-3), "flute_radius"),
-    (dict(diameter=D, web=B, flute="circular", point_angle=2.0), "geometry"),
-    (dict(diameter=D, web=B, flute="straight-lip", helix_angle=1.5), "helix_angle"),
-    (dict(diameter=D, web=B, flute="straight-lip", helix_angle=-0.1), "helix_angle"),
-    (dict(diameter=D, web=B, flute="straight-lip", point_angle=math.pi), "point_angle"),
-    (dict(diameter=D, web=B, mesh_size=0.0), "mesh_size"),
-])
+@pytest.mark.parametrize(
+    "kwargs, name",
+    [
+        (dict(diameter=D, web=D), "web"),
+        (dict(diameter=D, web=1.2 * D), "web"),
+        (dict(diameter=D, web=0.0), "web"),
+        (dict(diameter=D, web=-1e-3), "web"),
+        (dict(diameter=-D, web=B), "diameter"),
+        (dict(diameter=D, web=B, flute="elliptic"), "flute"),
+        (dict(diameter=D, web=B, flute="circular", flute_radius=1e-3), "flute_radius"),
+        (dict(diameter=D, web=B, flute="circular", point_angle=2.0), "geometry"),
+        (dict(diameter=D, web=B, flute="straight-lip", helix_angle=1.5), "helix_angle"),
+        (dict(diameter=D, web=B, flute="straight-lip", helix_angle=-0.1), "helix_angle"),
+        (dict(diameter=D, web=B, flute="straight-lip", point_angle=math.pi), "point_angle"),
+        (dict(diameter=D, web=B, mesh_size=0.0), "mesh_size"),
+    ],
+)
 def test_bad_geometry(kwargs, name):
     with pytest.raises(ValueError, match=name):
         fluted.section_properties(**kwargs)
@@ -160,8 +168,10 @@ def test_bad_geometry(kwargs, name):
 
 def test_plot(circ, lip):
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
     fig, axs = plt.subplots(1, 2)
     circ.plot(axs[0])
     lip.plot(axs[1])
@@ -170,6 +180,7 @@ def test_plot(circ, lip):
 
 
 # --- the measured stiffness, predicted, and the Drill ---------------------------------------------
+
 
 def test_kt_table():
     tab = fluted.predict_torsion_tests()
@@ -188,7 +199,8 @@ def test_kt_table():
     assert r13.kt_saint_venant == pytest.approx(G * fluted.section_properties(D, B).J / 0.101, rel=1e-12)
     assert r13.pitch_mm == pytest.approx(56.0, rel=1e-9)
     assert np.isfinite(tab.exponent("straight-lip")) and tab.exponent("circular", "measured") == pytest.approx(
-        torsion.power_law_fit(list(meas), list(meas.values())).exponent, rel=1e-12)
+        torsion.power_law_fit(list(meas), list(meas.values())).exponent, rel=1e-12
+    )
     sv = fluted.predict_torsion_tests(flutes=("circular",), pretwist="none", test_length_mm=100.0)
     assert all(r.kt_pretwist == 0.0 and r.test_length_mm == 100.0 for r in sv.rows)
 
@@ -206,6 +218,7 @@ def test_drill_from_section(circ, lip):
 
 # --- downstream: a section as the drill of chapters 2-4 --------------------------------------------
 
+
 def test_section_drill_and_run_flags():
     strip = fluted.section_drill("strip")
     assert strip.drill.is_close(Drill()) and strip.properties is None
@@ -220,8 +233,10 @@ def test_section_drill_and_run_flags():
         assert flags[0::3] == ["-p"] * 3 and flags[1::3] == ["Izz_m4", "Iyy_m4", "density_kg_m3"]
         assert float(flags[2]) == pytest.approx(sd.drill.Izz, rel=1e-6)
     lip = fluted.section_drill("straight-lip")
-    assert lip.properties.geometry == (("helix_angle", pytest.approx(fluted.THESIS_HELIX_ANGLE, rel=1e-12)),
-                                       ("point_angle", pytest.approx(math.radians(118.0), rel=1e-12)))
+    assert lip.properties.geometry == (
+        ("helix_angle", pytest.approx(fluted.THESIS_HELIX_ANGLE, rel=1e-12)),
+        ("point_angle", pytest.approx(math.radians(118.0), rel=1e-12)),
+    )
     with pytest.raises(ValueError, match="section must be one of"):
         fluted.section_drill("square")
 
@@ -235,7 +250,7 @@ def test_chapter4_parameters():
     der = orbit.derived_parameters(Drill(), kt=326.54)
     assert one["Kd_N_per_m"] == pytest.approx(der.Kd, rel=1e-12) and one["alpha"] == pytest.approx(der.alpha, rel=1e-12)
     assert one["omega_n_rad_s"] == pytest.approx(der.omega_n, rel=1e-12)
-    assert one["Kd_N_per_m"] / 1e3 == pytest.approx(37.1457, rel=1e-4)       # eq 4.43
+    assert one["Kd_N_per_m"] / 1e3 == pytest.approx(37.1457, rel=1e-4)  # eq 4.43
     two = fluted.chapter4_parameters(strip, 326.54, "two-plane")
     assert two["Kd_N_per_m"] == pytest.approx(tw.lateral_stiffness(Drill()), rel=1e-12)
     circ = fluted.section_drill("circular")
@@ -251,7 +266,7 @@ def test_chapter4_parameters():
 
 
 def test_orbit_hole_of_the_fig_4_6_case():
-    p, res, m = fluted.orbit_hole(200.0, 129.9e3, 2000.0, 6.5e-3)        # Table 4.1, fig 4.6
+    p, res, m = fluted.orbit_hole(200.0, 129.9e3, 2000.0, 6.5e-3)  # Table 4.1, fig 4.6
     assert m["f0"] == pytest.approx(0.2 / (129.9e3 * 0.04e-3), rel=1e-12)
     assert m["bounded"] and m["contact_fraction"] == 0.0 and m["lobes"] == 3
     assert 0 < m["oversize_m"] < m["ron_mz_m"] < 1e-7

@@ -6,6 +6,7 @@ skip and say so (fail with DRILLCORE_REQUIRE_RESULTS). The thumbnails load lazil
 makes every <img> eager and waits for it; the page marks a failed image on its error event
 (``data-images-broken`` on the gallery's element, and a banner).
 """
+
 import html.parser
 import os
 import shutil
@@ -19,8 +20,16 @@ from drillcore import catalogue, report
 ROOT = Path(__file__).resolve().parent.parent
 REQUIRE = bool(os.environ.get("DRILLCORE_REQUIRE_RESULTS"))
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
-CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-                  "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+CHROMIUM_FLAGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+]
 
 sys.path.insert(0, str(ROOT / "tools"))
 import gallery  # noqa: E402
@@ -94,6 +103,7 @@ def shown(tab) -> list[str]:
 
 def _write_png(path: Path):
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
@@ -128,6 +138,7 @@ def test_page_lists_every_catalogued_figure(tmp_path, monkeypatch):
 def test_thumbnails_are_small_and_deterministic(tmp_path, monkeypatch):
     monkeypatch.setenv("DRILLCORE_FIGURES", str(tmp_path))
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
@@ -179,7 +190,7 @@ def test_browser_flags_a_broken_image(tmp_path, monkeypatch, browser):
     """The check can fail: a truncated thumbnail is reported as broken by the page in a real browser."""
     figs = _gallery_in(tmp_path, monkeypatch, ["1.2", "2.1"])
     good = (figs / "thumbs" / "figure_2.1.png").read_bytes()
-    (figs / "thumbs" / "figure_2.1.png").write_bytes(good[:40])          # header intact, image data cut off
+    (figs / "thumbs" / "figure_2.1.png").write_bytes(good[:40])  # header intact, image data cut off
     tab, errors = open_page(browser, figs / "index.html")
     assert tab.evaluate(LOAD_ALL_IMAGES) == ["thumbs/figure_2.1.png"]
     root = tab.locator("#dc-gallery")
@@ -215,8 +226,12 @@ def test_browser_filters_and_search(tmp_path, monkeypatch, browser):
     assert sorted(shown(tab)) == sorted(e.number for e in entries if e.number == "4.85" or e.number.startswith("4.85."))
     tab.fill("#dc-q", "torque twist")
     words = shown(tab)
-    assert words and all("torque" in e.caption.lower() + e.notes.lower() and "twist" in
-                         (e.caption + e.notes + e.reason + e.instead).lower() for e in entries if e.number in words)
+    assert words and all(
+        "torque" in e.caption.lower() + e.notes.lower()
+        and "twist" in (e.caption + e.notes + e.reason + e.instead).lower()
+        for e in entries
+        if e.number in words
+    )
     tab.fill("#dc-q", "no-such-figure-word")
     assert shown(tab) == [] and tab.locator("#dc-none").is_visible()
     tab.fill("#dc-q", "4.85.3")

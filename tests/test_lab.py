@@ -1,4 +1,5 @@
 """`make lab`: JupyterLab starts on notebooks/ as root, and a text twin opens as a notebook (jupytext)."""
+
 import json
 import os
 import re
@@ -24,8 +25,15 @@ def free_port() -> int:
 def test_make_lab_serves_the_twins_as_notebooks(tmp_path):
     port = free_port()
     env = dict(os.environ, JUPYTER_RUNTIME_DIR=str(tmp_path / "rt"), JUPYTER_CONFIG_DIR=str(tmp_path / "cfg"))
-    proc = subprocess.Popen(["make", "-s", "lab", f"LAB_PORT={port}"], cwd=ROOT, env=env, stdout=subprocess.PIPE,
-                            stderr=subprocess.STDOUT, text=True, start_new_session=True)
+    proc = subprocess.Popen(
+        ["make", "-s", "lab", f"LAB_PORT={port}"],
+        cwd=ROOT,
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        start_new_session=True,
+    )
     try:
         url, log = None, []
         deadline = time.time() + 90
@@ -37,7 +45,7 @@ def test_make_lab_serves_the_twins_as_notebooks(tmp_path):
         assert url, "".join(log)[-3000:]
         token = url.split("token=")[1]
         api = f"http://127.0.0.1:{port}/api/contents/src/ch07_conclusions.py?type=notebook&content=1&token={token}"
-        for _ in range(60):                 # the URL is printed as the server starts listening
+        for _ in range(60):  # the URL is printed as the server starts listening
             try:
                 model = json.load(urllib.request.urlopen(api, timeout=30))
                 break

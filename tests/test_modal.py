@@ -1,4 +1,5 @@
 """Chapter 3: natural frequencies, mode shapes and the harmonic response of the twisted drill."""
+
 import math
 
 import numpy as np
@@ -9,8 +10,8 @@ from drillcore import Drill, modal, static
 from drillcore.params import MM
 
 STEM = "ch03_modal"
-D100 = Drill(length=100 * MM)          # the drill of figs 3.2, 3.3
-M_STEEL = D100.mass_per_length()       # the 13 x 2 mm steel strip, 0.2041 kg/m
+D100 = Drill(length=100 * MM)  # the drill of figs 3.2, 3.3
+M_STEEL = D100.mass_per_length()  # the 13 x 2 mm steel strip, 0.2041 kg/m
 BETA_L = (1.87510407, 4.69409113, 7.85475744)
 
 
@@ -31,7 +32,9 @@ def test_untwisted_strip_is_the_uniform_cantilever(phase):
     assert np.max(np.abs(ours / exact - 1)) < 1e-5
     # and the default mesh is far better than that
     assert np.max(np.abs(ours / exact - 1)) < 1e-7
-    assert modal.uniform_cantilever_frequencies(strip.length, strip.E * I, M_STEEL, 3) == pytest.approx(exact, rel=1e-8, abs=0)
+    assert modal.uniform_cantilever_frequencies(strip.length, strip.E * I, M_STEEL, 3) == pytest.approx(
+        exact, rel=1e-8, abs=0
+    )
 
 
 def test_untwisted_mode_shapes_are_the_analytic_ones():
@@ -62,7 +65,9 @@ def test_twisted_frequencies_lie_between_the_two_strips():
 def test_scaling_laws():
     f = modal.natural_frequencies(D100, M_STEEL, 3, phase=0.4)
     # omega ~ sqrt(E / m)
-    assert modal.natural_frequencies(D100.replace(E=4 * D100.E), M_STEEL, 3, phase=0.4) == pytest.approx(2 * f, rel=1e-10, abs=0)
+    assert modal.natural_frequencies(D100.replace(E=4 * D100.E), M_STEEL, 3, phase=0.4) == pytest.approx(
+        2 * f, rel=1e-10, abs=0
+    )
     assert modal.natural_frequencies(D100, 4 * M_STEEL, 3, phase=0.4) == pytest.approx(f / 2, rel=1e-10, abs=0)
     # geometric similarity of I(x / L): L and P scaled by k -> f / k^2
     k = 1.7
@@ -73,7 +78,7 @@ def test_scaling_laws():
 def test_phase_period_and_handedness():
     f = modal.natural_frequencies(D100, M_STEEL, 2, phase=0.3)
     assert modal.natural_frequencies(D100, M_STEEL, 2, phase=0.3 + math.pi) == pytest.approx(f, rel=1e-10, abs=0)
-    left = D100.replace(pitch=-D100.pitch)          # mirror image: I(x) is the same with -phase
+    left = D100.replace(pitch=-D100.pitch)  # mirror image: I(x) is the same with -phase
     assert modal.natural_frequencies(left, M_STEEL, 2, phase=-0.3) == pytest.approx(f, rel=1e-10, abs=0)
     # but the phase matters: 0 and 90 degrees differ by more than 3 %
     f90 = modal.natural_frequencies(D100, M_STEEL, 2, phase=math.pi / 2)
@@ -85,7 +90,7 @@ def test_mesh_convergence_and_the_two_stiffness_forms():
     default = modal.natural_frequencies(D100, M_STEEL, 2)
     assert default == pytest.approx(fine[:2], rel=1e-6, abs=0)
     coarse = modal.natural_frequencies(D100, M_STEEL, 2, n_elements=20)
-    assert coarse == pytest.approx(fine[:2], rel=1e-4, abs=0)    # 1e-4 already at 20 elements
+    assert coarse == pytest.approx(fine[:2], rel=1e-4, abs=0)  # 1e-4 already at 20 elements
     # the textbook cubic stiffness converges to the same frequencies, much more slowly
     cubic = modal.natural_frequencies(D100, M_STEEL, 3, n_elements=320, stiffness="cubic")
     assert cubic == pytest.approx(fine, rel=1e-5, abs=0)
@@ -101,7 +106,11 @@ def test_mesh_convergence_and_the_two_stiffness_forms():
 
 def test_mode_shapes_are_mass_orthogonal_and_normalised():
     x, s = modal.mode_shapes(D100, M_STEEL, 3, n=2001)
-    assert np.allclose(np.max(np.abs(s), axis=1), 1.0, rtol=1e-12, atol=0) and np.all(s[:, -1] > 0) and np.all(s[:, 0] == 0)
+    assert (
+        np.allclose(np.max(np.abs(s), axis=1), 1.0, rtol=1e-12, atol=0)
+        and np.all(s[:, -1] > 0)
+        and np.all(s[:, 0] == 0)
+    )
     inner = np.trapezoid(s[:, None, :] * s[None, :, :], x, axis=2)
     off = inner / np.sqrt(np.outer(np.diag(inner), np.diag(inner)))
     assert np.max(np.abs(off - np.eye(3))) < 1e-5
@@ -125,7 +134,7 @@ def test_stepped_beam_of_equal_segments_is_uniform():
     exact = modal.uniform_cantilever_frequencies(0.1, EI, m, 3)
     assert md.frequencies_Hz == pytest.approx(exact, rel=1e-7, abs=0)
     one = modal.cantilever_modes([modal.Segment(0.1, m, EI=EI)], 3, n_elements=md.n_elements)
-    assert md.frequencies_Hz == pytest.approx(one.frequencies_Hz, rel=1e-11, abs=0)   # the same mesh
+    assert md.frequencies_Hz == pytest.approx(one.frequencies_Hz, rel=1e-11, abs=0)  # the same mesh
     assert md.x[-1] == pytest.approx(0.1, rel=1e-12, abs=0)
 
 
@@ -133,7 +142,7 @@ def test_stepped_beam_agrees_between_the_two_stiffness_forms():
     segs = [modal.Segment(0.02, 0.9, EI=40.0), modal.Segment(0.05, 0.3, EI=3.0), modal.Segment(0.03, 0.1, EI=0.5)]
     flex = modal.cantilever_modes(segs, 3, n_elements=200).frequencies_Hz
     cubic = modal.cantilever_modes(segs, 3, n_elements=200, stiffness="cubic").frequencies_Hz
-    assert flex == pytest.approx(cubic, rel=2e-8, abs=0)   # both exact for uniform pieces: rounding only
+    assert flex == pytest.approx(cubic, rel=2e-8, abs=0)  # both exact for uniform pieces: rounding only
     # stiffer or lighter anywhere -> higher frequencies
     stiffer = [segs[0], modal.Segment(0.05, 0.3, EI=4.0), segs[2]]
     assert np.all(modal.cantilever_modes(stiffer, 3).frequencies_Hz > flex)
@@ -193,9 +202,9 @@ def test_shooting_and_solve_bvp_on_eq_3_9_agree():
 def test_sweep_peaks_are_the_eigenfrequencies():
     eig = modal.natural_frequencies(D100, M_STEEL, 3)
     sw = modal.harmonic_sweep(D100, M_STEEL, 7000.0, n=281)
-    assert sw.peaks_Hz.size == 3                         # every peak below 7 kHz, nothing else
+    assert sw.peaks_Hz.size == 3  # every peak below 7 kHz, nothing else
     assert sw.peaks_Hz == pytest.approx(eig, rel=1e-4, abs=0)
-    assert sw.peaks_Hz == pytest.approx(eig, rel=1e-7, abs=0)   # in fact to ~1e-9
+    assert sw.peaks_Hz == pytest.approx(eig, rel=1e-7, abs=0)  # in fact to ~1e-9
     assert np.all(np.abs(sw.peaks_grid_Hz - eig) <= sw.freq_Hz[1] - sw.freq_Hz[0])
     # the response really is a pole there: |Y| grows as 1 / detuning
     f1 = sw.peaks_Hz[0]
@@ -207,7 +216,7 @@ def test_response_at_resonance_is_the_mode_shape():
     md = modal.modes(D100, M_STEEL, 2, n=101)
     for k in range(2):
         x, s = modal.resonance_mode_shape(D100, M_STEEL, md.frequencies_Hz[k], n=101)
-        assert np.max(np.abs(s - md.shapes[k])) < 3e-5     # Hermite interpolation between FE nodes
+        assert np.max(np.abs(s - md.shapes[k])) < 3e-5  # Hermite interpolation between FE nodes
         x, y = modal.harmonic_response(D100, M_STEEL, md.frequencies_Hz[k] * (1 + 1e-7), n=101)
         y = y / y[np.argmax(np.abs(y))] * np.sign(y[-1] / y[np.argmax(np.abs(y))])
         assert np.max(np.abs(y - md.shapes[k])) < 1e-4
@@ -223,7 +232,7 @@ def test_printed_eq_3_9_forms():
     for L_mm, lit, cons in ((100.0, 231.2607, 1276.345), (96.0, 312.9532, 1385.354)):
         d = D100.replace(length=L_mm * MM)
         literal = modal.printed_eq39_resonances(d, M_STEEL, 6000.0)
-        assert literal.size == 1 and literal[0] == pytest.approx(lit, rel=1e-6, abs=0)   # one resonance, no second
+        assert literal.size == 1 and literal[0] == pytest.approx(lit, rel=1e-6, abs=0)  # one resonance, no second
         consistent = modal.printed_eq39_resonances(d, M_STEEL, 6000.0, form="consistent")
         assert consistent.size == 1 and consistent[0] == pytest.approx(cons, rel=1e-6, abs=0)
         # the consistent printed inertia lies above the vertical strip (I >= Iyy): stiffer than Iyy everywhere
@@ -240,27 +249,30 @@ def test_the_eigen_route_is_capped():
 
 
 # --- bad input --------------------------------------------------------------------------------------
-@pytest.mark.parametrize("call, name", [
-    (lambda: modal.natural_frequencies(D100, 0.0), "mass_per_length"),
-    (lambda: modal.natural_frequencies(D100, -1.0), "mass_per_length"),
-    (lambda: modal.natural_frequencies(D100, float("nan")), "mass_per_length"),
-    (lambda: modal.natural_frequencies(D100, M_STEEL, n_modes=0), "n_modes"),
-    (lambda: modal.natural_frequencies(D100, M_STEEL, n_modes=2.5), "n_modes"),
-    (lambda: modal.natural_frequencies(D100, M_STEEL, phase=float("inf")), "phase"),
-    (lambda: modal.natural_frequencies(D100, M_STEEL, n_elements=0), "n_elements"),
-    (lambda: modal.natural_frequencies(D100, M_STEEL, stiffness="exact"), "stiffness"),
-    (lambda: modal.natural_frequencies("drill", M_STEEL), "drill"),
-    (lambda: modal.mode_shapes(D100, M_STEEL, n=1), "n"),
-    (lambda: modal.harmonic_tip_response(D100, M_STEEL, [-5.0]), "freq_Hz"),
-    (lambda: modal.harmonic_tip_response(D100, M_STEEL, [100.0], method="ode"), "method"),
-    (lambda: modal.harmonic_sweep(D100, M_STEEL, 0.0), "f_max_Hz"),
-    (lambda: modal.harmonic_sweep(D100, M_STEEL, 100.0, f_min_Hz=200.0), "f_max_Hz"),
-    (lambda: modal.mass_for_frequency(D100, 0.0), "f1_Hz"),
-    (lambda: modal.Segment(0.1, 0.2), "EI"),
-    (lambda: modal.Segment(0.1, 0.2, EI=1.0, drill=D100), "EI"),
-    (lambda: modal.Segment(-0.1, 0.2, EI=1.0), "length"),
-    (lambda: modal.printed_eq39_resonances(D100, M_STEEL, 1000.0, form="eq3.2"), "form"),
-])
+@pytest.mark.parametrize(
+    "call, name",
+    [
+        (lambda: modal.natural_frequencies(D100, 0.0), "mass_per_length"),
+        (lambda: modal.natural_frequencies(D100, -1.0), "mass_per_length"),
+        (lambda: modal.natural_frequencies(D100, float("nan")), "mass_per_length"),
+        (lambda: modal.natural_frequencies(D100, M_STEEL, n_modes=0), "n_modes"),
+        (lambda: modal.natural_frequencies(D100, M_STEEL, n_modes=2.5), "n_modes"),
+        (lambda: modal.natural_frequencies(D100, M_STEEL, phase=float("inf")), "phase"),
+        (lambda: modal.natural_frequencies(D100, M_STEEL, n_elements=0), "n_elements"),
+        (lambda: modal.natural_frequencies(D100, M_STEEL, stiffness="exact"), "stiffness"),
+        (lambda: modal.natural_frequencies("drill", M_STEEL), "drill"),
+        (lambda: modal.mode_shapes(D100, M_STEEL, n=1), "n"),
+        (lambda: modal.harmonic_tip_response(D100, M_STEEL, [-5.0]), "freq_Hz"),
+        (lambda: modal.harmonic_tip_response(D100, M_STEEL, [100.0], method="ode"), "method"),
+        (lambda: modal.harmonic_sweep(D100, M_STEEL, 0.0), "f_max_Hz"),
+        (lambda: modal.harmonic_sweep(D100, M_STEEL, 100.0, f_min_Hz=200.0), "f_max_Hz"),
+        (lambda: modal.mass_for_frequency(D100, 0.0), "f1_Hz"),
+        (lambda: modal.Segment(0.1, 0.2), "EI"),
+        (lambda: modal.Segment(0.1, 0.2, EI=1.0, drill=D100), "EI"),
+        (lambda: modal.Segment(-0.1, 0.2, EI=1.0), "length"),
+        (lambda: modal.printed_eq39_resonances(D100, M_STEEL, 1000.0, form="eq3.2"), "form"),
+    ],
+)
 def test_bad_input_names_the_parameter(call, name):
     with pytest.raises(ValueError, match=name):
         call()
@@ -285,6 +297,7 @@ def test_recorded_frequencies_are_the_model(results):
     assert v["sweep_peaks_Hz"][:2] == pytest.approx(f, rel=1e-4, abs=0)
     # the coupled two-plane model beside the single-plane one (discrepancy 3.7)
     from drillcore import twisted
+
     assert v["f_two_plane_Hz"] == pytest.approx(twisted.natural_frequencies(D100, m, n_modes=4), rel=1e-12, abs=0)
     assert v["f_two_plane_Hz"][0] < 0.55 * v["f1_Hz"]
     ch4 = v["chapter4"]

@@ -1,4 +1,5 @@
 """tools/nb.py: the thesis run is staged and swapped in whole only when every notebook succeeded."""
+
 import importlib.util
 import json
 import subprocess
@@ -45,12 +46,13 @@ def test_partial_run_replaces_only_its_notebooks(nb, tmp_path):
     figs.mkdir()
     for f in ("figure_2.1.png", "figure_2.99.png", "figure_3.1.png"):
         (figs / f).write_text("old " + f)
-    (figs / "manifest.json").write_text(json.dumps({"ch02_static_bending": ["figure_2.1.png", "figure_2.99.png"],
-                                                    "ch03_modal": ["figure_3.1.png"]}))
+    (figs / "manifest.json").write_text(
+        json.dumps({"ch02_static_bending": ["figure_2.1.png", "figure_2.99.png"], "ch03_modal": ["figure_3.1.png"]})
+    )
     _stage(tmp_path, {"ch02_static_bending": ["figure_2.1.png"]}, ["figure_2.1.png"], ["ch02_static_bending"])
     nb._swap_in(["ch02_static_bending"], everything=False)
     assert (figs / "figure_2.1.png").read_text() == "new figure_2.1.png"
-    assert not (figs / "figure_2.99.png").exists()                 # no longer written by ch02
+    assert not (figs / "figure_2.99.png").exists()  # no longer written by ch02
     assert (figs / "figure_3.1.png").read_text() == "old figure_3.1.png"
     man = json.loads((figs / "manifest.json").read_text())
     assert man == {"ch02_static_bending": ["figure_2.1.png"], "ch03_modal": ["figure_3.1.png"]}

@@ -1,4 +1,5 @@
 """Chapter-1 notebook: its parameters, a bad input, and a run at another drill (papermill, as your run)."""
+
 import math
 
 import pytest
@@ -24,7 +25,8 @@ def test_ch01_at_the_10mm_drill(own_drill_runs):
     assert v["strip_Izz_m4"] == pytest.approx(D * b**3 / 12, rel=1e-12)
     assert v["strip_Iyy_m4"] == pytest.approx(b * D**3 / 12, rel=1e-12)
     assert v["helix_angle_deg_for_chapter2_pitches"]["56"] == pytest.approx(
-        math.degrees(math.atan(math.pi * 10.0 / 56.0)), rel=1e-12)
+        math.degrees(math.atan(math.pi * 10.0 / 56.0)), rel=1e-12
+    )
     assert v["drawing_moment_error"] < 1e-12
-    assert all(c["skipped"] for c in rec["checks"].values())     # ch01 makes no thesis comparison at all
+    assert all(c["skipped"] for c in rec["checks"].values())  # ch01 makes no thesis comparison at all
     assert rec["run_name"] == "own10mm" and status["figures"] == ["figure_1.2.png"]

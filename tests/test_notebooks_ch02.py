@@ -1,4 +1,5 @@
 """Chapter 2 notebook: the numbers it records, and a papermill run at other parameters."""
+
 import math
 
 import numpy as np
@@ -30,7 +31,9 @@ def test_recorded_tip_deflection_is_the_model(results):
 def test_papermill_at_other_parameters(run_notebook):
     rec = run_notebook(STEM, pitch_mm=64, phase_deg=30, length_mm=120)
     d = Drill(pitch=64 * MM, length=120 * MM)
-    assert rec["values"]["tip_deflection_m"] == pytest.approx(static.tip_deflection(d, np.radians(30)), rel=1e-12, abs=0)
+    assert rec["values"]["tip_deflection_m"] == pytest.approx(
+        static.tip_deflection(d, np.radians(30)), rel=1e-12, abs=0
+    )
     assert all(c["skipped"] for c in rec["checks"].values())
     written = sorted(p.name for p in run_notebook.figures_dir.glob("*.png"))
     assert len(written) == 27
@@ -39,7 +42,7 @@ def test_papermill_at_other_parameters(run_notebook):
 @pytest.mark.notebook
 def test_papermill_untwisted(run_notebook):
     rec = run_notebook(STEM, pitch_mm=math.inf)
-    assert rec["values"]["tip_deflection_m"] == pytest.approx(-0.096**3 / (3 * 210e9 * 8e-12), rel=1e-12, abs=0)
+    assert rec["values"]["tip_deflection_m"] == pytest.approx(-(0.096**3) / (3 * 210e9 * 8e-12), rel=1e-12, abs=0)
 
 
 @pytest.mark.notebook

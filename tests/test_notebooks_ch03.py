@@ -1,4 +1,5 @@
 """Chapter 3 notebook: papermill runs at other parameters (the recorded numbers are the model's)."""
+
 import math
 
 import numpy as np
@@ -8,8 +9,14 @@ from drillcore import Drill, modal, runs, twisted
 from drillcore.params import MM
 
 STEM = "ch03_modal"
-FIGURES = {"figure_3.1.png", "figure_3.2.png", "figure_3.3.png", "figure_B3.1.png", "figure_B3.2.png",
-           "figure_B3.3.png"}
+FIGURES = {
+    "figure_3.1.png",
+    "figure_3.2.png",
+    "figure_3.3.png",
+    "figure_B3.1.png",
+    "figure_B3.2.png",
+    "figure_B3.3.png",
+}
 
 
 @pytest.mark.notebook
@@ -26,9 +33,9 @@ def test_papermill_at_the_10mm_drill(own_drill_runs):
     assert v["f3_Hz"] == pytest.approx(modal.natural_frequencies(d, m, 3)[2], rel=1e-12)
     assert v["sweep_peaks_Hz"][:2] == pytest.approx(f[:2], rel=1e-4)
     assert v["f_two_plane_Hz"] == pytest.approx(twisted.natural_frequencies(d, m, n_modes=4), rel=1e-9)
-    assert v["chapter4"]["length_mm"] == 80.0          # chapter 4 takes the same drill
+    assert v["chapter4"]["length_mm"] == 80.0  # chapter 4 takes the same drill
     assert v["chapter4"]["omega_n_rad_s"] == pytest.approx(2 * math.pi * f[0], rel=1e-9)
-    assert v["kohring_drill"]["pitch_mm"] == pytest.approx(45.0 * 19.05 / 10.0, rel=1e-12)   # scaled from this drill
+    assert v["kohring_drill"]["pitch_mm"] == pytest.approx(45.0 * 19.05 / 10.0, rel=1e-12)  # scaled from this drill
     assert "80.0" in v["phase_scan"] and "80.0" in v["two_plane_by_length"]
     assert {r["length_mm"] for r in v["mass_table"]} == {80.0, 96.0, 100.0}
     assert rec["checks"] and all(c["skipped"] for c in rec["checks"].values())
@@ -37,15 +44,16 @@ def test_papermill_at_the_10mm_drill(own_drill_runs):
 
 @pytest.mark.notebook
 def test_papermill_at_other_parameters(run_notebook):
-    rec = run_notebook(STEM, length_mm=96, pitch_mm=64, phase_deg=30, mass_per_length_kg_m=0.3,
-                       sweep_max_Hz=4000.0, sweep_points=401)
+    rec = run_notebook(
+        STEM, length_mm=96, pitch_mm=64, phase_deg=30, mass_per_length_kg_m=0.3, sweep_max_Hz=4000.0, sweep_points=401
+    )
     d = Drill(length=96 * MM, pitch=64 * MM)
     v = rec["values"]
     f = modal.natural_frequencies(d, 0.3, 2, np.radians(30))
     assert v["mass_per_length_kg_m"] == 0.3
     assert v["f1_Hz"] == pytest.approx(f[0], rel=1e-12, abs=0) and v["f2_Hz"] == pytest.approx(f[1], rel=1e-12, abs=0)
     assert v["sweep_peaks_Hz"][:2] == pytest.approx(f, rel=1e-4, abs=0)
-    assert v["chapter4"]["omega_n_rad_s"] == pytest.approx(2 * math.pi * f[0], rel=1e-12, abs=0)   # L is already 96 mm
+    assert v["chapter4"]["omega_n_rad_s"] == pytest.approx(2 * math.pi * f[0], rel=1e-12, abs=0)  # L is already 96 mm
     assert all(c["skipped"] for c in rec["checks"].values())
     assert v["f_two_plane_Hz"] == pytest.approx(twisted.natural_frequencies(d, 0.3, n_modes=4), rel=1e-12, abs=0)
     assert {p.name for p in run_notebook.figures_dir.glob("*.png")} == FIGURES
@@ -63,14 +71,17 @@ def test_papermill_untwisted_with_automatic_sweep(run_notebook):
     assert v["f2_over_f1"] == pytest.approx((1.87510407 / 4.69409113) ** -2, rel=1e-7, abs=0)
 
 
-@pytest.mark.parametrize("name, value, message", [
-    ("length_mm", "abc", "length_mm must be a number, got 'abc'"),
-    ("length_mm", -80, "length_mm must be > 0, got -80"),
-    ("mass_per_length_kg_m", -0.2, "mass_per_length_kg_m must be >= 0, got -0.2"),
-    ("sweep_points", 3, "sweep_points must be >= 11, got 3"),
-    ("force_N", 0.0, "force_N must be > 0, got 0"),
-    ("phase_deg", math.nan, "phase_deg must be a number, got nan"),
-])
+@pytest.mark.parametrize(
+    "name, value, message",
+    [
+        ("length_mm", "abc", "length_mm must be a number, got 'abc'"),
+        ("length_mm", -80, "length_mm must be > 0, got -80"),
+        ("mass_per_length_kg_m", -0.2, "mass_per_length_kg_m must be >= 0, got -0.2"),
+        ("sweep_points", 3, "sweep_points must be >= 11, got 3"),
+        ("force_N", 0.0, "force_N must be > 0, got 0"),
+        ("phase_deg", math.nan, "phase_deg must be a number, got nan"),
+    ],
+)
 def test_bad_parameters_are_refused(name, value, message):
     """What the notebook's runs.start raises (a kernel run of a bad input is in tests/test_own_drill.py)."""
     with pytest.raises(ValueError) as e:

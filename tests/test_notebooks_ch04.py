@@ -1,4 +1,5 @@
 """Chapter 4 notebook: the numbers it records, and papermill runs at other parameters (your runs)."""
+
 import math
 
 import pytest
@@ -31,7 +32,7 @@ def test_orbits_converged_and_second_route(results):
     v = results(STEM)["values"]
     assert v["convergence_max_dxdy"] < 1e-6
     conv = v["convergence"]
-    assert len(conv) == 25          # 27 figure cases, two shared (0.2 N and 1 N at 100 rpm, lambda = 1)
+    assert len(conv) == 25  # 27 figure cases, two shared (0.2 N and 1 N at 100 rpm, lambda = 1)
     for label, c in conv.items():
         assert c["horizon_tau"] is None and c["max_dxdy"] < 1e-6, label
         assert c["compared_to_tau"] == 2400.0 or label.startswith("N = 9000 rpm"), label
@@ -46,14 +47,26 @@ def test_hole_metrics_of_every_case_recorded(results):
     for group in ("force_sweep", "lambda_sweep", "combined"):
         assert [row["lobes_last"] for row in cases[group]] == [3] * len(cases[group]), group
     by_rpm = {row["rpm"]: row["lobes_last"] for row in cases["speed_sweep"]}
-    assert by_rpm == {100.0: 3, 300.0: 3, 500.0: 3, 1000.0: 3, 1200.0: 3, 3000.0: 3, 6000.0: 3, 10000.0: 3,
-                      14000.0: 4, 18000.0: 3, 20000.0: 3, 25000.0: 3}
+    assert by_rpm == {
+        100.0: 3,
+        300.0: 3,
+        500.0: 3,
+        1000.0: 3,
+        1200.0: 3,
+        3000.0: 3,
+        6000.0: 3,
+        10000.0: 3,
+        14000.0: 4,
+        18000.0: 3,
+        20000.0: 3,
+        25000.0: 3,
+    }
     for group in ("force_sweep", "lambda_sweep", "combined", "speed_sweep"):
         for row in cases[group]:
             # the minimum zone is never wider than the least-squares zone, and both are > 0 (lobed holes)
             assert 0.0 < row["ron_mz_um"] <= row["ron_lsc_um"] * (1 + 1e-12)
     assert cases["whirl_9000"]["bounded"] is False
-    assert 0 < cases["whirl_9000"]["tau_stop"] < 2400.0      # reported with the tau it stopped at
+    assert 0 < cases["whirl_9000"]["tau_stop"] < 2400.0  # reported with the tau it stopped at
 
 
 def test_claims_verdicts(results):
@@ -75,9 +88,17 @@ def test_window_shapes_recorded(results):
     assert set(w) == {f"4.85.{i}" for i in range(1, 9)} | {"4.96"}
     # the shapes discrepancy log 4.8 states (5 of 9 agree with the captions)
     ours = {k: row["shape"] for k, row in w.items()}
-    assert ours == {"4.85.1": "three-lobed", "4.85.2": "elliptical", "4.85.3": "elliptical",
-                    "4.85.4": "elliptical", "4.85.5": "elliptical", "4.85.6": "elliptical",
-                    "4.85.7": "elliptical", "4.85.8": "elliptical", "4.96": "three-lobed"}
+    assert ours == {
+        "4.85.1": "three-lobed",
+        "4.85.2": "elliptical",
+        "4.85.3": "elliptical",
+        "4.85.4": "elliptical",
+        "4.85.5": "elliptical",
+        "4.85.6": "elliptical",
+        "4.85.7": "elliptical",
+        "4.85.8": "elliptical",
+        "4.96": "three-lobed",
+    }
     assert sum(row["shape"] == row["caption"] for row in w.values()) == 5
 
 
@@ -96,11 +117,14 @@ def test_renamed_parameters_and_drill_following_defaults():
     assert spec["alpha"] is spec["k_N_mm"] is spec["omega_n_rad_s"] is spec["kt_Nm_per_rad"] is None
 
 
-@pytest.mark.parametrize("params, message", [
-    (dict(rpm="fast"), "rpm must be a number, got 'fast'"),
-    (dict(delta_mm=-0.04), "delta_mm must be > 0, got -0.04"),
-    (dict(kt_slope_Nm_per_deg=5.7), "unknown parameter kt_slope_Nm_per_deg for ch04_orbit"),
-])
+@pytest.mark.parametrize(
+    "params, message",
+    [
+        (dict(rpm="fast"), "rpm must be a number, got 'fast'"),
+        (dict(delta_mm=-0.04), "delta_mm must be > 0, got -0.04"),
+        (dict(kt_slope_Nm_per_deg=5.7), "unknown parameter kt_slope_Nm_per_deg for ch04_orbit"),
+    ],
+)
 def test_bad_input_names_the_parameter(params, message):
     """What the notebook's runs.start raises (a kernel run of a bad input is in tests/test_own_drill.py)."""
     with pytest.raises(ValueError) as e:
@@ -155,7 +179,7 @@ def test_force_2N_runs_every_figure_case(own_drill_runs):
     with a note (what exists of them), and every later case and figure still runs."""
     rec, status, seconds = own_drill_runs[2][(STEM, "force2N")]
     assert status["state"] == "ok"
-    assert len(status["figures"]) == 103          # 102 thesis figures and B4.1
+    assert len(status["figures"]) == 103  # 102 thesis figures and B4.1
     v = rec["values"]
     by_rpm = {row["rpm"]: row for row in v["cases"]["speed_sweep"]}
     assert by_rpm[14000.0]["bounded"] is False and 0 < by_rpm[14000.0]["tau_stop"] < 50.0

@@ -1,4 +1,5 @@
 """Chapters 5 and 6 notebooks: the numbers they record, and papermill runs at other parameters."""
+
 import math
 
 import numpy as np
@@ -22,9 +23,13 @@ def test_ch05_recorded_values_are_the_model(results):
     v = results(CH5)["values"]
     assert v["stiffness_Nm_rad"]["13mm_cutting"] == pytest.approx(5.6992 * 180 / math.pi, rel=1e-14, abs=0)
     D = np.array([10.5, 11.0, 12.0, 13.0]) * 1e-3
-    K = np.array([0.5 * (torsion.measured_kt(d, "cutting") + torsion.measured_kt(d, "opposite")) for d in (10.5, 11, 12, 13)])
+    K = np.array(
+        [0.5 * (torsion.measured_kt(d, "cutting") + torsion.measured_kt(d, "opposite")) for d in (10.5, 11, 12, 13)]
+    )
     assert v["fit_per_drill"]["exponent"] == pytest.approx(torsion.power_law_fit(D, K).exponent, rel=1e-12, abs=0)
-    assert v["strip_stiffness_Nm_rad"]["strip, Saint-Venant G J/L"] == pytest.approx(torsion.strip_torsional_stiffness(), rel=1e-12, abs=0)
+    assert v["strip_stiffness_Nm_rad"]["strip, Saint-Venant G J/L"] == pytest.approx(
+        torsion.strip_torsional_stiffness(), rel=1e-12, abs=0
+    )
     assert 4.5 < v["equivalent_strip_thickness_mm"] < 5.5
 
 
@@ -54,7 +59,10 @@ def test_ch06_peak_suppression_matches_the_quasi_static_formula(results):
         assert c["min_mrad"] == pytest.approx(lin["min_mrad"], rel=1e-4, abs=0)
         # the theta-dot reading of "direction of vibration" would suppress nothing (discrepancy 6.1)
         assert abs(c["peak_suppression_quasi_static_rate_reading"]) < 1e-9
-    assert rec["values"]["section_6_4"]["A_half-sine"]["peak_suppression"] > rec["values"]["section_6_4"]["B_half-sine"]["peak_suppression"]
+    assert (
+        rec["values"]["section_6_4"]["A_half-sine"]["peak_suppression"]
+        > rec["values"]["section_6_4"]["B_half-sine"]["peak_suppression"]
+    )
 
 
 def test_ch06_coupled_displacement_is_smaller_by_theta_c(results):
@@ -66,7 +74,7 @@ def test_ch06_coupled_displacement_is_smaller_by_theta_c(results):
         assert c["bound_rad"] < 1e-3 * 1e-3 * c["max_theta_c_mrad"]
         assert c["verdict"].startswith("smaller by θ_c to within")
         assert c["always_smaller"] == (c["excursion_rad"] < 0)
-        assert c["max_r"] < 1.0                 # no wall contact in any chapter-6 case
+        assert c["max_r"] < 1.0  # no wall contact in any chapter-6 case
     # ... but not strictly: fig 6.14 (100 rpm, 0.2 N, lambda = 1) passes the centre and turns positive there
     c = rec["values"]["coupling"]["6.14"]
     assert 0 < c["excursion_rad"] < 1e-8 and c["theta_c_at_excursion_rad"] < 2e-8 and not c["always_smaller"]
@@ -77,7 +85,8 @@ def test_ch06_coupled_displacement_is_smaller_by_theta_c(results):
 def test_ch05_papermill_at_other_parameters(run_notebook):
     rec = run_notebook(CH5, torque_max_Nm=20.0, web_mm=2.5, difference_base="mean")
     assert rec["values"]["strip_stiffness_Nm_rad"]["strip, Saint-Venant G J/L"] == pytest.approx(
-        torsion.strip_torsional_stiffness(torsion.THESIS_DRILL.replace(web=2.5e-3)), rel=1e-12, abs=0)
+        torsion.strip_torsional_stiffness(torsion.THESIS_DRILL.replace(web=2.5e-3)), rel=1e-12, abs=0
+    )
     assert all(c["skipped"] for c in rec["checks"].values())
     # a 13 mm drill: the reference K_t is still the measured one (eq 5.4)
     assert rec["values"]["drill_kt"]["source"] == "measured"
@@ -98,11 +107,15 @@ def test_ch05_at_the_10mm_drill(own_drill_runs):
     assert v["drill_kt"]["source"] == "fit" and v["drill_kt"]["note"] == fit.note
     drill = Drill.from_thesis_units(**DRILL10)
     assert v["strip_stiffness_Nm_rad"]["strip, Saint-Venant G J/L"] == pytest.approx(
-        torsion.strip_torsional_stiffness(drill), rel=1e-12, abs=0)
+        torsion.strip_torsional_stiffness(drill), rel=1e-12, abs=0
+    )
     assert v["equivalent_strip_thickness_mm"] == pytest.approx(
-        1e3 * torsion.equivalent_strip_thickness(fit.kt, drill), rel=1e-9, abs=0)
-    assert v["measured_over_solid_bar"] == pytest.approx(fit.kt / torsion.solid_shaft_stiffness(drill), rel=1e-12, abs=0)
-    assert v["stiffness_Nm_rad"]["13mm_cutting"] == torsion.measured_kt(13.0)      # the measured data stay
+        1e3 * torsion.equivalent_strip_thickness(fit.kt, drill), rel=1e-9, abs=0
+    )
+    assert v["measured_over_solid_bar"] == pytest.approx(
+        fit.kt / torsion.solid_shaft_stiffness(drill), rel=1e-12, abs=0
+    )
+    assert v["stiffness_Nm_rad"]["13mm_cutting"] == torsion.measured_kt(13.0)  # the measured data stay
     assert rec["checks"] and all(c["skipped"] for c in rec["checks"].values())
     assert len(status["figures"]) == 10
 
@@ -114,9 +127,20 @@ def test_ch05_rejects_a_confidence_out_of_range():
 
 @pytest.mark.notebook
 def test_ch06_papermill_at_other_parameters(run_notebook):
-    rec = run_notebook(CH6, rpm=300.0, stiffness_model="bilinear", torque_Nm=15.0, kt_Nm_per_rad=300.0, Kc_Nm_rad=80.0,
-                       J_kg_m2=2e-7, zeta=0.05, lam_A=0.6, lam_B=0.1, revolutions=2.0,
-                       coupled_cases=[[300.0, 0.2, 1.0], [400.0, 0.2, 1.0], [2000.0, 3.0, 5.0]])
+    rec = run_notebook(
+        CH6,
+        rpm=300.0,
+        stiffness_model="bilinear",
+        torque_Nm=15.0,
+        kt_Nm_per_rad=300.0,
+        Kc_Nm_rad=80.0,
+        J_kg_m2=2e-7,
+        zeta=0.05,
+        lam_A=0.6,
+        lam_B=0.1,
+        revolutions=2.0,
+        coupled_cases=[[300.0, 0.2, 1.0], [400.0, 0.2, 1.0], [2000.0, 3.0, 5.0]],
+    )
     d = rec["values"]["derived"]
     assert d["Kt_Nm_rad"] == 300.0 and rec["values"]["drill"]["kt_source"] == "given"
     assert d["torque_Nm"] == 15.0 and d["J_kg_m2"] == 2e-7
@@ -124,7 +148,7 @@ def test_ch06_papermill_at_other_parameters(run_notebook):
     assert all(c["skipped"] for c in rec["checks"].values())
     assert rec["values"]["section_6_4"]["A_bilinear"]["quasi_static_deviation"] < 1e-4
     cpl = rec["values"]["coupling"]
-    assert not cpl["6.21"]["bounded"]                       # friction-driven whirl: skipped, not a crash
+    assert not cpl["6.21"]["bounded"]  # friction-driven whirl: skipped, not a crash
     for fig in ("6.14", "6.17"):
         assert cpl[fig]["bounded"] and cpl[fig]["bound_rad"] < 1e-3 * 1e-3 * cpl[fig]["max_theta_c_mrad"]
     written = sorted(p.name for p in run_notebook.figures_dir.glob("*.png"))
@@ -158,15 +182,18 @@ def test_ch06_rejects_a_bad_stiffness_model():
         runs.check_parameters(CH6, {"stiffness_model": "cubic"})
 
 
-@pytest.mark.parametrize("change, message", [
-    ({"rpm": "abc"}, "rpm must be a number, got 'abc'"),
-    ({"torque_Nm": 0.0}, "torque_Nm must be > 0, got 0"),
-    ({"Kc_Nm_rad": -1.0}, "Kc_Nm_rad must be >= 0, got -1"),
-    ({"feed_mm_rev": 0.0}, "feed_mm_rev must be > 0, got 0"),
-    ({"coupled_cases": [[200.0, 0.2]]}, "coupled_cases must be a list of 3 [rpm, F_N, lambda] rows"),
-    ({"coupled_cases": [[200, 0.2, 1], [200, -0.2, 1], [200, 0.2, 1]]}, "coupled_cases F_N must be > 0, got -0.2"),
-    ({"lam_A": 0.1}, "lam_A must be > lam_B (0.2)"),
-])
+@pytest.mark.parametrize(
+    "change, message",
+    [
+        ({"rpm": "abc"}, "rpm must be a number, got 'abc'"),
+        ({"torque_Nm": 0.0}, "torque_Nm must be > 0, got 0"),
+        ({"Kc_Nm_rad": -1.0}, "Kc_Nm_rad must be >= 0, got -1"),
+        ({"feed_mm_rev": 0.0}, "feed_mm_rev must be > 0, got 0"),
+        ({"coupled_cases": [[200.0, 0.2]]}, "coupled_cases must be a list of 3 [rpm, F_N, lambda] rows"),
+        ({"coupled_cases": [[200, 0.2, 1], [200, -0.2, 1], [200, 0.2, 1]]}, "coupled_cases F_N must be > 0, got -0.2"),
+        ({"lam_A": 0.1}, "lam_A must be > lam_B (0.2)"),
+    ],
+)
 def test_ch06_rejects_bad_parameters_by_name(change, message):
     """The notebook's runs.start applies exactly these checks (a kernel run of one is in test_own_drill.py)."""
     from drillcore import runs

@@ -1,5 +1,6 @@
 """Chapter-7 notebook: it must run, and say what is missing, whatever results exist; on your run's records it
 shows the numbers but evaluates no thesis conclusion on evidence from other parameters."""
+
 import json
 from pathlib import Path
 
@@ -13,17 +14,37 @@ STEM = "ch07_conclusions"
 def text_of(run_notebook):
     """The printed output of the notebook run_notebook last executed."""
     out = run_notebook.tmp_path / f"{STEM}.out.ipynb"
-    return "".join("".join(o.get("text", "")) for c in json.loads(out.read_text())["cells"]
-                   for o in c.get("outputs", []) if o.get("output_type") == "stream")
+    return "".join(
+        "".join(o.get("text", ""))
+        for c in json.loads(out.read_text())["cells"]
+        for o in c.get("outputs", [])
+        if o.get("output_type") == "stream"
+    )
 
 
 def chapter2_record(**parameters):
     """A synthetic chapter-2 record: one reproduced number and the length evidence of conclusion I."""
-    checks = {"fig2.6": {"ours": -2.69212e-5, "thesis": -2.6921e-5, "rel_err": 8e-6, "rtol": 1e-4, "ok": True,
-                         "number_id": "fig2.6", "skipped": False}}
-    return {"notebook": "ch02_static_bending", "parameters": parameters, "checks": checks,
-            "values": {"tip_deflection_m": -2.69212e-5, "lateral_stiffness_N_per_m": 37145.4,
-                       "characteristic_monotonic": {"physical": True, "thesis": False}}}
+    checks = {
+        "fig2.6": {
+            "ours": -2.69212e-5,
+            "thesis": -2.6921e-5,
+            "rel_err": 8e-6,
+            "rtol": 1e-4,
+            "ok": True,
+            "number_id": "fig2.6",
+            "skipped": False,
+        }
+    }
+    return {
+        "notebook": "ch02_static_bending",
+        "parameters": parameters,
+        "checks": checks,
+        "values": {
+            "tip_deflection_m": -2.69212e-5,
+            "lateral_stiffness_N_per_m": 37145.4,
+            "characteristic_monotonic": {"physical": True, "thesis": False},
+        },
+    }
 
 
 @pytest.mark.notebook

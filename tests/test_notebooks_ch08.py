@@ -1,4 +1,5 @@
 """Beyond-the-thesis notebook (two-plane model): the numbers it records, and papermill runs at other parameters."""
+
 import math
 from pathlib import Path
 
@@ -17,8 +18,13 @@ M_STRIP = Drill().mass_per_length()
 def test_thesis_numbers_come_out_of_the_single_plane_switch(results):
     rec = results(STEM)
     checks = rec["checks"]
-    assert {"fig2.6-single-plane", "fig2.7-single-plane", "fig2.8-single-plane", "fig2.9-single-plane",
-            "4.43-single-plane"} <= set(checks)
+    assert {
+        "fig2.6-single-plane",
+        "fig2.7-single-plane",
+        "fig2.8-single-plane",
+        "fig2.9-single-plane",
+        "4.43-single-plane",
+    } <= set(checks)
     for key, c in checks.items():
         assert not c["skipped"] and c["ok"], f"{key}: ours {c['ours']} vs thesis {c['thesis']}"
 
@@ -67,7 +73,8 @@ def test_papermill_single_plane_switch_and_other_pitch(run_notebook):
     assert v["adopted_model"] == "single-plane"
     assert v["adopted_Kd_N_per_m"] == pytest.approx(tw.lateral_stiffness(d, coupling=False), rel=1e-12)
     assert v["adopted_omega_n_rad_s"] == pytest.approx(
-        2 * math.pi * modal.natural_frequencies(d, M_STRIP, 1)[0], rel=1e-9)
+        2 * math.pi * modal.natural_frequencies(d, M_STRIP, 1)[0], rel=1e-9
+    )
     assert all(c["skipped"] for c in rec["checks"].values())
     written = sorted(p.name for p in run_notebook.figures_dir.glob("*.png"))
     assert written == [f"figure_B8.{i}.png" for i in range(1, 9)]
@@ -118,7 +125,7 @@ def test_papermill_at_the_10mm_drill(own_drill_runs):
         p = v["chapter4_parameters"][name]
         Kd = tw.lateral_stiffness(d, coupling=coupling)
         assert p["Kd_N_per_m"] == pytest.approx(Kd, rel=1e-9)
-        assert p["Kw_N_per_m"] == pytest.approx(kt.kt / 5e-3**2 - Kd, rel=1e-9)      # lip radius D/2 = 5 mm
+        assert p["Kw_N_per_m"] == pytest.approx(kt.kt / 5e-3**2 - Kd, rel=1e-9)  # lip radius D/2 = 5 mm
         assert v["orbit"][name]["params"]["alpha"] == pytest.approx(p["alpha"], rel=1e-12)
     assert v["orbit"]["thesis Table 4.1"]["params"]["alpha"] == 200.0
     for case in v["orbit"].values():

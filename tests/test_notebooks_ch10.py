@@ -1,4 +1,5 @@
 """Beyond-the-thesis notebook ch10_fluted_section: the numbers it records are the package's, and a run at another drill."""
+
 import math
 from pathlib import Path
 
@@ -16,7 +17,7 @@ def test_parameters_cell_states_the_specs_defaults():
     spec = {p.name: p.default for p in runs.SPECS[STEM]}
     assert set(cell) == set(spec)
     for name, p in cell.items():
-        assert eval(p["default"], {"inf": math.inf}) == spec[name], name   # noqa: S307 (our own notebook)
+        assert eval(p["default"], {"inf": math.inf}) == spec[name], name  # noqa: S307 (our own notebook)
 
 
 def test_bad_input_is_named():
@@ -31,7 +32,7 @@ def test_bad_input_is_named():
 def test_thesis_run_numbers_are_the_packages(results):
     rec = results(STEM)
     v = rec["values"]
-    for key, c in rec["checks"].items():       # the strip reproduces section 4.5
+    for key, c in rec["checks"].items():  # the strip reproduces section 4.5
         assert not c["skipped"] and c["ok"], key
     for s in fluted.FLUTES:
         sd = fluted.section_drill(s)

@@ -1,4 +1,5 @@
 """Chapter 4: the orbit model (eqs 4.40/4.41), its integrator and the hole metrics."""
+
 import math
 import warnings
 
@@ -13,8 +14,18 @@ from drillcore.params import Drill
 # --- parameters -----------------------------------------------------------------------------
 def test_defaults_are_table_4_1():
     p = OrbitParams()
-    assert (p.xi, p.alpha, p.k, p.delta, p.lam, p.mu, p.omega_n, p.rpm, p.force, p.phi) == \
-        (0.07, 200.0, 129.9e3, 40e-6, 1.0, 0.25, 2000.0, 100.0, 0.2, 0.0)
+    assert (p.xi, p.alpha, p.k, p.delta, p.lam, p.mu, p.omega_n, p.rpm, p.force, p.phi) == (
+        0.07,
+        200.0,
+        129.9e3,
+        40e-6,
+        1.0,
+        0.25,
+        2000.0,
+        100.0,
+        0.2,
+        0.0,
+    )
     # eqs 4.37/4.38 are K_d/k and K_w/k written with alpha
     Kd = 1.0
     Kw = p.alpha * Kd
@@ -24,10 +35,27 @@ def test_defaults_are_table_4_1():
     assert p.rho == pytest.approx(2 * math.pi * 100 / 60 / 2000, rel=1e-14)
 
 
-@pytest.mark.parametrize("field,value", [("xi", 0.0), ("xi", -1), ("alpha", 0), ("k", -5), ("delta", 0),
-                                         ("lam", -0.1), ("mu", -1), ("omega_n", 0), ("rpm", 0),
-                                         ("force", -1), ("phi", float("nan")), ("xi", 0.6),
-                                         ("k", "stiff"), ("rpm", True), ("force", False), ("lam", np.True_)])
+@pytest.mark.parametrize(
+    "field,value",
+    [
+        ("xi", 0.0),
+        ("xi", -1),
+        ("alpha", 0),
+        ("k", -5),
+        ("delta", 0),
+        ("lam", -0.1),
+        ("mu", -1),
+        ("omega_n", 0),
+        ("rpm", 0),
+        ("force", -1),
+        ("phi", float("nan")),
+        ("xi", 0.6),
+        ("k", "stiff"),
+        ("rpm", True),
+        ("force", False),
+        ("lam", np.True_),
+    ],
+)
 def test_bad_parameters_name_the_field(field, value):
     with pytest.raises(ValueError, match=field):
         OrbitParams(**{field: value})
@@ -73,6 +101,7 @@ def test_derived_parameters_kt_routes():
     """K_t: given in N m/rad (kt), from the slope in N m/deg, or from the drill's diameter (torsion module);
     at the 13 mm drill all three are eq 4.42's value."""
     from drillcore import torsion
+
     ref = orbit.derived_parameters(Drill())
     for d in (orbit.derived_parameters(Drill(), 5.6992), orbit.derived_parameters(Drill(), kt=5.6992 * 180 / math.pi)):
         assert d == ref
@@ -112,7 +141,9 @@ def test_unbounded_orbit_errors_name_the_window():
         warnings.simplefilter("ignore", UnboundedOrbitWarning)
         res = simulate(p, 2400.0, n_out=2)
     assert not res.bounded and res.tau_stop < 2400.0
-    with pytest.raises(ValueError, match=r"tau0, tau1 must satisfy .* got tau0 = 0, tau1 = 2400 .*unbounded.*stopped at tau"):
+    with pytest.raises(
+        ValueError, match=r"tau0, tau1 must satisfy .* got tau0 = 0, tau1 = 2400 .*unbounded.*stopped at tau"
+    ):
         orbit.orbit_shape(res, 0.0, 2400.0)
     with pytest.raises(ValueError, match=r"tau must lie in \[0, tau_stop = .*unbounded"):
         res.evaluate([0.0, 2400.0])
@@ -137,7 +168,7 @@ def test_model_frequency_is_not_omega_n():
     crossings = t[1:][np.diff(np.sign(transient.real)) != 0]
     period = 2 * np.mean(np.diff(crossings))
     assert 2 * math.pi / period == pytest.approx(math.sqrt(p.a - p.xi**2), rel=1e-3)
-    assert 2 * math.pi / period != pytest.approx(1.0, rel=0.1)   # not omega_n
+    assert 2 * math.pi / period != pytest.approx(1.0, rel=0.1)  # not omega_n
 
 
 # --- the no-contact oscillator against its analytic steady state ---------------------------------
@@ -149,14 +180,14 @@ def test_no_contact_matches_analytic_rotating_force_steady_state():
     rho, a, xi = p.rho, p.a, p.xi
     amp = p.f0 / math.hypot(a - rho**2, 2 * xi * rho)
     lag = math.atan2(2 * xi * rho, a - rho**2)
-    late = res.tau > 350.0          # transient e^{-xi tau} < 3e-11 of its start
+    late = res.tau > 350.0  # transient e^{-xi tau} < 3e-11 of its start
     t = res.tau[late]
     assert np.max(np.abs(res.x[late] - amp * np.cos(rho * t - lag))) < 1e-10
     assert np.max(np.abs(res.y[late] - amp * np.sin(rho * t - lag))) < 1e-10
 
 
 def test_no_contact_modulated_force_matches_reference_integrator():
-    p = OrbitParams(force=0.2, lam=5.0)           # peak 1.2 N < K_d delta: never touches the wall
+    p = OrbitParams(force=0.2, lam=5.0)  # peak 1.2 N < K_d delta: never touches the wall
     res = simulate(p, 600.0, n_out=601)
     ref = simulate_reference(p, 600.0, res.tau, rtol=1e-12, atol=1e-13)
     assert res.events.size == 0
@@ -165,13 +196,14 @@ def test_no_contact_modulated_force_matches_reference_integrator():
 
 
 # --- contact: two routes and convergence -----------------------------------------------------------
-@pytest.mark.parametrize("rpm,force,lam,tau_end", [(100, 1.0, 1.0, 1200.0), (14000, 1.0, 1.0, 100.0),
-                                                   (3000, 1.0, 1.0, 300.0)])
+@pytest.mark.parametrize(
+    "rpm,force,lam,tau_end", [(100, 1.0, 1.0, 1200.0), (14000, 1.0, 1.0, 100.0), (3000, 1.0, 1.0, 300.0)]
+)
 def test_contact_matches_event_located_solve_ivp(rpm, force, lam, tau_end):
     p = OrbitParams(rpm=rpm, force=force, lam=lam)
     res = simulate(p, tau_end, n_out=2001)
     ref = simulate_reference(p, tau_end, res.tau, rtol=1e-12, atol=1e-13)
-    assert res.events.size > 2           # it does hit the wall
+    assert res.events.size > 2  # it does hit the wall
     assert np.max(np.abs(res.x - ref["x"])) < 1e-6
     assert np.max(np.abs(res.y - ref["y"])) < 1e-6
 
@@ -182,7 +214,7 @@ def test_switches_are_on_the_wall_and_alternate():
     z, v = res.evaluate(res.events)
     assert np.max(np.abs(np.abs(z) - 1.0)) < 1e-12
     rdot = (np.conj(z) * v).real
-    assert np.all(rdot[0::2] >= -1e-9) and np.all(rdot[1::2] <= 1e-9)   # in, out, in, out...
+    assert np.all(rdot[0::2] >= -1e-9) and np.all(rdot[1::2] <= 1e-9)  # in, out, in, out...
     # between a switch pair the drill is outside r = 1, between pairs inside
     mid_in = 0.5 * (res.events[0::2][:-1] + res.events[1::2][: len(res.events[0::2]) - 1])
     assert np.all(np.abs(res.evaluate(mid_in)[0]) >= 1.0 - 1e-12)
@@ -206,7 +238,7 @@ def test_output_grid_and_dense_evaluation_agree():
     assert res.tau[0] == 0.0 and res.tau[-1] == 300.0 and res.tau.size == 3001
     z, v = res.evaluate(res.tau)
     assert np.array_equal(z.real, res.x) and np.array_equal(v.imag, res.vy)
-    assert res.x[0] == 0.0 and res.y[0] == 0.0         # starts at rest at the centre
+    assert res.x[0] == 0.0 and res.y[0] == 0.0  # starts at rest at the centre
 
 
 # --- unbounded orbits are results -------------------------------------------------------------------
@@ -268,7 +300,7 @@ def test_hole_metrics_of_a_synthetic_profile():
     cx, cy = np.meshgrid(np.linspace(4.5e-6, 5.5e-6, 201), np.linspace(-3.5e-6, -2.5e-6, 201))
     spread = np.ptp(d[None, None, :] - cx[..., None] * np.cos(th) - cy[..., None] * np.sin(th), axis=-1)
     assert m["ron_mz"] <= spread.min() * (1 + 1e-9)
-    assert m["ron_mz"] == pytest.approx(spread.min(), rel=5e-3)   # grid step 5e-9: ptp within 7e-9
+    assert m["ron_mz"] == pytest.approx(spread.min(), rel=5e-3)  # grid step 5e-9: ptp within 7e-9
     assert m["polygonality"] == pytest.approx(0.04 / 1.04, rel=1e-6)
 
 

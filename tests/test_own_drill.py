@@ -7,12 +7,14 @@ plausible 2 N imbalance over all its figure cases. figures/ and build/results/ (
 hashed before and after: they must not change. Bad inputs stop a notebook with an error that names the
 parameter as it was typed.
 """
+
 import ast
 
 import pytest
 
 from conftest import OWN_DRILL, ROOT, thesis_outputs
 from drillcore import runs
+
 
 @pytest.mark.notebook
 def test_the_thesis_run_is_untouched_by_your_runs(own_drill_runs):
@@ -42,19 +44,22 @@ def test_chapter4_at_2N_completes_every_figure_case(own_drill_runs):
 
 
 @pytest.mark.notebook
-@pytest.mark.parametrize("stem, params, message", [
-    ("ch02_static_bending", dict(length_mm="abc"), "ValueError: length_mm must be a number, got 'abc'"),
-    ("ch03_modal", dict(length_mm=-80), "ValueError: length_mm must be > 0, got -80"),
-    ("ch04_orbit", dict(force_N=0.0), "ValueError: force_N must be > 0, got 0"),
-    ("ch08_two_plane", dict(force_N=0), "ValueError: force_N must be > 0, got 0"),
-    ("ch06_torsional_vibration", dict(rpm="fast"), "ValueError: rpm must be a number, got 'fast'"),
-    ("ch05_torsion_tests", dict(diamter_mm=10), "ValueError: unknown parameter diamter_mm for ch05_torsion_tests"),
-])
+@pytest.mark.parametrize(
+    "stem, params, message",
+    [
+        ("ch02_static_bending", dict(length_mm="abc"), "ValueError: length_mm must be a number, got 'abc'"),
+        ("ch03_modal", dict(length_mm=-80), "ValueError: length_mm must be > 0, got -80"),
+        ("ch04_orbit", dict(force_N=0.0), "ValueError: force_N must be > 0, got 0"),
+        ("ch08_two_plane", dict(force_N=0), "ValueError: force_N must be > 0, got 0"),
+        ("ch06_torsional_vibration", dict(rpm="fast"), "ValueError: rpm must be a number, got 'fast'"),
+        ("ch05_torsion_tests", dict(diamter_mm=10), "ValueError: unknown parameter diamter_mm for ch05_torsion_tests"),
+    ],
+)
 def test_bad_input_names_the_parameter_as_typed(notebook_error, stem, params, message):
     before = thesis_outputs()
     err = notebook_error(stem, **params)
     assert err.startswith(message), err
-    assert not (notebook_error.tmp_path / "runs").exists()       # stopped before any output
+    assert not (notebook_error.tmp_path / "runs").exists()  # stopped before any output
     assert thesis_outputs() == before
 
 

@@ -1,4 +1,5 @@
 """The Drill: defaults, units, and clear errors for bad input."""
+
 import math
 
 import numpy as np
@@ -26,11 +27,25 @@ def test_untwisted_strip():
     assert d.beta == 0.0 and not d.twisted
 
 
-@pytest.mark.parametrize("field, value", [
-    ("length", 0.0), ("length", -1.0), ("length", math.nan), ("length", math.inf),
-    ("diameter", 0.0), ("web", -2e-3), ("E", 0.0), ("E", -1.0),
-    ("Izz", 0.0), ("Iyy", -1e-12), ("Izz", math.nan), ("pitch", 0.0), ("pitch", math.nan), ("pitch", "56"),
-])
+@pytest.mark.parametrize(
+    "field, value",
+    [
+        ("length", 0.0),
+        ("length", -1.0),
+        ("length", math.nan),
+        ("length", math.inf),
+        ("diameter", 0.0),
+        ("web", -2e-3),
+        ("E", 0.0),
+        ("E", -1.0),
+        ("Izz", 0.0),
+        ("Iyy", -1e-12),
+        ("Izz", math.nan),
+        ("pitch", 0.0),
+        ("pitch", math.nan),
+        ("pitch", "56"),
+    ],
+)
 def test_bad_fields_raise_naming_the_field(field, value):
     with pytest.raises(ValueError, match=field):
         Drill(**{field: value})
@@ -44,7 +59,9 @@ def test_mass_per_length_of_the_strip():
 
 def test_strip_inertias_are_the_rectangle():
     izz, iyy = Drill().strip_inertias()
-    assert izz == pytest.approx(13e-3 * 2e-3**3 / 12, rel=1e-12, abs=0) and iyy == pytest.approx(2e-3 * 13e-3**3 / 12, rel=1e-12, abs=0)
+    assert izz == pytest.approx(13e-3 * 2e-3**3 / 12, rel=1e-12, abs=0) and iyy == pytest.approx(
+        2e-3 * 13e-3**3 / 12, rel=1e-12, abs=0
+    )
 
 
 def test_require_int():

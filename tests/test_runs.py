@@ -1,4 +1,5 @@
 """drillcore.runs: the parameter check (errors in the units typed), thesis run vs your run, status.json."""
+
 import json
 import math
 
@@ -20,20 +21,23 @@ def isolated(tmp_path, monkeypatch):
     yield tmp_path
 
 
-@pytest.mark.parametrize("given, message", [
-    (dict(length_mm="abc"), "length_mm must be a number, got 'abc'"),
-    (dict(length_mm=-80), "length_mm must be > 0, got -80"),
-    (dict(length_mm=0.0), "length_mm must be > 0, got 0"),
-    (dict(length_mm=math.nan), "length_mm must be a number > 0, got nan"),
-    (dict(length_mm=math.inf), "length_mm must be finite, got inf"),
-    (dict(force_N=0), "force_N must be > 0, got 0"),
-    (dict(pitch_mm=0), "pitch_mm must be non-zero, got 0"),
-    (dict(pitch_mm=True), "pitch_mm must be a number, got True"),
-    (dict(web_mm=13), "web_mm must be < diameter_mm (13), got 13"),
-    (dict(Izz_m4=-1e-12), "Izz_m4 must be > 0, got -1e-12"),
-    (dict(run_name="../elsewhere"), "run_name must be letters"),
-    (dict(lenght_mm=80), "unknown parameter lenght_mm for ch02_static_bending; it takes: run_name, length_mm"),
-])
+@pytest.mark.parametrize(
+    "given, message",
+    [
+        (dict(length_mm="abc"), "length_mm must be a number, got 'abc'"),
+        (dict(length_mm=-80), "length_mm must be > 0, got -80"),
+        (dict(length_mm=0.0), "length_mm must be > 0, got 0"),
+        (dict(length_mm=math.nan), "length_mm must be a number > 0, got nan"),
+        (dict(length_mm=math.inf), "length_mm must be finite, got inf"),
+        (dict(force_N=0), "force_N must be > 0, got 0"),
+        (dict(pitch_mm=0), "pitch_mm must be non-zero, got 0"),
+        (dict(pitch_mm=True), "pitch_mm must be a number, got True"),
+        (dict(web_mm=13), "web_mm must be < diameter_mm (13), got 13"),
+        (dict(Izz_m4=-1e-12), "Izz_m4 must be > 0, got -1e-12"),
+        (dict(run_name="../elsewhere"), "run_name must be letters"),
+        (dict(lenght_mm=80), "unknown parameter lenght_mm for ch02_static_bending; it takes: run_name, length_mm"),
+    ],
+)
 def test_bad_parameters_are_named_in_the_units_typed(given, message):
     with pytest.raises(ValueError) as e:
         runs.check_parameters(STEM, given)
@@ -64,8 +68,8 @@ def test_every_notebook_has_a_spec_with_run_name_and_unique_names():
     for stem, spec in runs.SPECS.items():
         names = [p.name for p in spec]
         assert len(set(names)) == len(names), stem
-        assert (names[0] == "run_name") == stem.startswith("ch"), stem     # chapters write runs; the explorer nothing
-        checked = runs.check_parameters(stem, {})          # the defaults pass their own checks
+        assert (names[0] == "run_name") == stem.startswith("ch"), stem  # chapters write runs; the explorer nothing
+        checked = runs.check_parameters(stem, {})  # the defaults pass their own checks
         assert set(checked) == set(names)
 
 
@@ -74,7 +78,10 @@ def test_drill_parameters_mean_the_same_everywhere():
         for p in spec:
             if p.name in runs.DRILL_PARAMETERS:
                 ref = runs.DRILL_PARAMETERS[p.name]
-                assert (p.kind, p.gt, p.none, p.inf, p.doc) == (ref.kind, ref.gt, ref.none, ref.inf, ref.doc), (stem, p.name)
+                assert (p.kind, p.gt, p.none, p.inf, p.doc) == (ref.kind, ref.gt, ref.none, ref.inf, ref.doc), (
+                    stem,
+                    p.name,
+                )
 
 
 def test_inertias_follow_the_section():
@@ -107,7 +114,7 @@ def test_your_run_is_named_by_its_parameters_and_never_touches_the_thesis(isolat
     out = capsys.readouterr().out.splitlines()
     assert not run.is_thesis and not run.compare
     assert run.name.startswith(f"{STEM}-") and len(run.name) == len(STEM) + 9
-    assert runs.start(STEM, web_mm=1.5, diameter_mm=10.0).name == run.name       # same parameters, same name
+    assert runs.start(STEM, web_mm=1.5, diameter_mm=10.0).name == run.name  # same parameters, same name
     assert runs.start(STEM, diameter_mm=10, web_mm=1.4).name != run.name
     assert out[0].startswith(f"your run '{run.name}'")
     assert out[1] == "thesis comparisons skipped: diameter_mm 10 (thesis 13), web_mm 1.5 (thesis 2)"
@@ -116,7 +123,7 @@ def test_your_run_is_named_by_its_parameters_and_never_touches_the_thesis(isolat
     fig, ax = plotting.figure("2.6")
     plotting.save(fig)
     rec = report.Record(STEM, run=run)
-    assert rec.check("x", 2.0, 1e-6, ref=1.0)                   # skipped, not failed
+    assert rec.check("x", 2.0, 1e-6, ref=1.0)  # skipped, not failed
     assert rec.data["checks"]["x"]["skipped"] and rec.failed == []
     assert not (run.record_path).exists()
     rec.write()
@@ -158,12 +165,19 @@ def test_failed_state(isolated):
 def test_unknown_names_from_a_notebook_namespace():
     import types
 
-    ns = {"__name__": "__main__", "In": [], "_": None, "np": types, "run_name": "", "length_mm": 80.0,
-          "lenght_mm": 70.0}
+    ns = {
+        "__name__": "__main__",
+        "In": [],
+        "_": None,
+        "np": types,
+        "run_name": "",
+        "length_mm": 80.0,
+        "lenght_mm": 70.0,
+    }
     with pytest.raises(ValueError, match="unknown parameter lenght_mm"):
         runs.start(STEM, ns)
     ns.pop("lenght_mm")
-    ns["_drillcore_parameters_checked"] = True       # a re-run by hand: the notebook's own variables are there
+    ns["_drillcore_parameters_checked"] = True  # a re-run by hand: the notebook's own variables are there
     ns["drill"] = 1.0
     assert runs.start(STEM, ns).values["length_mm"] == 80.0
 
@@ -187,17 +201,26 @@ def test_a_failing_cell_marks_the_run_failed_and_writes_no_record(tmp_path, monk
     nb.metadata["language_info"] = {"name": "python"}
     params = nbformat.v4.new_code_cell('run_name = ""\nforce_N = 1.0')
     params.metadata["tags"] = ["parameters"]
-    nb.cells = [params,
-                nbformat.v4.new_code_cell('from drillcore import report, runs\n'
-                                          'run = runs.start("ch02_static_bending", globals())\n'
-                                          'rec = report.Record(run.stem, run=run)'),
-                nbformat.v4.new_code_cell('raise RuntimeError("boom at tau 18.15")'),
-                nbformat.v4.new_code_cell('rec.write()')]
+    nb.cells = [
+        params,
+        nbformat.v4.new_code_cell(
+            "from drillcore import report, runs\n"
+            'run = runs.start("ch02_static_bending", globals())\n'
+            "rec = report.Record(run.stem, run=run)"
+        ),
+        nbformat.v4.new_code_cell('raise RuntimeError("boom at tau 18.15")'),
+        nbformat.v4.new_code_cell("rec.write()"),
+    ]
     src = tmp_path / "fails.ipynb"
     nbformat.write(nb, src)
     with pytest.raises(pm.PapermillExecutionError):
-        pm.execute_notebook(str(src), str(tmp_path / "out.ipynb"), parameters={"run_name": "doomed", "force_N": 2.0},
-                            kernel_name="python3", progress_bar=False)
+        pm.execute_notebook(
+            str(src),
+            str(tmp_path / "out.ipynb"),
+            parameters={"run_name": "doomed", "force_N": 2.0},
+            kernel_name="python3",
+            progress_bar=False,
+        )
     folder = tmp_path / "runs" / "doomed"
     status = json.loads((folder / "status.json").read_text())["ch02_static_bending"]
     assert status["state"] == "failed" and status["error"] == "RuntimeError: boom at tau 18.15"

@@ -1,4 +1,5 @@
 """Cross-section properties, eqs 2.1-2.8 and 2.14."""
+
 import math
 
 import numpy as np
@@ -11,7 +12,9 @@ def test_eq23_equals_matrix_form_eq24():
     I = section.inertia_matrix(3.0, 7.0, 1.3)
     for th in np.linspace(-3, 3, 13):
         Iuu, Ivv, Iuv = section.rotate_inertia(3.0, 7.0, 1.3, th)
-        assert np.allclose(section.rotate_inertia_matrix(I, th), [[Iuu, Iuv], [Iuv, Ivv]], rtol=1e-14, atol=1e-14 * 10.0)
+        assert np.allclose(
+            section.rotate_inertia_matrix(I, th), [[Iuu, Iuv], [Iuv, Ivv]], rtol=1e-14, atol=1e-14 * 10.0
+        )
 
 
 def test_rotation_keeps_the_invariants():
@@ -22,8 +25,12 @@ def test_rotation_keeps_the_invariants():
 
 @pytest.mark.parametrize("n", [2, 3, 4])
 def test_general_sum_matches_closed_forms_of_eq28(n):
-    assert np.allclose(section.fluted_inertia(n, 8e-12, 357e-12),
-                       section.fluted_inertia_closed_form(n, 8e-12, 357e-12), rtol=1e-13, atol=1e-24)
+    assert np.allclose(
+        section.fluted_inertia(n, 8e-12, 357e-12),
+        section.fluted_inertia_closed_form(n, 8e-12, 357e-12),
+        rtol=1e-13,
+        atol=1e-24,
+    )
 
 
 @pytest.mark.parametrize("n", [3, 5, 6, 9])
@@ -43,7 +50,9 @@ def test_eq214_along_the_drill():
     d = Drill()
     x = np.linspace(0, d.pitch, 9)
     Izz = section.Izz_along(d, x, 0.0)
-    assert Izz[0] == pytest.approx(d.Izz, rel=1e-12, abs=0) and Izz[2] == pytest.approx(d.Iyy, rel=1e-12, abs=0)  # quarter pitch: turned 90 deg
+    assert Izz[0] == pytest.approx(d.Izz, rel=1e-12, abs=0) and Izz[2] == pytest.approx(
+        d.Iyy, rel=1e-12, abs=0
+    )  # quarter pitch: turned 90 deg
     assert np.allclose(Izz[:5], Izz[4:], rtol=1e-12, atol=0)  # two periods per pitch (fig 2.11)
     assert np.allclose(section.Izz_along(d, x, 0.3) + section.Iyy_along(d, x, 0.3), d.Izz + d.Iyy, rtol=1e-13, atol=0)
     assert section.Iyy_along(d, 0.0, 0.0) == pytest.approx(d.Iyy, rel=1e-14, abs=0)

@@ -1,4 +1,5 @@
 """Static bending of the twisted cantilever (ch. 2): two routes, limits, thesis numbers, errors."""
+
 import math
 
 import numpy as np
@@ -36,6 +37,7 @@ def test_quadrature_is_converged():
     ref = static.tip_deflection(D, 0.2)
     x, w = gauss_legendre(0.0, L, 4 * static.panel_count(D, 0.0, L), order=32)
     from drillcore.section import Izz_along
+
     fine = -1.0 / D.E * np.sum(w * (L - x) ** 2 / Izz_along(D, x, 0.2))
     assert ref == pytest.approx(fine, rel=1e-13, abs=0)
 
@@ -43,25 +45,32 @@ def test_quadrature_is_converged():
 @pytest.mark.parametrize("I, phase", [(8e-12, 0.0), (357e-12, np.pi / 2)])
 def test_untwisted_strip_is_the_uniform_cantilever(I, phase):
     s = D.replace(pitch=math.inf)
-    expected = -D.length**3 / (3 * D.E * I)
+    expected = -(D.length**3) / (3 * D.E * I)
     assert static.tip_deflection(s, phase) == pytest.approx(expected, rel=1e-13, abs=0)
     c = static.deflection_curve(s, phase, n=51)
     x = c.x
-    assert np.allclose(c.deflection, -x**2 * (3 * D.length - x) / (6 * D.E * I), rtol=1e-12, atol=1e-15 * abs(expected))
-    assert np.allclose(static.uniform_cantilever_curve(1.0, x, D.length, D.E, I), c.deflection, rtol=1e-12, atol=1e-15 * abs(expected))
+    assert np.allclose(
+        c.deflection, -(x**2) * (3 * D.length - x) / (6 * D.E * I), rtol=1e-12, atol=1e-15 * abs(expected)
+    )
+    assert np.allclose(
+        static.uniform_cantilever_curve(1.0, x, D.length, D.E, I), c.deflection, rtol=1e-12, atol=1e-15 * abs(expected)
+    )
 
 
 def test_square_section_does_not_care_about_twist():
     sq = D.replace(Izz=100e-12, Iyy=100e-12)
     for p in (32e-3, 56e-3, math.inf):
         assert static.tip_deflection(sq.replace(pitch=p), 0.7) == pytest.approx(
-            static.cantilever_tip_deflection(1.0, D.length, D.E, 100e-12), rel=1e-13, abs=0)
+            static.cantilever_tip_deflection(1.0, D.length, D.E, 100e-12), rel=1e-13, abs=0
+        )
     with pytest.raises(ValueError, match="square section"):
         static.phase_extremes(sq)
 
 
 def test_linear_in_force_and_period_pi_in_phase():
-    assert static.tip_deflection(D, 0.3, force=2.5) == pytest.approx(2.5 * static.tip_deflection(D, 0.3), rel=1e-14, abs=0)
+    assert static.tip_deflection(D, 0.3, force=2.5) == pytest.approx(
+        2.5 * static.tip_deflection(D, 0.3), rel=1e-14, abs=0
+    )
     assert static.tip_deflection(D, 0.3 + np.pi) == pytest.approx(static.tip_deflection(D, 0.3), rel=1e-12, abs=0)
     assert static.tip_deflection(D, 0.3, force=-1.0) > 0
 
@@ -74,15 +83,25 @@ def test_twist_drill_lies_between_the_two_strips():
 
 def test_vectorised_phase_matches_scalar():
     ph = np.array([0.0, 0.5, 2.0])
-    assert np.allclose(static.tip_deflection_vs_phase(D, ph), [static.tip_deflection(D, p) for p in ph], rtol=1e-13, atol=0)
+    assert np.allclose(
+        static.tip_deflection_vs_phase(D, ph), [static.tip_deflection(D, p) for p in ph], rtol=1e-13, atol=0
+    )
 
 
-@pytest.mark.parametrize("nid, kw", [
-    ("fig2.6", dict(phase=0)), ("fig2.7", dict(phase=45)), ("fig2.8", dict(phase=90)),
-    ("fig2.9", dict(phase=135)), ("fig2.10", dict(phase=180)), ("fig2.12", dict(phase=0, length=112)),
-    ("fig2.13", dict(phase=90, length=112, pitch=math.inf)), ("2.3a", dict(phase=0, pitch=math.inf)),
-    ("2.3b", dict(phase=90, pitch=math.inf)),
-])
+@pytest.mark.parametrize(
+    "nid, kw",
+    [
+        ("fig2.6", dict(phase=0)),
+        ("fig2.7", dict(phase=45)),
+        ("fig2.8", dict(phase=90)),
+        ("fig2.9", dict(phase=135)),
+        ("fig2.10", dict(phase=180)),
+        ("fig2.12", dict(phase=0, length=112)),
+        ("fig2.13", dict(phase=90, length=112, pitch=math.inf)),
+        ("2.3a", dict(phase=0, pitch=math.inf)),
+        ("2.3b", dict(phase=90, pitch=math.inf)),
+    ],
+)
 def test_thesis_tip_deflections_to_1e4(nid, kw):
     """The thesis prints five digits: 0.01 % is its rounding."""
     d = D.replace(length=kw.get("length", 96) * MM, pitch=kw.get("pitch", 56) * MM)
@@ -93,12 +112,24 @@ def test_thesis_tip_deflections_to_1e4(nid, kw):
 def test_phase_extremes_match_a_brute_force_grid(pitch_mm):
     """The polished extremes against an independent grid evaluated with scipy's adaptive quad."""
     from scipy.integrate import quad
+
     d = D.replace(pitch=pitch_mm * MM)
     pmax, pmin, dmax, dmin = static.phase_extremes(d)
     grid = np.radians(np.arange(0.0, 180.0, 0.5))
     b = d.beta
-    mag = np.array([quad(lambda x, p=p: (d.length - x) ** 2 / (d.Izz * np.cos(b * x + p) ** 2 + d.Iyy * np.sin(b * x + p) ** 2),
-                         0, d.length, limit=200, epsrel=1e-11)[0] / d.E for p in grid])
+    mag = np.array(
+        [
+            quad(
+                lambda x, p=p: (d.length - x) ** 2 / (d.Izz * np.cos(b * x + p) ** 2 + d.Iyy * np.sin(b * x + p) ** 2),
+                0,
+                d.length,
+                limit=200,
+                epsrel=1e-11,
+            )[0]
+            / d.E
+            for p in grid
+        ]
+    )
     assert abs(np.degrees(pmax) - np.degrees(grid[np.argmax(mag)])) <= 0.5
     assert abs(np.degrees(pmin) - np.degrees(grid[np.argmin(mag)])) <= 0.5
     assert abs(dmax) >= mag.max() * (1 - 1e-12) and abs(dmax) == pytest.approx(mag.max(), rel=1e-4, abs=0)
@@ -119,14 +150,18 @@ def test_eq217_G_and_its_sign():
         G = static.eq217_G(D.replace(pitch=p_mm * MM))
         assert G == pytest.approx(0.5 * thesis.value("2.17-G", idx) * 1e-7, rel=1e-6, abs=0)
     G32 = static.eq217_G(D.replace(pitch=32 * MM))
-    assert G32 == pytest.approx(10 * 0.5 * thesis.value("2.17-G", 1) * 1e-7, rel=1e-6, abs=0)  # decimal slip in the thesis
+    assert G32 == pytest.approx(
+        10 * 0.5 * thesis.value("2.17-G", 1) * 1e-7, rel=1e-6, abs=0
+    )  # decimal slip in the thesis
     assert static.eq217_tip_deflection(D, G_sign=-1.0) == pytest.approx(static.tip_deflection(D), rel=1e-10, abs=0)
     printed = static.eq217_tip_deflection(D, G_sign=+1.0)
     # independent route for the printed equation: integrate y3 = -(F/E)[G (L-x) sin 2bx - I]/I^2 (load down)
     # as an initial-value problem, shooting on y''(0) so that y''(L) = 0 (the problem is linear)
     from scipy.integrate import solve_ivp
     from drillcore.section import Izz_along
+
     G, L, E = static.eq217_G(D), D.length, D.E
+
     def f(x, u):
         return [u[1], u[2], -1.0 / E * (G * (L - x) * np.sin(2 * D.beta * x) - Izz_along(D, x)) / Izz_along(D, x) ** 2]
 
@@ -161,10 +196,15 @@ def test_physical_reading_is_monotonic_thesis_reading_has_transition_zones():
     assert 0.95 < xmx[1] / D.pitch < 1.0 < xmn[1] / D.pitch < 1.1
 
 
-@pytest.mark.parametrize("kw, name", [
-    (dict(phase=math.nan), "phase"), (dict(phase=math.inf), "phase"), (dict(force=math.nan), "force"),
-    (dict(method="fem"), "method"),
-])
+@pytest.mark.parametrize(
+    "kw, name",
+    [
+        (dict(phase=math.nan), "phase"),
+        (dict(phase=math.inf), "phase"),
+        (dict(force=math.nan), "force"),
+        (dict(method="fem"), "method"),
+    ],
+)
 def test_bad_arguments_raise(kw, name):
     with pytest.raises(ValueError, match=name):
         static.tip_deflection(D, **kw)

@@ -1,4 +1,5 @@
 """drillcore.torsion: chapter-5 data and fits, the strip's torsion constant, chapter-6 models and integrators."""
+
 import math
 
 import numpy as np
@@ -26,7 +27,7 @@ def test_conversion_to_nm_per_rad():
         ref = thesis.value(t.number_id, 1)
         err = abs(t.stiffness - ref) / ref
         if t.number_id == "5.1b":
-            assert 5e-6 < err < 2e-5       # printed 162.372; 2.8339 x 180/pi = 162.3705
+            assert 5e-6 < err < 2e-5  # printed 162.372; 2.8339 x 180/pi = 162.3705
         else:
             assert err < 3e-6, t.number_id
     # eq 4.42 quotes 326.529 for the slope that gives 326.540 (eq 5.4)
@@ -99,14 +100,16 @@ def test_measured_exponent_is_below_four_but_uncertain():
     Dd = D[::2]
     Kd = 0.5 * (K[::2] + K[1::2])
     g = torsion.power_law_fit(Dd, Kd)
-    assert g.ci[0] < 4.0 < g.ci[1]          # four drills cannot exclude D^4 ...
-    assert f.ci[1] < 4.0                    # ... unless the directions are (wrongly) counted as replicates
+    assert g.ci[0] < 4.0 < g.ci[1]  # four drills cannot exclude D^4 ...
+    assert f.ci[1] < 4.0  # ... unless the directions are (wrongly) counted as replicates
 
 
 def test_per_drill_interval_uses_student_t_with_two_dof():
     """se and the 95 % interval of the per-drill exponent, by hand: n +- t(0.975, 2) se, t(0.975, 2) = 4.3027."""
     D = np.array([10.5, 11.0, 12.0, 13.0]) * MM
-    K = np.array([0.5 * (torsion.measured_kt(d, "cutting") + torsion.measured_kt(d, "opposite")) for d in (10.5, 11, 12, 13)])
+    K = np.array(
+        [0.5 * (torsion.measured_kt(d, "cutting") + torsion.measured_kt(d, "opposite")) for d in (10.5, 11, 12, 13)]
+    )
     g = torsion.power_law_fit(D, K)
     x, y = np.log(D), np.log(K)
     n = np.polyfit(x, y, 1)[0]
@@ -116,14 +119,14 @@ def test_per_drill_interval_uses_student_t_with_two_dof():
     assert g.exponent_se == pytest.approx(se, rel=1e-12, abs=0)
     assert g.exponent_se == pytest.approx(0.56648, abs=5e-6)
     q = (g.ci[1] - g.ci[0]) / (2 * g.exponent_se)
-    assert q == pytest.approx(4.3027, abs=5e-5)            # Student t, not the normal 1.96
+    assert q == pytest.approx(4.3027, abs=5e-5)  # Student t, not the normal 1.96
     assert g.ci[0] == pytest.approx(0.5336, abs=5e-5) and g.ci[1] == pytest.approx(5.4084, abs=5e-5)
     assert g.dof == 2
 
 
 def test_rectangular_torsion_constant_limits_and_second_route():
     a = 1.0
-    assert torsion.rect_torsion_constant(a, a) == pytest.approx(0.140577 * a**4, rel=1e-5, abs=0)   # square
+    assert torsion.rect_torsion_constant(a, a) == pytest.approx(0.140577 * a**4, rel=1e-5, abs=0)  # square
     assert torsion.rect_torsion_constant(a, 1e-3) == pytest.approx(a * 1e-9 / 3 * (1 - 0.630 * 1e-3), rel=1e-6, abs=0)
     assert torsion.rect_torsion_constant(2.0, 1.0) == torsion.rect_torsion_constant(1.0, 2.0)
     for ratio in (1.0, 1.5, 2.0, 4.0, 6.5, 10.0, 50.0):
@@ -131,7 +134,9 @@ def test_rectangular_torsion_constant_limits_and_second_route():
         r = torsion.rect_torsion_constant_roark(ratio, 1.0)
         assert r == pytest.approx(s, rel=2e-3, abs=0)
     # converged: more terms change nothing
-    assert torsion.rect_torsion_constant(13.0, 2.0, 2000) == pytest.approx(torsion.rect_torsion_constant(13.0, 2.0), rel=1e-12, abs=0)
+    assert torsion.rect_torsion_constant(13.0, 2.0, 2000) == pytest.approx(
+        torsion.rect_torsion_constant(13.0, 2.0), rel=1e-12, abs=0
+    )
     with pytest.raises(ValueError):
         torsion.rect_torsion_constant(0.0, 1.0)
 
@@ -139,12 +144,15 @@ def test_rectangular_torsion_constant_limits_and_second_route():
 def test_strip_torsional_stiffness_and_pretwist():
     d = Drill()
     G = torsion.shear_modulus(d.E, 0.3)
-    assert torsion.strip_torsional_stiffness(d) == pytest.approx(G * torsion.rect_torsion_constant(d.diameter, d.web) / d.length, rel=1e-12, abs=0)
+    assert torsion.strip_torsional_stiffness(d) == pytest.approx(
+        G * torsion.rect_torsion_constant(d.diameter, d.web) / d.length, rel=1e-12, abs=0
+    )
     # an untwisted strip gains nothing; the small-twist term of a thin strip is E beta^2 b D^5 / 180
     assert torsion.pretwist_stiffening(d.replace(pitch=math.inf), "small-twist") == 0.0
     thin = d.replace(web=1e-5)
     assert torsion.pretwist_stiffening(thin, "small-twist") == pytest.approx(
-        d.E * d.beta**2 * thin.web * d.diameter**5 / 180.0, rel=1e-6, abs=0)
+        d.E * d.beta**2 * thin.web * d.diameter**5 / 180.0, rel=1e-6, abs=0
+    )
     # the helical-fibre estimate tends to the small-twist one as the pitch grows, and lies below it
     for P in (56e-3, 0.5, 5.0):
         dd = d.replace(pitch=P)
@@ -153,13 +161,18 @@ def test_strip_torsional_stiffness_and_pretwist():
         assert hel < small
     long_pitch = d.replace(pitch=5.0)
     assert torsion.pretwist_stiffening(long_pitch, "helical-fibre") == pytest.approx(
-        torsion.pretwist_stiffening(long_pitch, "small-twist"), rel=1e-4, abs=0)
+        torsion.pretwist_stiffening(long_pitch, "small-twist"), rel=1e-4, abs=0
+    )
     # the strip is far too flexible in torsion: an order of magnitude below the measurement
     kt = torsion.measured_kt()
     assert torsion.strip_torsional_stiffness(d) < 0.1 * kt
-    assert torsion.strip_torsional_stiffness(d, pretwist="small-twist") < 0.5 * kt < kt < torsion.solid_shaft_stiffness(d)
+    assert (
+        torsion.strip_torsional_stiffness(d, pretwist="small-twist") < 0.5 * kt < kt < torsion.solid_shaft_stiffness(d)
+    )
     b = torsion.equivalent_strip_thickness(kt, d)
-    assert torsion.shear_modulus(d.E) * torsion.rect_torsion_constant(d.diameter, b) / d.length == pytest.approx(kt, rel=1e-10, abs=0)
+    assert torsion.shear_modulus(d.E) * torsion.rect_torsion_constant(d.diameter, b) / d.length == pytest.approx(
+        kt, rel=1e-10, abs=0
+    )
     with pytest.raises(ValueError, match="model must be one of"):
         torsion.pretwist_stiffening(d, "exact")
     with pytest.raises(ValueError, match="nu"):
@@ -174,7 +187,9 @@ def test_tip_inertia_and_damping():
     rho = STEEL_DENSITY
     strip = rho * d.diameter * d.web * (d.diameter**2 + d.web**2) / 12 * d.length / 3
     assert torsion.tip_inertia(d) == pytest.approx(strip, rel=1e-14, abs=0)
-    assert torsion.tip_inertia(d, section="cylinder") == pytest.approx(rho * math.pi * d.diameter**4 / 32 * d.length / 3, rel=1e-12, abs=0)
+    assert torsion.tip_inertia(d, section="cylinder") == pytest.approx(
+        rho * math.pi * d.diameter**4 / 32 * d.length / 3, rel=1e-12, abs=0
+    )
     J = torsion.tip_inertia(d)
     kt = torsion.measured_kt()
     C = torsion.damping_coefficient(0.07, kt, J)
@@ -197,11 +212,13 @@ def test_drilling_torque_against_the_power_route():
     M = Pc * 30e3 / (math.pi * n)
     assert torsion.drilling_torque(D_mm * MM, f_mm * MM, kc1 * 1e6, mc) == pytest.approx(M, rel=1e-12, abs=0)
     # a positive rake lowers it by (1 - gamma/100)
-    assert torsion.drilling_torque(D_mm * MM, f_mm * MM, kc1 * 1e6, mc, rake=math.radians(20)) == pytest.approx(0.8 * M, rel=1e-12, abs=0)
+    assert torsion.drilling_torque(D_mm * MM, f_mm * MM, kc1 * 1e6, mc, rake=math.radians(20)) == pytest.approx(
+        0.8 * M, rel=1e-12, abs=0
+    )
     # the catalogue formula agrees with the same catalogue's power formula to 2 %
     K = 2.22
     Mcat = torsion.drilling_torque_catalogue(D_mm * MM, f_mm * MM, K)
-    Pcat = K * D_mm**2 * n * (0.647 + 17.29 * f_mm) * 1e-6   # kW
+    Pcat = K * D_mm**2 * n * (0.647 + 17.29 * f_mm) * 1e-6  # kW
     assert Mcat == pytest.approx(9549.3 * Pcat / n, rel=0.02, abs=0)
     # and both routes give a 13 mm drill in steel a torque of order 10 N m
     assert 5 < M < 20 and 5 < Mcat < 20
@@ -231,14 +248,14 @@ def test_system_stiffness_models():
     assert bil.tolist() == [KT] * 3 + [KT + KC] * 3
     assert hs[:3].tolist() == [KT] * 3
     assert hs[3:] == pytest.approx(KT + KC * np.abs(np.sin(ph[3:])), rel=1e-12, abs=0)
-    assert hs[4] == pytest.approx(KT + KC, rel=1e-12, abs=0)                   # the peak, at 3 pi / 2
-    assert np.all(lit[3:] < KT)                              # eq 6.5 as printed lowers the stiffness
+    assert hs[4] == pytest.approx(KT + KC, rel=1e-12, abs=0)  # the peak, at 3 pi / 2
+    assert np.all(lit[3:] < KT)  # eq 6.5 as printed lowers the stiffness
     # the half-sine model is continuous at the switches, the bilinear one jumps
     for k in (1, 2, 3):
         a, b = torsion.system_stiffness(_t([k * np.pi - 1e-7, k * np.pi + 1e-7]), W, KT, KC, "half-sine")
         assert abs(a - b) < 1e-3
-    assert torsion.system_stiffness(_t(np.pi), W, KT, KC, "bilinear") == KT          # 0 < wt <= pi
-    assert torsion.system_stiffness(0.0, W, KT, KC, "bilinear") == KT + KC           # wt = 0 is 2 pi
+    assert torsion.system_stiffness(_t(np.pi), W, KT, KC, "bilinear") == KT  # 0 < wt <= pi
+    assert torsion.system_stiffness(0.0, W, KT, KC, "bilinear") == KT + KC  # wt = 0 is 2 pi
     assert torsion.system_stiffness(np.zeros((2, 3)), W, KT, KC, "half-sine").shape == (2, 3)
 
 
@@ -289,7 +306,7 @@ def test_half_sine_magnus_radau_and_convergence():
         r = torsion.simulate(*args, step_factor=sf)
         errs.append(np.max(np.abs(r.theta - ref.theta)) / np.max(np.abs(ref.theta)))
     assert errs[1] < 1e-7
-    assert errs[0] / errs[1] > 12 and errs[1] / errs[2] > 12    # fourth order in the step (16 ideal; 16-18 observed)
+    assert errs[0] / errs[1] > 12 and errs[1] / errs[2] > 12  # fourth order in the step (16 ideal; 16-18 observed)
 
 
 def test_magnus_steps_are_capped_per_revolution():
@@ -316,15 +333,15 @@ def test_closed_form_covers_the_last_sample_when_a_switch_rounds_onto_t_end():
 @pytest.mark.parametrize("lam", [0.2, 0.5])
 def test_extremes_resolve_the_ringing_against_the_closed_form(lam):
     """Sampled extremes of the bilinear response alias the ~0.1 ms ringing; response_extremes must not."""
-    te = 1.1 * 2 * np.pi / W                                  # both switches of a revolution and the start of the next
+    te = 1.1 * 2 * np.pi / W  # both switches of a revolution and the start of the next
     e = torsion.response_extremes(te, T, lam, W, KT, KC, J, C, "bilinear")
-    ex = torsion.simulate_exact(te, T, lam, W, KT, KC, J, C, "bilinear", n_out=2_000_001)   # 0.35 us spacing
+    ex = torsion.simulate_exact(te, T, lam, W, KT, KC, J, C, "bilinear", n_out=2_000_001)  # 0.35 us spacing
     kmax, kmin = int(np.argmax(ex.theta)), int(np.argmin(ex.theta))
     ref_max = torsion._hermite_extreme(ex.t, ex.theta, ex.dtheta, kmax, +1)[1]
     ref_min = torsion._hermite_extreme(ex.t, ex.theta, ex.dtheta, kmin, -1)[1]
     assert abs(e.max - ref_max) < 5e-9 and abs(e.min - ref_min) < 5e-9
     coarse = torsion.simulate(te, T, lam, W, KT, KC, J, C, "bilinear")
-    assert e.max - coarse.theta.max() > 1e-4                  # the output grid alone misses the overshoot
+    assert e.max - coarse.theta.max() > 1e-4  # the output grid alone misses the overshoot
     # the overshoot after the switch back to K_t at 2 pi: about the jump above the quasi-static T/K_t
     assert T / KT < e.max < T / KT + T * (1 / KT - 1 / (KT + KC))
     # smooth responses: the dense refinement changes the sampled extremes by at most the kink's small ringing
@@ -363,14 +380,14 @@ def test_quasi_static_limit_after_the_transient(model):
     excludes 5 ms after each switch.
     """
     r = torsion.simulate(T_END, T, 0.5, W, KT, KC, J, C, model, theta0="rest", n_out=20001)
-    decay = 1.0 / (0.07 * r.natural_frequency)              # e-folding time of the ringing, 0.24 ms
+    decay = 1.0 / (0.07 * r.natural_frequency)  # e-folding time of the ringing, 0.24 ms
     keep = r.t > 20 * decay
-    away = keep & (np.mod(r.t, np.pi / W) > 20 * decay)      # and 5 ms clear of every switch or kink of K_s
+    away = keep & (np.mod(r.t, np.pi / W) > 20 * decay)  # and 5 ms clear of every switch or kink of K_s
     scale = np.max(np.abs(r.quasi_static))
     dev = np.max(np.abs(r.theta - r.quasi_static)[away if model == "bilinear" else keep]) / scale
     assert dev < 1e-4
     dev_away = np.max(np.abs(r.theta - r.quasi_static)[away]) / scale
-    assert 1e-6 < dev_away < 3e-5                            # the damping lag is there, and is small
+    assert 1e-6 < dev_away < 3e-5  # the damping lag is there, and is small
     if model != "bilinear":
         # the first-order correction -(J qs'' + C qs')/K_s accounts for it
         q1 = torsion.quasi_static(r.t, T, 0.5, W, KT, KC, model, J=J, C=C)
@@ -394,7 +411,8 @@ def test_nonlinear_stiffness_suppresses_the_peaks_by_the_stiffness_ratio():
     # lambda K_t > K_c: the peak stays at 3 pi / 2, divided by (K_t + K_c)/K_t
     assert np.max(hs.theta) / np.max(lin.theta) == pytest.approx(KT / (KT + KC), rel=1e-4, abs=0)
     assert 1 - np.max(hs.theta) / np.max(lin.theta) == pytest.approx(
-        torsion.quasi_static_peak_suppression(0.5, KT, KC), rel=1e-3, abs=0)
+        torsion.quasi_static_peak_suppression(0.5, KT, KC), rel=1e-3, abs=0
+    )
     # the first half cycle (K_s = K_t) is untouched: same minima
     assert np.min(hs.theta) == pytest.approx(np.min(lin.theta), rel=1e-4, abs=0)
     # lambda K_t < K_c: T (1 + lambda s)/(K_t + K_c s) falls with s, the peak is the mean twist T/K_t
@@ -403,7 +421,7 @@ def test_nonlinear_stiffness_suppresses_the_peaks_by_the_stiffness_ratio():
 
 
 def test_coupling_with_a_slow_theta_c_shifts_theta_down_by_theta_c():
-    thc = lambda t: 2e-3 * (1.0 + 0.5 * np.sin(3 * W * t)) ** 2   # noqa: E731  slow, positive
+    thc = lambda t: 2e-3 * (1.0 + 0.5 * np.sin(3 * W * t)) ** 2  # noqa: E731  slow, positive
     unc = torsion.simulate(T_END, T, 0.5, W, KT, KC, J, C, "half-sine")
     cpl = torsion.simulate(T_END, T, 0.5, W, KT, KC, J, C, "half-sine", coupling=thc)
     late = cpl.t > 0.01
@@ -419,10 +437,18 @@ def test_coupling_with_a_slow_theta_c_shifts_theta_down_by_theta_c():
 
 def test_simulate_rejects_bad_input():
     base = dict(t_end=T_END, mean_torque=T, lam=0.5, omega=W, kt=KT, kc=KC, J=J, C=C)
-    cases = [({"model": "cubic"}, "model must be one of"), ({"kt": 0.0}, "kt"), ({"J": -1.0}, "J"),
-             ({"lam": -0.1}, "lam"), ({"n_out": 1}, "n_out"), ({"theta0": "moving"}, "theta0"),
-             ({"method": "euler"}, "method must be one of"), ({"step_factor": 20.0}, "step_factor"),
-             ({"coupling": ([0, 1], [0, 1])}, "coupling"), ({"t_end": 0.0}, "t_end")]
+    cases = [
+        ({"model": "cubic"}, "model must be one of"),
+        ({"kt": 0.0}, "kt"),
+        ({"J": -1.0}, "J"),
+        ({"lam": -0.1}, "lam"),
+        ({"n_out": 1}, "n_out"),
+        ({"theta0": "moving"}, "theta0"),
+        ({"method": "euler"}, "method must be one of"),
+        ({"step_factor": 20.0}, "step_factor"),
+        ({"coupling": ([0, 1], [0, 1])}, "coupling"),
+        ({"t_end": 0.0}, "t_end"),
+    ]
     for change, msg in cases:
         with pytest.raises(ValueError, match=msg):
             torsion.simulate(**{**base, **change})
@@ -448,7 +474,7 @@ def test_coupled_model_with_the_orbit():
     assert np.max(np.abs(cr.coupled.theta_c - p.delta * np.abs(z) / 6.5e-3)) < 1e-5 * np.max(th_c)
     late = cr.coupled.t > 0.02
     diff = cr.coupled.theta - cr.uncoupled.theta
-    assert np.max(np.abs(diff + cr.coupled.theta_c)[late]) < 1e-3 * np.max(th_c)   # smaller by theta_c ...
+    assert np.max(np.abs(diff + cr.coupled.theta_c)[late]) < 1e-3 * np.max(th_c)  # smaller by theta_c ...
     # ... but not strictly: resolved at 1 us near the centre passages, the inertial term (J thc'' + C thc')/K_s
     # exceeds theta_c there (reviewer: +9.6e-10 rad at t = 49.0 ms, theta_c = 9.9e-9 rad)
     cd = torsion.coupling_difference(cr, t_from=0.02)
@@ -456,11 +482,22 @@ def test_coupled_model_with_the_orbit():
     assert 5e-10 < cd.excursion < 2e-9 and not cd.always_smaller
     assert cd.t_excursion == pytest.approx(0.0490, rel=0, abs=5e-4)
     assert cd.theta_c_at_excursion < 2e-8 and cd.n_positive > 5
-    assert cd.bound >= np.max(np.abs(diff + cr.coupled.theta_c)[late])          # the dense bound covers the samples
+    assert cd.bound >= np.max(np.abs(diff + cr.coupled.theta_c)[late])  # the dense bound covers the samples
     # the directly integrated difference (T = 0, by linearity) is coupled - uncoupled
     a = cr.inputs
-    d = torsion.simulate(t_end, 0.0, 0.0, a["omega"], KT, KC, J, C, "half-sine",
-                         coupling=torsion.coupling_callable(cr.orbit, p), n_out=cr.coupled.t.size)
+    d = torsion.simulate(
+        t_end,
+        0.0,
+        0.0,
+        a["omega"],
+        KT,
+        KC,
+        J,
+        C,
+        "half-sine",
+        coupling=torsion.coupling_callable(cr.orbit, p),
+        n_out=cr.coupled.t.size,
+    )
     assert np.max(np.abs(d.theta - diff)) < 1e-12 * np.max(cr.uncoupled.theta)
     # no wall contact at F = 0.2 N: the orbit stays inside the clearance
     assert np.max(np.hypot(cr.orbit.x, cr.orbit.y)) < 1.0
@@ -474,6 +511,7 @@ def test_unbounded_orbit_gives_no_coupled_response_and_one_warning():
     assert len(rec) == 1 and "unbounded" in str(rec[0].message)
     assert not cr.bounded and cr.coupled is None and cr.uncoupled is not None
     import warnings
+
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         cr2 = torsion.simulate_coupled(p, 0.09, T, 0.5, KT, KC, J, C, warn=False)

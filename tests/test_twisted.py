@@ -1,4 +1,5 @@
 """The coupled two-plane model of the pre-twisted drill (drillcore.twisted): limits, routes, convergence."""
+
 import math
 
 import numpy as np
@@ -38,7 +39,7 @@ def test_untwisted_strip_is_the_rotated_uniform_cantilever(method, theta_deg):
     got = tw.tip_displacement(d, th, 2.5, method=method)
     assert np.allclose(got, want, rtol=1e-8, atol=1e-10 * abs(want[0]))
     if 0 < theta_deg < 90:
-        assert got[1] > 0          # the tip moves towards the weak (thin) direction, e1 -> e2
+        assert got[1] > 0  # the tip moves towards the weak (thin) direction, e1 -> e2
 
 
 def test_untwisted_uncoupled_values_are_eq_2_9_in_each_plane():
@@ -119,6 +120,7 @@ def test_quadrature_converges_to_the_closed_form():
     L = d.length
     exact = tw.compliance_matrix(d, 0.3, method="closed")
     from drillcore.numerics import gauss_legendre
+
     errs = []
     for n_panels in (1, 2, 4, 8):
         x, w = gauss_legendre(0.0, L, n_panels, order=8)
@@ -126,7 +128,7 @@ def test_quadrature_converges_to_the_closed_form():
         wt = w * (L - x) ** 2 / d.E
         errs.append(abs(np.sum(wt * a12) - exact[0, 1]) / abs(exact[0, 1]))
     assert errs[0] > errs[1] > errs[2] > errs[3]
-    assert errs[1] / errs[2] > 100 and errs[3] < 1e-12       # spectral: I^-1 is a trigonometric polynomial
+    assert errs[1] / errs[2] > 100 and errs[3] < 1e-12  # spectral: I^-1 is a trigonometric polynomial
     assert np.allclose(tw.compliance_matrix(d, 0.3), exact, rtol=1e-13, atol=1e-13 * exact[0, 0])
 
 
@@ -135,8 +137,9 @@ def test_compliance_is_symmetric_positive_and_turns_with_the_root():
     assert C0[0, 1] == C0[1, 0]
     assert np.all(np.linalg.eigvalsh(C0) > 0)
     for ph in (0.5, 1.3, 2.9):
-        assert np.allclose(tw.compliance_matrix(THESIS, ph), rot(ph) @ C0 @ rot(ph).T, rtol=1e-12,
-                           atol=1e-13 * C0[0, 0])
+        assert np.allclose(
+            tw.compliance_matrix(THESIS, ph), rot(ph) @ C0 @ rot(ph).T, rtol=1e-12, atol=1e-13 * C0[0, 0]
+        )
 
 
 @pytest.mark.parametrize("psi", [0.3, np.pi / 2, 2.0])
@@ -152,8 +155,8 @@ def test_load_angle_projects_the_compliance_matrix(psi):
 def test_maxwell_reciprocity_by_the_bvp_route():
     """Cross response to a load along e1 == e1 response to a load along e2 (solved independently)."""
     ph = 0.6
-    a = tw.tip_displacement(THESIS, ph, 1.0, 0.0, method="bvp")[1]            # e2 . u(e1 load)
-    b = -tw.tip_displacement(THESIS, ph, 1.0, np.pi / 2, method="bvp")[1]     # e1 . u(e2 load)
+    a = tw.tip_displacement(THESIS, ph, 1.0, 0.0, method="bvp")[1]  # e2 . u(e1 load)
+    b = -tw.tip_displacement(THESIS, ph, 1.0, np.pi / 2, method="bvp")[1]  # e1 . u(e2 load)
     assert a == pytest.approx(b, rel=1e-7)
 
 
@@ -173,14 +176,14 @@ def test_handedness_flips_only_the_cross_component():
     l = tw.tip_displacement(THESIS.replace(pitch=-THESIS.pitch), -ph)
     assert l[0] == pytest.approx(r[0], rel=1e-13)
     assert l[1] == pytest.approx(-r[1], rel=1e-12)
-    assert abs(r[1]) > 0.05 * r[0]        # the thesis drill does move across the load
+    assert abs(r[1]) > 0.05 * r[0]  # the thesis drill does move across the load
 
 
 def test_any_consistent_unit_system():
     """mm, N, MPa: lengths scale by 1e3, the results are the same displacement in mm."""
     d = THESIS
     mm = Drill(diameter=13.0, length=96.0, pitch=56.0, web=2.0, E=210e3, Izz=8.0, Iyy=357.0)
-    assert np.allclose(tw.tip_displacement(mm, 0.4) , 1e3 * tw.tip_displacement(d, 0.4), rtol=1e-12)
+    assert np.allclose(tw.tip_displacement(mm, 0.4), 1e3 * tw.tip_displacement(d, 0.4), rtol=1e-12)
     assert np.allclose(tw.tip_displacement(mm, 0.4, method="bvp"), 1e3 * tw.tip_displacement(d, 0.4), rtol=1e-7)
     # mass per length in t/mm (N s^2/mm^2 per mm): 1 kg/m = 1e-6 t/mm
     f_mm = tw.natural_frequencies(mm, 1e-6 * M_STRIP, 2)
@@ -219,7 +222,7 @@ def test_fe_static_solution_converges_to_the_quadrature():
         errs.append(np.abs(got - exact).max() / abs(exact[0]))
         assert np.sign(got[1]) == np.sign(exact[1])
     assert errs[0] > errs[1] > errs[2]
-    assert errs[1] / errs[2] > 10          # O(h^4): ~16 on halving
+    assert errs[1] / errs[2] > 10  # O(h^4): ~16 on halving
     assert errs[2] < 1e-4
 
 
@@ -230,7 +233,7 @@ def test_untwisted_frequencies_are_both_uniform_planes(method, rtol):
     want = np.sort(np.r_[uniform_hz(d, d.Izz, M_STRIP, 4), uniform_hz(d, d.Iyy, M_STRIP, 4)])[:5]
     got = tw.natural_frequencies(d, M_STRIP, 5, method=method)
     assert np.allclose(got, want, rtol=rtol)
-    assert np.all(got >= want * (1 - 1e-12))       # Rayleigh-Ritz bounds from above
+    assert np.all(got >= want * (1 - 1e-12))  # Rayleigh-Ritz bounds from above
     one = tw.natural_frequencies(d, M_STRIP, 3, coupling=False)
     assert np.allclose(one, uniform_hz(d, d.Izz, M_STRIP, 3), rtol=1e-6)
 
@@ -250,7 +253,7 @@ def test_shooting_route_matches_fe_and_ritz_on_the_thesis_drill():
     fe = tw.natural_frequencies(THESIS, M_STRIP, 4)
     assert np.allclose(ri, sh, rtol=1e-9)
     assert np.allclose(fe, sh, rtol=2e-5)
-    assert np.all(fe >= sh * (1 - 1e-7))       # Rayleigh-Ritz: FE from above
+    assert np.all(fe >= sh * (1 - 1e-7))  # Rayleigh-Ritz: FE from above
 
 
 def test_shooting_route_matches_fe_single_plane():
@@ -271,7 +274,7 @@ def test_shooting_isotropic_and_untwisted_limits():
 def test_fe_converges_at_fourth_order():
     ref = tw.natural_frequencies(THESIS, M_STRIP, 2, method="ritz")
     errs = [tw.natural_frequencies(THESIS, M_STRIP, 2, n_elements=ne)[0] / ref[0] - 1 for ne in (48, 96, 192)]
-    assert all(e > 0 for e in errs)                         # upper bounds
+    assert all(e > 0 for e in errs)  # upper bounds
     assert 8 < errs[0] / errs[1] < 24 and 12 < errs[1] / errs[2] < 24
     default = tw.natural_frequencies(THESIS, M_STRIP, 4)
     assert np.allclose(default, tw.natural_frequencies(THESIS, M_STRIP, 4, method="ritz"), rtol=1e-5)
@@ -279,8 +282,9 @@ def test_fe_converges_at_fourth_order():
 
 def test_fe_single_plane_converges():
     ref = tw.natural_frequencies(THESIS, M_STRIP, 1, coupling=False, n_elements=384)[0]
-    errs = [tw.natural_frequencies(THESIS, M_STRIP, 1, coupling=False, n_elements=ne)[0] / ref - 1
-            for ne in (48, 96, 192)]
+    errs = [
+        tw.natural_frequencies(THESIS, M_STRIP, 1, coupling=False, n_elements=ne)[0] / ref - 1 for ne in (48, 96, 192)
+    ]
     assert errs[0] > errs[1] > errs[2] > 0
     assert errs[1] / errs[2] > 8
 
@@ -318,14 +322,16 @@ def test_mode_shapes_planes():
     assert np.all(single.w == 0)
     coupled = tw.mode_shapes(THESIS, M_STRIP, 4)
     assert np.allclose(coupled.frequencies, tw.natural_frequencies(THESIS, M_STRIP, 4), rtol=1e-12)
-    assert np.all(coupled.cross_fraction > 0.05)          # every mode moves in both planes
+    assert np.all(coupled.cross_fraction > 0.05)  # every mode moves in both planes
     assert np.allclose(np.hypot(coupled.v, coupled.w).max(axis=1), 1.0)
     # the fundamental mode looks like the static deflection under a tip load along its tip motion
     tip_dir = np.arctan2(coupled.w[0, -1], coupled.v[0, -1])
     c = tw.deflection_curve(THESIS, 0.0, 1.0, load_angle=tip_dir, coupling=True, n=coupled.x.size)
     ux = np.cos(tip_dir) * c.v - np.sin(tip_dir) * c.w
     uy = np.sin(tip_dir) * c.v + np.cos(tip_dir) * c.w
-    corr = (ux @ coupled.v[0] + uy @ coupled.w[0]) / np.sqrt((ux @ ux + uy @ uy) * (coupled.v[0] @ coupled.v[0] + coupled.w[0] @ coupled.w[0]))
+    corr = (ux @ coupled.v[0] + uy @ coupled.w[0]) / np.sqrt(
+        (ux @ ux + uy @ uy) * (coupled.v[0] @ coupled.v[0] + coupled.w[0] @ coupled.w[0])
+    )
     assert corr > 0.95
 
 
@@ -358,25 +364,28 @@ def test_characteristic_curve_switch():
 
 
 # --- bad input -------------------------------------------------------------------------
-@pytest.mark.parametrize("call, name", [
-    (lambda: tw.tip_displacement(THESIS, float("nan")), "phase"),
-    (lambda: tw.tip_displacement(THESIS, 0.0, "x"), "force"),
-    (lambda: tw.tip_displacement(THESIS, 0.0, 1.0, float("inf")), "load_angle"),
-    (lambda: tw.tip_displacement(THESIS, coupling="no"), "coupling"),
-    (lambda: tw.tip_displacement(THESIS, method="fem"), "method"),
-    (lambda: tw.tip_displacement(THESIS, coupling=False, method="closed"), "coupling"),
-    (lambda: tw.tip_displacement("drill"), "drill"),
-    (lambda: tw.natural_frequencies(THESIS, -1.0), "mass_per_length"),
-    (lambda: tw.natural_frequencies(THESIS, M_STRIP, 0), "n_modes"),
-    (lambda: tw.natural_frequencies(THESIS, M_STRIP, 2.5), "n_modes"),
-    (lambda: tw.natural_frequencies(THESIS, M_STRIP, 2, n_elements=0), "n_elements"),
-    (lambda: tw.natural_frequencies(THESIS, M_STRIP, 2, method="sweep"), "method"),
-    (lambda: tw.natural_frequencies(THESIS, M_STRIP, 2, coupling=False, method="ritz"), "coupling"),
-    (lambda: tw.tip_receptance(THESIS, M_STRIP, [-1.0]), "frequencies_hz"),
-    (lambda: tw.tip_receptance(THESIS, M_STRIP, [1.0], loss_factor=-0.1), "loss_factor"),
-    (lambda: tw.lateral_stiffness(THESIS, definition="mean"), "definition"),
-    (lambda: tw.tip_displacement_vs_phase(THESIS, [0.0, np.nan]), "phases"),
-])
+@pytest.mark.parametrize(
+    "call, name",
+    [
+        (lambda: tw.tip_displacement(THESIS, float("nan")), "phase"),
+        (lambda: tw.tip_displacement(THESIS, 0.0, "x"), "force"),
+        (lambda: tw.tip_displacement(THESIS, 0.0, 1.0, float("inf")), "load_angle"),
+        (lambda: tw.tip_displacement(THESIS, coupling="no"), "coupling"),
+        (lambda: tw.tip_displacement(THESIS, method="fem"), "method"),
+        (lambda: tw.tip_displacement(THESIS, coupling=False, method="closed"), "coupling"),
+        (lambda: tw.tip_displacement("drill"), "drill"),
+        (lambda: tw.natural_frequencies(THESIS, -1.0), "mass_per_length"),
+        (lambda: tw.natural_frequencies(THESIS, M_STRIP, 0), "n_modes"),
+        (lambda: tw.natural_frequencies(THESIS, M_STRIP, 2.5), "n_modes"),
+        (lambda: tw.natural_frequencies(THESIS, M_STRIP, 2, n_elements=0), "n_elements"),
+        (lambda: tw.natural_frequencies(THESIS, M_STRIP, 2, method="sweep"), "method"),
+        (lambda: tw.natural_frequencies(THESIS, M_STRIP, 2, coupling=False, method="ritz"), "coupling"),
+        (lambda: tw.tip_receptance(THESIS, M_STRIP, [-1.0]), "frequencies_hz"),
+        (lambda: tw.tip_receptance(THESIS, M_STRIP, [1.0], loss_factor=-0.1), "loss_factor"),
+        (lambda: tw.lateral_stiffness(THESIS, definition="mean"), "definition"),
+        (lambda: tw.tip_displacement_vs_phase(THESIS, [0.0, np.nan]), "phases"),
+    ],
+)
 def test_bad_input_names_the_parameter(call, name):
     with pytest.raises(ValueError, match=name):
         call()
@@ -409,5 +418,7 @@ def test_lumped_parameters_refuse_a_non_positive_work_stiffness():
     d = Drill()
     Kd = tw.lateral_stiffness(d)
     r = d.diameter / 2
-    with pytest.raises(ValueError, match=r"K_w = K_t/r\^2 - K_d = .* <= 0 \(two-plane model\).*kt_Nm_per_rad > K_d r\^2"):
+    with pytest.raises(
+        ValueError, match=r"K_w = K_t/r\^2 - K_d = .* <= 0 \(two-plane model\).*kt_Nm_per_rad > K_d r\^2"
+    ):
         tw.lumped_parameters(0.5 * Kd * r**2, Kd, 200.0, r, "two-plane")

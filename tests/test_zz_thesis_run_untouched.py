@@ -1,5 +1,6 @@
 """Runs last (file order): no test of the session - every papermill run at other parameters, every bad
 input - changed a byte of the thesis run's figures/ or build/results/."""
+
 from conftest import thesis_outputs
 
 

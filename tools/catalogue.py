@@ -9,6 +9,7 @@ The catalogue itself is `drillcore.catalogue` (thesis figure list + external-fig
 registered beyond-the-thesis figures; the notebook of each figure from the run manifest or the
 notebook file names), so it fills itself as chapter notebooks land.
 """
+
 from __future__ import annotations
 
 import csv
@@ -18,8 +19,19 @@ import sys
 from drillcore import catalogue
 from drillcore.report import figures_dir
 
-COLUMNS = ("figure", "chapter", "kind", "caption", "notebook", "file", "written", "parameters", "reason", "instead",
-           "shown_instead")
+COLUMNS = (
+    "figure",
+    "chapter",
+    "kind",
+    "caption",
+    "notebook",
+    "file",
+    "written",
+    "parameters",
+    "reason",
+    "instead",
+    "shown_instead",
+)
 
 
 def table() -> str:
@@ -29,18 +41,33 @@ def table() -> str:
     w.writerow(COLUMNS)
     for e in catalogue.entries():
         have = catalogue.written(e)
-        w.writerow([e.number, e.chapter, e.kind, e.caption, e.notebook, e.file if (e.expected or have) else "",
-                    "yes" if have else "no", e.notes, e.reason, e.instead, " ".join(e.shown)])
+        w.writerow(
+            [
+                e.number,
+                e.chapter,
+                e.kind,
+                e.caption,
+                e.notebook,
+                e.file if (e.expected or have) else "",
+                "yes" if have else "no",
+                e.notes,
+                e.reason,
+                e.instead,
+                " ".join(e.shown),
+            ]
+        )
     return buf.getvalue()
 
 
 def summary() -> tuple[str, int]:
     """Per-chapter counts as printed by `make figures`, and the number of expected figures missing."""
     rows = catalogue.chapter_figures()
-    lines = ["figures per chapter (reproducible = computed + schematic + reconstructed; "
-             "external = other authors' results and photographs)",
-             f"  {'ch':>2s}  {'notebook':<26s} {'thesis':>6s} {'reproducible':>12s} {'written':>7s} "
-             f"{'external':>8s} {'(ours shown)':>12s} {'beyond':>6s} {'written':>7s}  status"]
+    lines = [
+        "figures per chapter (reproducible = computed + schematic + reconstructed; "
+        "external = other authors' results and photographs)",
+        f"  {'ch':>2s}  {'notebook':<26s} {'thesis':>6s} {'reproducible':>12s} {'written':>7s} "
+        f"{'external':>8s} {'(ours shown)':>12s} {'beyond':>6s} {'written':>7s}  status",
+    ]
     tot = dict(thesis=0, reproducible=0, written=0, external=0, external_shown=0, beyond=0, beyond_written=0)
     n_missing = 0
     for r in rows:
@@ -55,11 +82,15 @@ def summary() -> tuple[str, int]:
         else:
             status = "complete"
         nb = ", ".join(r.notebooks) or "-"
-        lines.append(f"  {r.chapter:2d}  {nb:<26s} {r.thesis:6d} {r.reproducible:12d} {r.written:7d} "
-                     f"{r.external:8d} {r.external_shown:12d} {r.beyond:6d} {r.beyond_written:7d}  {status}")
-    lines.append(f"  {'':2s}  {'total':<26s} {tot['thesis']:6d} {tot['reproducible']:12d} {tot['written']:7d} "
-                 f"{tot['external']:8d} {tot['external_shown']:12d} {tot['beyond']:6d} {tot['beyond_written']:7d}  "
-                 + ("all figures written" if not n_missing else f"{n_missing} expected figures missing"))
+        lines.append(
+            f"  {r.chapter:2d}  {nb:<26s} {r.thesis:6d} {r.reproducible:12d} {r.written:7d} "
+            f"{r.external:8d} {r.external_shown:12d} {r.beyond:6d} {r.beyond_written:7d}  {status}"
+        )
+    lines.append(
+        f"  {'':2s}  {'total':<26s} {tot['thesis']:6d} {tot['reproducible']:12d} {tot['written']:7d} "
+        f"{tot['external']:8d} {tot['external_shown']:12d} {tot['beyond']:6d} {tot['beyond_written']:7d}  "
+        + ("all figures written" if not n_missing else f"{n_missing} expected figures missing")
+    )
     conflicts = {f: w for f, w in catalogue.writers().items() if len(w) > 1}
     for f, w in sorted(conflicts.items()):
         lines.append(f"  CONFLICT: {f} is written by {', '.join(w)}")
@@ -69,8 +100,11 @@ def summary() -> tuple[str, int]:
 def main(argv) -> int:
     import argparse
 
-    ap = argparse.ArgumentParser(prog="tools/catalogue.py", description="Figures written per chapter against the "
-                                 "catalogue (thesis run, figures/); writes figures/catalogue.tsv.")
+    ap = argparse.ArgumentParser(
+        prog="tools/catalogue.py",
+        description="Figures written per chapter against the "
+        "catalogue (thesis run, figures/); writes figures/catalogue.tsv.",
+    )
     g = ap.add_mutually_exclusive_group()
     g.add_argument("--strict", action="store_true", help="exit 1 if any expected figure is missing")
     g.add_argument("--list", action="store_true", help="print the whole catalogue (tab-separated); write nothing")

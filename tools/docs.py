@@ -16,6 +16,7 @@ Sphinx reads only its source folder, so this assembles build/docs/src from the p
 After the build every gallery link into a chapter page is checked against the ids of the built page.
 Files are written only when their content changes, so a second build is incremental.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -73,15 +74,20 @@ def chapter_notebooks(rev: str | None) -> dict[str, bytes]:
     git revision ``rev``)."""
     if rev is None:
         known = tracked("notebooks/ch*.ipynb")
-        return {p.stem: p.read_bytes() for p in sorted((ROOT / "notebooks").glob("ch*.ipynb"))
-                if known is None or f"notebooks/{p.name}" in known}
-    names = subprocess.run(["git", "ls-tree", "--name-only", rev, "notebooks/"], cwd=ROOT, check=True,
-                           capture_output=True, text=True).stdout.split()
+        return {
+            p.stem: p.read_bytes()
+            for p in sorted((ROOT / "notebooks").glob("ch*.ipynb"))
+            if known is None or f"notebooks/{p.name}" in known
+        }
+    names = subprocess.run(
+        ["git", "ls-tree", "--name-only", rev, "notebooks/"], cwd=ROOT, check=True, capture_output=True, text=True
+    ).stdout.split()
     out = {}
     for name in sorted(names):
         if re.fullmatch(r"notebooks/ch[^/]*\.ipynb", name):
-            out[Path(name).stem] = subprocess.run(["git", "show", f"{rev}:{name}"], cwd=ROOT, check=True,
-                                                  capture_output=True).stdout
+            out[Path(name).stem] = subprocess.run(
+                ["git", "show", f"{rev}:{name}"], cwd=ROOT, check=True, capture_output=True
+            ).stdout
     return out
 
 
@@ -100,8 +106,12 @@ def public_modules() -> list[str]:
     import drillcore
 
     known = tracked("drillcore/*.py")
-    return sorted(f"drillcore.{m.name}" for m in pkgutil.iter_modules(drillcore.__path__) if not m.name.startswith("_")
-                  and (known is None or f"drillcore/{m.name}.py" in known or f"drillcore/{m.name}/__init__.py" in known))
+    return sorted(
+        f"drillcore.{m.name}"
+        for m in pkgutil.iter_modules(drillcore.__path__)
+        if not m.name.startswith("_")
+        and (known is None or f"drillcore/{m.name}.py" in known or f"drillcore/{m.name}/__init__.py" in known)
+    )
 
 
 def public_members(modname: str) -> tuple[list[str], list[str]]:
@@ -126,10 +136,22 @@ def api_pages() -> dict[str, str]:
     mods = public_modules()
     import drillcore
 
-    index = ["# API reference", "",
-             "Generated from the docstrings of `drillcore` (autodoc): every public module, function and class.", "",
-             "```text", inspect.cleandoc(drillcore.__doc__ or ""), "```", "",
-             "```{toctree}", ":maxdepth: 1", "", *mods, "```", ""]
+    index = [
+        "# API reference",
+        "",
+        "Generated from the docstrings of `drillcore` (autodoc): every public module, function and class.",
+        "",
+        "```text",
+        inspect.cleandoc(drillcore.__doc__ or ""),
+        "```",
+        "",
+        "```{toctree}",
+        ":maxdepth: 1",
+        "",
+        *mods,
+        "```",
+        "",
+    ]
     pages["api/index.md"] = "\n".join(index)
     for m in mods:
         funcs, classes = public_members(m)
@@ -138,8 +160,15 @@ def api_pages() -> dict[str, str]:
             body += ["```{eval-rst}", f".. currentmodule:: {m}", ""]
             for title, names in (("Classes", classes), ("Functions", funcs)):
                 if names:
-                    body += [f".. rubric:: {title}", "", ".. autosummary::", "   :nosignatures:", "",
-                             *[f"   {n}" for n in names], ""]
+                    body += [
+                        f".. rubric:: {title}",
+                        "",
+                        ".. autosummary::",
+                        "   :nosignatures:",
+                        "",
+                        *[f"   {n}" for n in names],
+                        "",
+                    ]
             body += ["```", ""]
         body += ["```{eval-rst}", f".. automodule:: {m}", "```", ""]
         pages[f"api/{m}.md"] = "\n".join(body)
@@ -147,10 +176,19 @@ def api_pages() -> dict[str, str]:
 
 
 def chapters_index(stems: list[str]) -> str:
-    lines = ["# Chapters", "",
-             "One page per chapter notebook, as committed: its text, code, printed results (the thesis checks "
-             "with our value, the thesis's, the relative error and the tolerance) and figures.", "",
-             "```{toctree}", ":maxdepth: 1", "", *stems, "```", ""]
+    lines = [
+        "# Chapters",
+        "",
+        "One page per chapter notebook, as committed: its text, code, printed results (the thesis checks "
+        "with our value, the thesis's, the relative error and the tolerance) and figures.",
+        "",
+        "```{toctree}",
+        ":maxdepth: 1",
+        "",
+        *stems,
+        "```",
+        "",
+    ]
     return "\n".join(lines)
 
 
@@ -161,7 +199,12 @@ def assemble(rev: str | None) -> dict:
     seen: set[Path] = set()
     for p in sorted(DOCS.rglob("*")):
         rel = p.relative_to(DOCS)
-        if p.is_file() and rel.parts[0] not in ("_templates", "_static") and p.name != "conf.py" and "__pycache__" not in rel.parts:
+        if (
+            p.is_file()
+            and rel.parts[0] not in ("_templates", "_static")
+            and p.name != "conf.py"
+            and "__pycache__" not in rel.parts
+        ):
             write(SRC / rel, p.read_bytes(), seen)
     nbs = chapter_notebooks(rev)
     empty = []
@@ -189,8 +232,10 @@ def assemble(rev: str | None) -> dict:
     nb_tmp = SRC / "chapters"
     fragment, _ = gallery.render_fragment("docs", notebooks=nb_tmp, figdir=figdir)
     if not (figdir / "catalogue.tsv").is_file():
-        fragment = fragment.replace('<a href="figures/catalogue.tsv">catalogue.tsv</a>',
-                                    "<code>figures/catalogue.tsv</code> (written by <code>make figures</code>)")
+        fragment = fragment.replace(
+            '<a href="figures/catalogue.tsv">catalogue.tsv</a>',
+            "<code>figures/catalogue.tsv</code> (written by <code>make figures</code>)",
+        )
     write(SRC / "_gallery.html", fragment, seen)
     # remove what an earlier build left and this one did not write
     for p in sorted(SRC.rglob("*"), reverse=True):
@@ -202,8 +247,24 @@ def assemble(rev: str | None) -> dict:
 
 
 def sphinx(jobs: str) -> int:
-    cmd = [sys.executable, "-m", "sphinx", "-W", "--keep-going", "-q", "-b", "html", "-j", jobs,
-           "-c", str(DOCS), "-d", str(OUT / "doctrees"), str(SRC), str(HTML)]
+    cmd = [
+        sys.executable,
+        "-m",
+        "sphinx",
+        "-W",
+        "--keep-going",
+        "-q",
+        "-b",
+        "html",
+        "-j",
+        jobs,
+        "-c",
+        str(DOCS),
+        "-d",
+        str(OUT / "doctrees"),
+        str(SRC),
+        str(HTML),
+    ]
     return subprocess.run(cmd, cwd=ROOT).returncode
 
 
@@ -225,8 +286,11 @@ def check_gallery_links() -> list[str]:
 
 
 def main(argv) -> int:
-    ap = argparse.ArgumentParser(prog="tools/docs.py", description="Build the documentation site into "
-                                 "build/docs/html/ from the committed notebooks (nothing is executed).")
+    ap = argparse.ArgumentParser(
+        prog="tools/docs.py",
+        description="Build the documentation site into "
+        "build/docs/html/ from the committed notebooks (nothing is executed).",
+    )
     ap.add_argument("--rev", help="take the chapter notebooks from this git revision (default: the work tree)")
     ap.add_argument("--no-build", action="store_true", help="only assemble build/docs/src")
     ap.add_argument("-j", "--jobs", default="1", help="sphinx-build -j (default 1)")
@@ -240,7 +304,7 @@ def main(argv) -> int:
         return 0
     rc = sphinx(args.jobs)
     if rc != 0:
-        shutil.rmtree(OUT / "doctrees", ignore_errors=True)   # so the next build reads every page again
+        shutil.rmtree(OUT / "doctrees", ignore_errors=True)  # so the next build reads every page again
         print(f"docs: sphinx-build failed ({rc}); warnings are errors", file=sys.stderr)
         return rc
     bad = check_gallery_links()
@@ -249,9 +313,11 @@ def main(argv) -> int:
         return 1
     pages = sum(1 for p in HTML.rglob("*.html") if p.relative_to(HTML).parts[0] != "_static")
     size = sum(p.stat().st_size for p in HTML.rglob("*") if p.is_file())
-    print(f"docs: {HTML.relative_to(ROOT)}/index.html, {pages} pages, {size / 2**20:.1f} MiB, "
-          f"{counts['notebooks']} chapter notebooks, {counts['figures']} gallery images, "
-          f"{time.perf_counter() - t0:.1f} s")
+    print(
+        f"docs: {HTML.relative_to(ROOT)}/index.html, {pages} pages, {size / 2**20:.1f} MiB, "
+        f"{counts['notebooks']} chapter notebooks, {counts['figures']} gallery images, "
+        f"{time.perf_counter() - t0:.1f} s"
+    )
     return 0
 
 

@@ -15,6 +15,7 @@ The same markup is the gallery page of the documentation site (:func:`render` wi
 ``target="docs"``, used by tools/docs.py). The page is deterministic: no timestamps, no absolute
 paths; images are referenced relative to the page, so the folder can be opened or copied as it is.
 """
+
 from __future__ import annotations
 
 import html
@@ -35,13 +36,18 @@ KIND_LABEL = {
     "external": "external (not reproducible)",
     "beyond": "beyond the thesis",
 }
-KIND_SHORT = {"computed": "computed", "schematic": "schematic", "reconstructed": "reconstructed",
-              "external": "external", "beyond": "beyond the thesis"}
+KIND_SHORT = {
+    "computed": "computed",
+    "schematic": "schematic",
+    "reconstructed": "reconstructed",
+    "external": "external",
+    "beyond": "beyond the thesis",
+}
 
-THUMBS = "thumbs"          #: thumbnail folder, inside the figures folder
-THUMB_WIDTH = 360          #: thumbnail width in pixels (height keeps the aspect ratio)
-THUMB_COLOURS = 128        #: palette size of a thumbnail (plots have few colours; keeps them ~10-30 kB)
-DOCS_FROM_FIGURES = "../build/docs/html/"   #: the docs site, seen from figures/index.html
+THUMBS = "thumbs"  #: thumbnail folder, inside the figures folder
+THUMB_WIDTH = 360  #: thumbnail width in pixels (height keeps the aspect ratio)
+THUMB_COLOURS = 128  #: palette size of a thumbnail (plots have few colours; keeps them ~10-30 kB)
+DOCS_FROM_FIGURES = "../build/docs/html/"  #: the docs site, seen from figures/index.html
 
 CSS = """
 .dcg { font: 14px/1.45 system-ui, -apple-system, "Segoe UI", sans-serif; color: #1d232a; }
@@ -217,8 +223,8 @@ def heading_anchor(text: str) -> str:
     """The id Sphinx (docutils ``make_id``) gives the section of a Markdown heading ``text``."""
     from docutils.nodes import make_id
 
-    plain = re.sub(r"\[([^\]]*)\]\([^)]*\)", r"\1", text)           # [text](url) -> text
-    plain = re.sub(r"[`*$]", "", plain)                              # code, emphasis, math markers
+    plain = re.sub(r"\[([^\]]*)\]\([^)]*\)", r"\1", text)  # [text](url) -> text
+    plain = re.sub(r"[`*$]", "", plain)  # code, emphasis, math markers
     return make_id(unicodedata.normalize("NFKC", plain))
 
 
@@ -233,7 +239,7 @@ def _figure_refs(title: str) -> list[tuple[str, str]]:
     m = _FIG_WORD.search(title)
     if not m:
         return []
-    span = re.split(r"\s[—:]\s|\s-\s", title[m.end():], maxsplit=1)[0]
+    span = re.split(r"\s[—:]\s|\s-\s", title[m.end() :], maxsplit=1)[0]
     return [(a, b or a) for a, b in _REF.findall(span)]
 
 
@@ -252,8 +258,15 @@ def notebook_sections(nb_path: Path) -> list[dict]:
                 m = None if fence else re.match(r"^(#{1,6})\s+(.*?)\s*#*\s*$", line)
                 if m:
                     anchor = heading_anchor(m.group(2))
-                    out.append({"level": len(m.group(1)), "title": m.group(2), "cell": i,
-                                "anchor": anchor if anchor not in used else "", "code": ""})
+                    out.append(
+                        {
+                            "level": len(m.group(1)),
+                            "title": m.group(2),
+                            "cell": i,
+                            "anchor": anchor if anchor not in used else "",
+                            "code": "",
+                        }
+                    )
                     used.add(anchor)
         elif cell.get("cell_type") == "code" and out:
             out[-1]["code"] += src + "\n"
@@ -276,12 +289,17 @@ def figure_sections(notebooks: Path | None = None) -> dict[str, dict]:
         secs = [s for s in cache[e.notebook] if s["anchor"]]
         k = _key(e.number)
         exact = [s for s in secs if any(a == e.number == b for a, b in _figure_refs(s["title"]))]
-        ranged = [s for s in secs if any(_key(a)[0] == k[0] and _key(a) <= k <= _key(b) for a, b in _figure_refs(s["title"]))]
+        ranged = [
+            s for s in secs if any(_key(a)[0] == k[0] and _key(a) <= k <= _key(b) for a, b in _figure_refs(s["title"]))
+        ]
         quoted = re.compile(rf"""["']{re.escape(e.number)}["']""")
         coded = [s for s in secs if s["level"] > 1 and quoted.search(s["code"])]
         best = (exact or ranged or coded or [None])[0]
-        out[e.number] = {"page": f"chapters/{e.notebook}.html", "anchor": best["anchor"] if best else "",
-                         "title": best["title"] if best else ""}
+        out[e.number] = {
+            "page": f"chapters/{e.notebook}.html",
+            "anchor": best["anchor"] if best else "",
+            "title": best["title"] if best else "",
+        }
     return out
 
 
@@ -292,8 +310,9 @@ def _parameters(stems) -> str:
     for stem in stems:
         path = results_dir() / f"{stem}.json"
         if not path.is_file():
-            out.append(f'<p class="params"><code>{esc(stem)}</code>: no results record yet '
-                       f"(the notebook has not run)</p>")
+            out.append(
+                f'<p class="params"><code>{esc(stem)}</code>: no results record yet (the notebook has not run)</p>'
+            )
             continue
         params = json.loads(path.read_text(encoding="utf-8")).get("parameters") or {}
         items = ", ".join(f"<code>{esc(k)} = {esc(v)}</code>" for k, v in sorted(params.items()))
@@ -313,21 +332,28 @@ def _figure(e: catalogue.Entry, have: bool, figdir: Path, img: str, docs: str, w
     head = "Beyond the thesis" if e.kind == "beyond" else "Figure"
     kcls = "kind " + ("external" if e.kind == "external" else "beyond" if e.kind == "beyond" else "")
     text = " ".join([e.number, e.caption, e.kind, KIND_LABEL.get(e.kind, ""), e.notes, e.reason, e.instead]).lower()
-    parts = [f'<figure id="fig-{esc(e.number)}" data-number="{esc(e.number)}" data-chapter="{e.chapter}" '
-             f'data-kind="{esc(e.kind)}" data-text="{esc(text)}">',
-             f'<h3>{head} {esc(e.number)} — {esc(e.caption)}<span class="{kcls.strip()}">'
-             f"{esc(KIND_LABEL.get(e.kind, e.kind))}</span></h3>"]
+    parts = [
+        f'<figure id="fig-{esc(e.number)}" data-number="{esc(e.number)}" data-chapter="{e.chapter}" '
+        f'data-kind="{esc(e.kind)}" data-text="{esc(text)}">',
+        f'<h3>{head} {esc(e.number)} — {esc(e.caption)}<span class="{kcls.strip()}">'
+        f"{esc(KIND_LABEL.get(e.kind, e.kind))}</span></h3>",
+    ]
     if have:
         tw, th = thumb_size(png_size(figdir / e.file))
         alt = f"{head} {e.number}: {e.caption}" + (" (our counterpart)" if e.kind == "external" else "")
-        parts.append(f'<a class="full" href="{esc(img + e.file)}" title="the full image">'
-                     f'<img src="{esc(img + THUMBS + "/" + e.file)}" loading="lazy" decoding="async" '
-                     f'width="{tw}" height="{th}" alt="{esc(alt)}"></a>')
+        parts.append(
+            f'<a class="full" href="{esc(img + e.file)}" title="the full image">'
+            f'<img src="{esc(img + THUMBS + "/" + e.file)}" loading="lazy" decoding="async" '
+            f'width="{tw}" height="{th}" alt="{esc(alt)}"></a>'
+        )
     elif e.kind == "external":
         parts.append('<div class="placeholder">not reproducible: see the reason below</div>')
     else:
-        who = f"notebook <code>{esc(e.notebook)}</code> has not written it" if e.notebook else \
-            "its chapter has no notebook yet"
+        who = (
+            f"notebook <code>{esc(e.notebook)}</code> has not written it"
+            if e.notebook
+            else "its chapter has no notebook yet"
+        )
         parts.append(f'<div class="placeholder missing">missing: {who}</div>')
     meta = []
     if e.kind == "external":
@@ -340,15 +366,18 @@ def _figure(e: catalogue.Entry, have: bool, figdir: Path, img: str, docs: str, w
         meta.append(f"<b>Parameters:</b> {esc(e.notes)}")
     link = _chapter_link(e, where, docs)
     if link:
-        meta.append(link + (f' &middot; <b>file:</b> <a href="{esc(img + e.file)}"><code>{esc(e.file)}</code></a>'
-                            if have else ""))
+        meta.append(
+            link
+            + (f' &middot; <b>file:</b> <a href="{esc(img + e.file)}"><code>{esc(e.file)}</code></a>' if have else "")
+        )
     parts.append("".join(f'<p class="meta">{m}</p>' for m in meta))
     parts.append("</figure>")
     return "\n".join(parts)
 
 
-def render_fragment(target: str = "disk", notebooks: Path | None = None, figdir: Path | None = None,
-                    reproduction: str | None = None) -> tuple[str, int]:
+def render_fragment(
+    target: str = "disk", notebooks: Path | None = None, figdir: Path | None = None, reproduction: str | None = None
+) -> tuple[str, int]:
     """The gallery's markup (one <div id="dc-gallery">, its style and script) and the number of images.
 
     ``target="disk"``: for figures/index.html (images beside the page, chapter links into
@@ -368,43 +397,70 @@ def render_fragment(target: str = "disk", notebooks: Path | None = None, figdir:
     shown = [c for c in chapters if c.thesis or c.beyond]
     rows = []
     for c in shown:
-        rows.append(f'<tr><td><a href="#ch{c.chapter}">{c.chapter} {esc(catalogue.CHAPTER_TITLES.get(c.chapter, ""))}</a></td>'
-                    f'<td class="nb">{esc(", ".join(c.notebooks) or "-")}</td><td>{c.thesis}</td><td>{c.reproducible}</td>'
-                    f"<td>{c.written}</td><td>{c.external}</td><td>{c.external_shown}</td><td>{c.beyond}</td>"
-                    f"<td>{c.beyond_written}</td></tr>")
-    t = {k: sum(getattr(c, k) for c in shown) for k in
-         ("thesis", "reproducible", "written", "external", "external_shown", "beyond", "beyond_written")}
-    rows.append(f"<tr><th>total</th><th></th><th>{t['thesis']}</th><th>{t['reproducible']}</th><th>{t['written']}</th>"
-                f"<th>{t['external']}</th><th>{t['external_shown']}</th><th>{t['beyond']}</th><th>{t['beyond_written']}</th></tr>")
+        rows.append(
+            f'<tr><td><a href="#ch{c.chapter}">{c.chapter} {esc(catalogue.CHAPTER_TITLES.get(c.chapter, ""))}</a></td>'
+            f'<td class="nb">{esc(", ".join(c.notebooks) or "-")}</td><td>{c.thesis}</td><td>{c.reproducible}</td>'
+            f"<td>{c.written}</td><td>{c.external}</td><td>{c.external_shown}</td><td>{c.beyond}</td>"
+            f"<td>{c.beyond_written}</td></tr>"
+        )
+    t = {
+        k: sum(getattr(c, k) for c in shown)
+        for k in ("thesis", "reproducible", "written", "external", "external_shown", "beyond", "beyond_written")
+    }
+    rows.append(
+        f"<tr><th>total</th><th></th><th>{t['thesis']}</th><th>{t['reproducible']}</th><th>{t['written']}</th>"
+        f"<th>{t['external']}</th><th>{t['external_shown']}</th><th>{t['beyond']}</th><th>{t['beyond_written']}</th></tr>"
+    )
     kinds_n = {k: sum(e.kind == k for e in entries) for k in KIND_LABEL}
-    controls = ['<div class="controls">',
-                '<input type="search" id="dc-q" placeholder="search: 4.85.3, orbit, torque ..." '
-                'aria-label="search the figures by number or caption words">',
-                '<select id="dc-chapter" aria-label="chapter"><option value="">all chapters</option>' +
-                "".join(f'<option value="{c.chapter}">chapter {c.chapter}: '
-                        f'{esc(catalogue.CHAPTER_TITLES.get(c.chapter, ""))}</option>' for c in shown) + "</select>",
-                "<span>" + " ".join(f'<label><input type="checkbox" class="dc-kind" value="{k}" checked> '
-                                    f"{esc(KIND_SHORT[k])} ({kinds_n[k]})</label>" for k in KIND_LABEL if kinds_n[k]) + "</span>",
-                '<span class="count" id="dc-count"></span>', "</div>"]
-    out = ['<div class="dcg" id="dc-gallery">', f"<style>{CSS}</style>",
-           "<p>S. C. Kadam, <i>Static and Dynamic Analysis of Twist Drills Subjected to Cutting Loads</i>. "
-           f"{t['written']} of {t['reproducible']} reproducible thesis figures written, {t['external']} external "
-           f"figures catalogued with the reason ({t['external_shown']} with our counterpart), "
-           f"{t['beyond_written']} of {t['beyond']} beyond-the-thesis figures. "
-           f'Numbers and the discrepancy log: <a href="{esc(reproduction)}">the reproduction report</a>; '
-           f'the machine-readable catalogue: <a href="{esc(img)}catalogue.tsv">catalogue.tsv</a>. '
-           "Click a thumbnail for the full image, a section link for the figure on its chapter page.</p>",
-           '<div class="banner" id="dc-banner"></div>',
-           '<table class="counts"><tr><th>chapter</th><th>notebook</th><th>thesis figures</th><th>reproducible</th>'
-           "<th>written</th><th>external</th><th>ours shown</th><th>beyond</th><th>written</th></tr>",
-           *rows, "</table>", *controls,
-           '<p class="none" id="dc-none">No figure matches.</p>']
+    controls = [
+        '<div class="controls">',
+        '<input type="search" id="dc-q" placeholder="search: 4.85.3, orbit, torque ..." '
+        'aria-label="search the figures by number or caption words">',
+        '<select id="dc-chapter" aria-label="chapter"><option value="">all chapters</option>'
+        + "".join(
+            f'<option value="{c.chapter}">chapter {c.chapter}: '
+            f"{esc(catalogue.CHAPTER_TITLES.get(c.chapter, ''))}</option>"
+            for c in shown
+        )
+        + "</select>",
+        "<span>"
+        + " ".join(
+            f'<label><input type="checkbox" class="dc-kind" value="{k}" checked> '
+            f"{esc(KIND_SHORT[k])} ({kinds_n[k]})</label>"
+            for k in KIND_LABEL
+            if kinds_n[k]
+        )
+        + "</span>",
+        '<span class="count" id="dc-count"></span>',
+        "</div>",
+    ]
+    out = [
+        '<div class="dcg" id="dc-gallery">',
+        f"<style>{CSS}</style>",
+        "<p>S. C. Kadam, <i>Static and Dynamic Analysis of Twist Drills Subjected to Cutting Loads</i>. "
+        f"{t['written']} of {t['reproducible']} reproducible thesis figures written, {t['external']} external "
+        f"figures catalogued with the reason ({t['external_shown']} with our counterpart), "
+        f"{t['beyond_written']} of {t['beyond']} beyond-the-thesis figures. "
+        f'Numbers and the discrepancy log: <a href="{esc(reproduction)}">the reproduction report</a>; '
+        f'the machine-readable catalogue: <a href="{esc(img)}catalogue.tsv">catalogue.tsv</a>. '
+        "Click a thumbnail for the full image, a section link for the figure on its chapter page.</p>",
+        '<div class="banner" id="dc-banner"></div>',
+        '<table class="counts"><tr><th>chapter</th><th>notebook</th><th>thesis figures</th><th>reproducible</th>'
+        "<th>written</th><th>external</th><th>ours shown</th><th>beyond</th><th>written</th></tr>",
+        *rows,
+        "</table>",
+        *controls,
+        '<p class="none" id="dc-none">No figure matches.</p>',
+    ]
     for c in shown:
         out.append(f'<section id="ch{c.chapter}" data-chapter="{c.chapter}">')
         out.append(f"<h2>Chapter {c.chapter} — {esc(catalogue.CHAPTER_TITLES.get(c.chapter, ''))}</h2>")
-        out.append(f'<p class="meta">notebook: {esc(", ".join(c.notebooks)) or "no notebook yet"} &middot; '
-                   f"{c.written} of {c.reproducible} reproducible figures written, {c.external} external"
-                   + (f", {c.beyond_written} of {c.beyond} beyond the thesis" if c.beyond else "") + "</p>")
+        out.append(
+            f'<p class="meta">notebook: {esc(", ".join(c.notebooks)) or "no notebook yet"} &middot; '
+            f"{c.written} of {c.reproducible} reproducible figures written, {c.external} external"
+            + (f", {c.beyond_written} of {c.beyond} beyond the thesis" if c.beyond else "")
+            + "</p>"
+        )
         out.append(_parameters(c.notebooks))
         out.append('<div class="grid">')
         for e in entries:
@@ -420,19 +476,32 @@ def render_fragment(target: str = "disk", notebooks: Path | None = None, figdir:
 def render(notebooks: Path | None = None, figdir: Path | None = None) -> tuple[str, int]:
     """figures/index.html: the whole page (opens from disk), and the number of images on it."""
     body, n_img = render_fragment("disk", notebooks, figdir)
-    out = ["<!DOCTYPE html>", '<html lang="en">', "<head>", '<meta charset="utf-8">',
-           '<meta name="viewport" content="width=device-width, initial-scale=1">',
-           "<title>drillcore — every figure of the thesis</title>", f"<style>{PAGE_CSS}</style>", "</head>", "<body>",
-           "<header><h1>Every figure of the thesis, reproduced from its equations</h1></header>", body.rstrip("\n"),
-           "</body>", "</html>"]
+    out = [
+        "<!DOCTYPE html>",
+        '<html lang="en">',
+        "<head>",
+        '<meta charset="utf-8">',
+        '<meta name="viewport" content="width=device-width, initial-scale=1">',
+        "<title>drillcore — every figure of the thesis</title>",
+        f"<style>{PAGE_CSS}</style>",
+        "</head>",
+        "<body>",
+        "<header><h1>Every figure of the thesis, reproduced from its equations</h1></header>",
+        body.rstrip("\n"),
+        "</body>",
+        "</html>",
+    ]
     return "\n".join(out) + "\n", n_img
 
 
 def main(argv) -> int:
     import argparse
 
-    argparse.ArgumentParser(prog="tools/gallery.py", description="Write figures/index.html and figures/thumbs/: "
-                            "every catalogued figure of the thesis run on one page.").parse_args(argv)
+    argparse.ArgumentParser(
+        prog="tools/gallery.py",
+        description="Write figures/index.html and figures/thumbs/: "
+        "every catalogued figure of the thesis run on one page.",
+    ).parse_args(argv)
     out = figures_dir()
     out.mkdir(parents=True, exist_ok=True)
     n_thumbs = write_thumbnails(out)

@@ -19,6 +19,7 @@ notebooks/jupytext.toml: ``# %%`` starts a code cell (``# %% tags=["parameters"]
 parameters cell), ``# %% [markdown]`` a markdown cell whose lines are written as ``# text``. Edit the
 twin (or the notebook in JupyterLab with jupytext), then ``make notebooks``.
 """
+
 from __future__ import annotations
 
 import json
@@ -89,10 +90,11 @@ def lighten_png(data: str) -> str:
     raw = base64.b64decode(data)
     img = Image.open(io.BytesIO(raw))
     if img.mode == "P":
-        return data                                        # already a palette image (lightened before)
+        return data  # already a palette image (lightened before)
     out = io.BytesIO()
-    img.convert("RGB").quantize(colors=INLINE_COLOURS, method=Image.Quantize.FASTOCTREE,
-                                dither=Image.Dither.NONE).save(out, "PNG", optimize=True)
+    img.convert("RGB").quantize(colors=INLINE_COLOURS, method=Image.Quantize.FASTOCTREE, dither=Image.Dither.NONE).save(
+        out, "PNG", optimize=True
+    )
     small = out.getvalue()
     return base64.b64encode(small).decode("ascii") + "\n" if len(small) < len(raw) else data
 
@@ -119,15 +121,21 @@ def execute(src: Path, dst: Path, progress: bool = True) -> float:
     import papermill as pm
 
     t0 = time.perf_counter()
-    pm.execute_notebook(str(src), str(dst), kernel_name="python3", cwd=str(NB_DIR),
-                        progress_bar=progress, request_save_on_cell_execute=False)
+    pm.execute_notebook(
+        str(src),
+        str(dst),
+        kernel_name="python3",
+        cwd=str(NB_DIR),
+        progress_bar=progress,
+        request_save_on_cell_execute=False,
+    )
     return time.perf_counter() - t0
 
 
 def stems(names) -> list[str]:
     if names:
         return [Path(n).stem for n in names]
-    return sorted(p.stem for p in SRC_DIR.glob("*.py"))     # the chapters and the explorer
+    return sorted(p.stem for p in SRC_DIR.glob("*.py"))  # the chapters and the explorer
 
 
 STAGING = ROOT / "build" / "staging"
@@ -150,7 +158,7 @@ def _write_manifest(path: Path, data: dict):
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(f".{os.getpid()}.tmp")
     tmp.write_text(json.dumps(data, indent=1) + "\n", encoding="utf-8")
-    os.replace(tmp, path)                                 # readers never see a half-written file
+    os.replace(tmp, path)  # readers never see a half-written file
 
 
 def _swap_in(todo: list[str], everything: bool):
@@ -182,7 +190,7 @@ def _swap_in(todo: list[str], everything: bool):
     for stem in todo:
         for name in manifest.get(stem, []):
             if name not in staged.get(stem, []):
-                (figs / name).unlink(missing_ok=True)     # a figure this notebook no longer writes
+                (figs / name).unlink(missing_ok=True)  # a figure this notebook no longer writes
         for name in staged.get(stem, []):
             os.replace(new_figs / name, figs / name)
         manifest[stem] = staged.get(stem, [])
@@ -247,11 +255,14 @@ def cmd_run(names, inplace=False, jobs=None):
                 stem = queue.pop(0)
                 log = BUILD / f"{stem}.figures"
                 log.unlink(missing_ok=True)
-                env = dict(os.environ, DRILLCORE_FIGURE_LOG=str(log))   # inherited by the kernel
+                env = dict(os.environ, DRILLCORE_FIGURE_LOG=str(log))  # inherited by the kernel
                 cmd = [sys.executable, __file__, "_one", stem] + (["--inplace"] if inplace else [])
                 out = open(BUILD / f"{stem}.log", "w")  # the kernel's own chatter; shown if the notebook fails
-                running[stem] = (subprocess.Popen(cmd, env=env, stdout=out, stderr=subprocess.STDOUT),
-                                 time.perf_counter(), log)
+                running[stem] = (
+                    subprocess.Popen(cmd, env=env, stdout=out, stderr=subprocess.STDOUT),
+                    time.perf_counter(),
+                    log,
+                )
                 out.close()
                 print(f"  started {stem}", flush=True)
             time.sleep(0.2)
@@ -266,8 +277,11 @@ def cmd_run(names, inplace=False, jobs=None):
                 if proc.returncode:
                     failed.append(stem)
                     print((BUILD / f"{stem}.log").read_text(encoding="utf-8", errors="replace")[-4000:], flush=True)
-                print(f"[{n_done}/{len(todo)}] {stem} {status} in {times[stem]:.1f} s, {figs[stem]} figures written "
-                      f"({time.perf_counter() - t_all:.0f} s elapsed)", flush=True)
+                print(
+                    f"[{n_done}/{len(todo)}] {stem} {status} in {times[stem]:.1f} s, {figs[stem]} figures written "
+                    f"({time.perf_counter() - t_all:.0f} s elapsed)",
+                    flush=True,
+                )
     total = time.perf_counter() - t_all
     print("\nwall time per notebook:")
     for stem in todo:
@@ -275,8 +289,10 @@ def cmd_run(names, inplace=False, jobs=None):
             print(f"  {stem:<28s} {times[stem]:7.1f} s  {figs[stem]:4d} figures")
     print(f"  {'total (wall)':<28s} {total:7.1f} s  {sum(figs.values()):4d} figures")
     if failed:
-        sys.exit(f"failed: {', '.join(failed)}; figures/ and build/results/ are unchanged "
-                 f"(this run's outputs are in {STAGING.relative_to(ROOT)}/)")
+        sys.exit(
+            f"failed: {', '.join(failed)}; figures/ and build/results/ are unchanged "
+            f"(this run's outputs are in {STAGING.relative_to(ROOT)}/)"
+        )
     del os.environ["DRILLCORE_FIGURES"], os.environ["DRILLCORE_RESULTS"]
     _swap_in(todo, everything=set(todo) == set(stems(None)))
     print("thesis outputs swapped in: figures/, build/results/")
@@ -304,13 +320,18 @@ def main(argv):
         return _one(argv[1], "--inplace" in argv)
     import argparse
 
-    ap = argparse.ArgumentParser(prog="tools/nb.py", description=__doc__.split("\n")[0],
-                                 formatter_class=argparse.RawDescriptionHelpFormatter,
-                                 epilog="\n".join(__doc__.split("\n")[1:]))
+    ap = argparse.ArgumentParser(
+        prog="tools/nb.py",
+        description=__doc__.split("\n")[0],
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog="\n".join(__doc__.split("\n")[1:]),
+    )
     sub = ap.add_subparsers(dest="cmd", required=True, metavar="{build,run,refresh,check}")
-    for name, what in (("build", "notebooks/src/<stem>.py -> notebooks/<stem>.ipynb (outputs dropped)"),
-                       ("run", "execute the notebooks at the thesis's parameters (the thesis run)"),
-                       ("refresh", "build, then execute in place (the committed outputs)")):
+    for name, what in (
+        ("build", "notebooks/src/<stem>.py -> notebooks/<stem>.ipynb (outputs dropped)"),
+        ("run", "execute the notebooks at the thesis's parameters (the thesis run)"),
+        ("refresh", "build, then execute in place (the committed outputs)"),
+    ):
         p = sub.add_parser(name, help=what, description=what)
         p.add_argument("names", nargs="*", help="notebook stems or paths (default: every chapter notebook)")
         if name != "build":

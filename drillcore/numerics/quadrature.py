@@ -4,13 +4,14 @@ A panel of order ``n`` integrates polynomials of degree 2n - 1 exactly (Abramowi
 equal panels keep each one clear of the integrand's complex singularities (the panel count is the
 model's business, e.g. :func:`drillcore.static.panel_count`).
 """
+
 from __future__ import annotations
 
 import numpy as np
 
 __all__ = ["GL_ORDER", "gauss_legendre"]
 
-GL_ORDER = 16   #: default nodes per panel
+GL_ORDER = 16  #: default nodes per panel
 
 
 def gauss_legendre(a: float, b: float, n_panels: int, order: int = GL_ORDER) -> tuple[np.ndarray, np.ndarray]:

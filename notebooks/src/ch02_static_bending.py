@@ -21,22 +21,22 @@
 # comparisons with the thesis apply only at the thesis's own values and say so when skipped.
 
 # %% tags=["parameters"]
-run_name = ""          # your run's name: outputs go to build/runs/<run_name>/ (empty: the thesis run, or automatic)
+run_name = ""  # your run's name: outputs go to build/runs/<run_name>/ (empty: the thesis run, or automatic)
 # The drill, in the thesis's units (section 2.3)
-length_mm = 96.0       # fluted length L
-pitch_mm = 56.0        # flute pitch P; float("inf") for an untwisted strip, negative for a left-hand twist
-phase_deg = 0.0        # phase angle Phi: section orientation at the fixed end
-diameter_mm = 13.0     # drill diameter D
-web_mm = 2.0           # web thickness b
-E_GPa = 210.0          # Young's modulus
-Izz_m4 = None          # weak principal second moment; None: 8.0e-12 (thesis) at 13 x 2 mm, else the D x b strip's
-Iyy_m4 = None          # strong principal second moment; None: 357e-12 (thesis) at 13 x 2 mm, else the strip's
-force_N = 1.0          # tip load (positive: downward)
+length_mm = 96.0  # fluted length L
+pitch_mm = 56.0  # flute pitch P; float("inf") for an untwisted strip, negative for a left-hand twist
+phase_deg = 0.0  # phase angle Phi: section orientation at the fixed end
+diameter_mm = 13.0  # drill diameter D
+web_mm = 2.0  # web thickness b
+E_GPa = 210.0  # Young's modulus
+Izz_m4 = None  # weak principal second moment; None: 8.0e-12 (thesis) at 13 x 2 mm, else the D x b strip's
+Iyy_m4 = None  # strong principal second moment; None: 357e-12 (thesis) at 13 x 2 mm, else the strip's
+force_N = 1.0  # tip load (positive: downward)
 
 # %%
 from drillcore import runs
 
-run = runs.start("ch02_static_bending", globals())   # checks every parameter above; prints where this run writes
+run = runs.start("ch02_static_bending", globals())  # checks every parameter above; prints where this run writes
 
 # %%
 import math
@@ -53,28 +53,31 @@ np.set_printoptions(precision=5)
 drill = run.drill()
 phase = np.radians(phase_deg)
 F = float(force_N)
-strip = drill.replace(pitch=math.inf)          # the same section, untwisted
-at_thesis = run.compare                        # thesis comparisons apply only at the thesis's parameters
+strip = drill.replace(pitch=math.inf)  # the same section, untwisted
+at_thesis = run.compare  # thesis comparisons apply only at the thesis's parameters
 rec = report.Record(run.stem, run=run)
 inertia_source = section_inertias(diameter_mm, web_mm, Izz_m4, Iyy_m4)[2]
 
 print(f"{'parameter':<14s} {'value':>12s}  source / reasoning")
 for name, val, why in (
-        ("length_mm", length_mm, "fluted length L (section 2.3); the shank is a rigid fixed end"),
-        ("pitch_mm", pitch_mm, "flute pitch P (section 2.3); beta = 2 pi / P (eq 2.13)"),
-        ("phase_deg", phase_deg, "section orientation at the root relative to the load (eq 2.14 with Phi)"),
-        ("diameter_mm", diameter_mm, "D: the schematics, and the strip inertias when Izz_m4/Iyy_m4 are None"),
-        ("web_mm", web_mm, "b: the schematics, and the strip inertias when Izz_m4/Iyy_m4 are None"),
-        ("E_GPa", E_GPa, "steel (section 2.3)"),
-        ("Izz_m4", drill.Izz, f"weak principal second moment: {inertia_source}"),
-        ("Iyy_m4", drill.Iyy, f"strong principal second moment: {inertia_source}"),
-        ("force_N", force_N, "tip load, positive downward (section 2.3: 1 N)")):
+    ("length_mm", length_mm, "fluted length L (section 2.3); the shank is a rigid fixed end"),
+    ("pitch_mm", pitch_mm, "flute pitch P (section 2.3); beta = 2 pi / P (eq 2.13)"),
+    ("phase_deg", phase_deg, "section orientation at the root relative to the load (eq 2.14 with Phi)"),
+    ("diameter_mm", diameter_mm, "D: the schematics, and the strip inertias when Izz_m4/Iyy_m4 are None"),
+    ("web_mm", web_mm, "b: the schematics, and the strip inertias when Izz_m4/Iyy_m4 are None"),
+    ("E_GPa", E_GPa, "steel (section 2.3)"),
+    ("Izz_m4", drill.Izz, f"weak principal second moment: {inertia_source}"),
+    ("Iyy_m4", drill.Iyy, f"strong principal second moment: {inertia_source}"),
+    ("force_N", force_N, "tip load, positive downward (section 2.3: 1 N)"),
+):
     print(f"{name:<14s} {val:12.5g}  {why}")
 print(drill.describe())
 print(f"beta = 2 pi / P = {drill.beta:.4f} rad/m;  F = {F:.3f} N")
 Izz_rect, Iyy_rect = drill.strip_inertias()
-print(f"for reference, a full {diameter_mm:.1f} x {web_mm:.1f} mm rectangle has Izz = {Izz_rect:.4e}, "
-      f"Iyy = {Iyy_rect:.4e} m^4 (the thesis states 8.0e-12 and 357e-12 m^4 for its 13 x 2 mm drill)")
+print(
+    f"for reference, a full {diameter_mm:.1f} x {web_mm:.1f} mm rectangle has Izz = {Izz_rect:.4e}, "
+    f"Iyy = {Iyy_rect:.4e} m^4 (the thesis states 8.0e-12 and 357e-12 m^4 for its 13 x 2 mm drill)"
+)
 
 # %% [markdown]
 # ### The drill of the parameters cell
@@ -83,12 +86,14 @@ print(f"for reference, a full {diameter_mm:.1f} x {web_mm:.1f} mm rectangle has 
 # %%
 tip_quad = static.tip_deflection(drill, phase, F, method="quad")
 tip_bvp = static.tip_deflection(drill, phase, F, method="bvp")
-static.check_small_deflection(tip_quad, drill.length)   # warns beyond 10 % of L (linear theory)
+static.check_small_deflection(tip_quad, drill.length)  # warns beyond 10 % of L (linear theory)
 rec.set("tip_deflection_m", tip_quad)
 rec.set("tip_deflection_bvp_m", tip_bvp)
 rec.set("lateral_stiffness_N_per_m", F / abs(tip_quad))
-print(f"tip deflection at phase {phase_deg:.1f} deg: quadrature {report.fmt(tip_quad, 7)} m, "
-      f"solve_bvp {report.fmt(tip_bvp, 7)} m; routes agree to 1e-7: {abs(tip_bvp - tip_quad) <= 1e-7 * abs(tip_quad)}")
+print(
+    f"tip deflection at phase {phase_deg:.1f} deg: quadrature {report.fmt(tip_quad, 7)} m, "
+    f"solve_bvp {report.fmt(tip_bvp, 7)} m; routes agree to 1e-7: {abs(tip_bvp - tip_quad) <= 1e-7 * abs(tip_quad)}"
+)
 print(f"lateral stiffness F/|delta| = {F / abs(tip_quad) / 1e3:.4f} N/mm")
 assert abs(tip_bvp - tip_quad) <= 1e-6 * abs(tip_quad)
 
@@ -98,7 +103,9 @@ assert abs(tip_bvp - tip_quad) <= 1e-6 * abs(tip_quad)
 # collocation tolerance tightens. Each column is the relative change against the finest quadrature.
 
 # %%
-finest = static.tip_deflection_quadrature(drill, phase, F, n_panels=8 * static.panel_count(drill, 0.0, drill.length), order=32)
+finest = static.tip_deflection_quadrature(
+    drill, phase, F, n_panels=8 * static.panel_count(drill, 0.0, drill.length), order=32
+)
 print(f"{'panels':>7s} {'order':>6s} {'rel. change':>12s}")
 for n_p, order in ((1, 4), (2, 8), (4, 8), (8, 16), (static.panel_count(drill, 0.0, drill.length), 16)):
     q = static.tip_deflection_quadrature(drill, phase, F, n_panels=n_p, order=order)
@@ -121,9 +128,13 @@ th = np.radians(37.0)
 Iuu, Ivv, Iuv = section.rotate_inertia(drill.Izz, drill.Iyy, 0.3 * drill.Izz, th)
 M = section.rotate_inertia_matrix(section.inertia_matrix(drill.Izz, drill.Iyy, 0.3 * drill.Izz), th)
 scale = drill.Izz + drill.Iyy
-print(f"eq 2.3 and eq 2.4 at theta = 37 deg agree to 1e-14 of Izz + Iyy: "
-      f"{np.abs(M - [[Iuu, Iuv], [Iuv, Ivv]]).max() <= 1e-14 * scale}")
-print(f"{'flutes':>6s} {'Iuu (sum, eq 2.7)':>18s} {'Ivv (sum)':>12s} {'|Iuv| (sum)':>12s} {'Iuu (eq 2.8)':>13s} {'Ivv (eq 2.8)':>13s}")
+print(
+    f"eq 2.3 and eq 2.4 at theta = 37 deg agree to 1e-14 of Izz + Iyy: "
+    f"{np.abs(M - [[Iuu, Iuv], [Iuv, Ivv]]).max() <= 1e-14 * scale}"
+)
+print(
+    f"{'flutes':>6s} {'Iuu (sum, eq 2.7)':>18s} {'Ivv (sum)':>12s} {'|Iuv| (sum)':>12s} {'Iuu (eq 2.8)':>13s} {'Ivv (eq 2.8)':>13s}"
+)
 for n in (2, 3, 4):
     S = section.fluted_inertia(n, drill.Izz, drill.Iyy)
     C = section.fluted_inertia_closed_form(n, drill.Izz, drill.Iyy)
@@ -137,12 +148,12 @@ rec.set("fluted_inertia_2_3_4", {n: section.fluted_inertia(n, drill.Izz, drill.I
 # Redrawn from the model's geometry: the D × b strip that idealises the two-fluted section, the fixed
 # YY–ZZ axes (inertial frame) and the UU–VV axes turned by θ (twisted frame, UU along the lips).
 
+
 # %%
 def draw_axes(ax, angle, length, label_u, label_v, color, ls="-"):
     for a, lab in ((angle, label_u), (angle + np.pi / 2, label_v)):
         dz, dy = length * np.cos(a), length * np.sin(a)
-        ax.annotate("", xy=(dz, dy), xytext=(-dz, -dy),
-                    arrowprops=dict(arrowstyle="->", color=color, lw=1.1, ls=ls))
+        ax.annotate("", xy=(dz, dy), xytext=(-dz, -dy), arrowprops=dict(arrowstyle="->", color=color, lw=1.1, ls=ls))
         ax.text(1.08 * dz, 1.08 * dy, lab, color=color, ha="center", va="center")
 
 
@@ -158,8 +169,7 @@ def draw_section(ax, theta, show_load=False, title="", show_uv=True):
         ax.plot(0.3 * D * np.cos(arc), 0.3 * D * np.sin(arc), color="tab:red", lw=1)
         ax.text(0.34 * D * np.cos(theta / 2), 0.34 * D * np.sin(theta / 2), "θ", color="tab:red")
     if show_load:  # the tip load, downward through the centre
-        ax.annotate("", xy=(0, 0), xytext=(0, 0.55 * D),
-                    arrowprops=dict(arrowstyle="-|>", color="tab:green", lw=2))
+        ax.annotate("", xy=(0, 0), xytext=(0, 0.55 * D), arrowprops=dict(arrowstyle="-|>", color="tab:green", lw=2))
         ax.text(0.12 * D, 0.62 * D, "F", color="tab:green", fontsize=11, ha="left", va="center")
     ax.set_aspect("equal")
     ax.set_xlim(-0.75 * D, 0.75 * D)
@@ -187,7 +197,9 @@ plotting.save(fig)
 # %%
 fig, axs = plotting.figure("2.2", ncols=2, figsize=(9.0, 4.8))
 draw_section(axs[0], 0.0, show_load=True, show_uv=False, title="placed horizontally: load normal to the width, I = Izz")
-draw_section(axs[1], np.pi / 2, show_load=True, show_uv=False, title="placed vertically: load parallel to the width, I = Iyy")
+draw_section(
+    axs[1], np.pi / 2, show_load=True, show_uv=False, title="placed vertically: load parallel to the width, I = Iyy"
+)
 plotting.save(fig)
 
 # %% [markdown]
@@ -197,8 +209,12 @@ plotting.save(fig)
 
 # %%
 x_demo = 0.2 * drill.length
-fig = section_schematic("2.3", section.orientation(drill, x_demo, phase) % np.pi, show_load=True,
-                        note=f"section at x = {x_demo / MM:.1f} mm: θ = βx + Φ")
+fig = section_schematic(
+    "2.3",
+    section.orientation(drill, x_demo, phase) % np.pi,
+    show_load=True,
+    note=f"section at x = {x_demo / MM:.1f} mm: θ = βx + Φ",
+)
 plotting.save(fig)
 
 # %% [markdown]
@@ -224,15 +240,25 @@ def curve_figure(number, d, ph, quantity="deflection", compare_strips=False, not
     c = static.deflection_curve(d, ph, F, n=241)
     cb = static.deflection_curve(d, ph, F, n=25, method="bvp")
     scale = {"deflection": 1 / MM, "slope": 1.0, "curvature": 1.0}[quantity]
-    unit = {"deflection": "deflection y [mm]", "slope": "slope dy/dx [-]", "curvature": "curvature d²y/dx² [1/m]"}[quantity]
-    if quantity == "deflection" and np.abs(c.deflection).max() / MM < 0.01:   # µm-size: no "1e-3" offset above mm
+    unit = {"deflection": "deflection y [mm]", "slope": "slope dy/dx [-]", "curvature": "curvature d²y/dx² [1/m]"}[
+        quantity
+    ]
+    if quantity == "deflection" and np.abs(c.deflection).max() / MM < 0.01:  # µm-size: no "1e-3" offset above mm
         scale, unit = 1e6, "deflection y [µm]"
-    ax.plot(c.x / MM, getattr(c, quantity) * scale, color="tab:blue",
-            label=("twist drill" if d.twisted else "strip") + " — quadrature")
-    ax.plot(cb.x / MM, getattr(cb, quantity) * scale, "o", mfc="none", color="tab:orange", ms=5,
-            label="solve_bvp (eq 2.16)")
+    ax.plot(
+        c.x / MM,
+        getattr(c, quantity) * scale,
+        color="tab:blue",
+        label=("twist drill" if d.twisted else "strip") + " — quadrature",
+    )
+    ax.plot(
+        cb.x / MM, getattr(cb, quantity) * scale, "o", mfc="none", color="tab:orange", ms=5, label="solve_bvp (eq 2.16)"
+    )
     if compare_strips:
-        for p, lab, col in ((0.0, "strip, I = Izz (horizontal)", "0.55"), (np.pi / 2, "strip, I = Iyy (vertical)", "0.3")):
+        for p, lab, col in (
+            (0.0, "strip, I = Izz (horizontal)", "0.55"),
+            (np.pi / 2, "strip, I = Iyy (vertical)", "0.3"),
+        ):
             s = static.deflection_curve(d.replace(pitch=math.inf), p, F, n=241)
             ax.plot(s.x / MM, getattr(s, quantity) * scale, ls="--", color=col, lw=1, label=lab)
         lo = getattr(c, quantity).min() * scale
@@ -254,12 +280,19 @@ def curve_figure(number, d, ph, quantity="deflection", compare_strips=False, not
 # Load parallel to the width (I = Iyy), L from the parameters. The closed form y = −F x²(3L − x)/(6EI) is
 # drawn as a third route.
 
+
 # %%
 def strip_figure(number, d, ph, I):
     fig, c = curve_figure(number, d, ph, note=f"L = {d.length / MM:.0f} mm, I = {I:.3e} m^4")
     x = c.x
-    fig.axes[0].plot(x / MM, static.uniform_cantilever_curve(F, x, d.length, d.E, I) / MM, ":", color="k", lw=1,
-                     label="closed form F x²(3L−x)/6EI")
+    fig.axes[0].plot(
+        x / MM,
+        static.uniform_cantilever_curve(F, x, d.length, d.E, I) / MM,
+        ":",
+        color="k",
+        lw=1,
+        label="closed form F x²(3L−x)/6EI",
+    )
     fig.axes[0].legend(loc="best")
     plotting.save(fig)
     return c
@@ -267,7 +300,9 @@ def strip_figure(number, d, ph, I):
 
 c = strip_figure("2.4", strip, np.pi / 2, drill.Iyy)
 print(f"tip deflection {report.fmt(c.tip)} m = {c.tip / MM:.7f} mm")
-rec.check("fig2.4", c.tip, 1e-4, number_id="2.3b", label="fig 2.4  strip placed vertically", unit="m", applies=at_thesis)
+rec.check(
+    "fig2.4", c.tip, 1e-4, number_id="2.3b", label="fig 2.4  strip placed vertically", unit="m", applies=at_thesis
+)
 
 # %% [markdown]
 # ## Figure 2.5 — Deflection Curves for Rectangular Strip Placed Horizontally
@@ -276,7 +311,9 @@ rec.check("fig2.4", c.tip, 1e-4, number_id="2.3b", label="fig 2.4  strip placed 
 # %%
 c = strip_figure("2.5", strip, 0.0, drill.Izz)
 print(f"tip deflection {report.fmt(c.tip)} m = {c.tip / MM:.6f} mm")
-rec.check("fig2.5", c.tip, 1e-4, number_id="2.3a", label="fig 2.5  strip placed horizontally", unit="m", applies=at_thesis)
+rec.check(
+    "fig2.5", c.tip, 1e-4, number_id="2.3a", label="fig 2.5  strip placed horizontally", unit="m", applies=at_thesis
+)
 
 # %% [markdown]
 # ## Figures 2.6–2.10 — Deflection Curves for Twist Drill (Φ = 0, 45, 90, 135, 180 degree)
@@ -286,11 +323,22 @@ rec.check("fig2.5", c.tip, 1e-4, number_id="2.3a", label="fig 2.5  strip placed 
 
 # %%
 for number, ph_deg in (("2.6", 0), ("2.7", 45), ("2.8", 90), ("2.9", 135), ("2.10", 180)):
-    fig, c = curve_figure(number, drill, np.radians(ph_deg), compare_strips=True,
-                          note=f"L = {drill.length / MM:.0f} mm, P = {drill.pitch / MM:.0f} mm, Φ = {ph_deg} deg")
+    fig, c = curve_figure(
+        number,
+        drill,
+        np.radians(ph_deg),
+        compare_strips=True,
+        note=f"L = {drill.length / MM:.0f} mm, P = {drill.pitch / MM:.0f} mm, Φ = {ph_deg} deg",
+    )
     plotting.save(fig)
-    rec.check(f"fig{number}", c.tip, 1e-4, label=f"fig {number:<5s} twist drill, Phi = {ph_deg:3d} deg", unit="m",
-              applies=at_thesis)
+    rec.check(
+        f"fig{number}",
+        c.tip,
+        1e-4,
+        label=f"fig {number:<5s} twist drill, Phi = {ph_deg:3d} deg",
+        unit="m",
+        applies=at_thesis,
+    )
 
 # %% [markdown]
 # ## Figure 2.11 — Area Moment of Inertia Variations along the Length of Twist Drill
@@ -325,8 +373,11 @@ fig, c13 = curve_figure("2.13", long_strip, np.pi / 2, note=note_s)
 plotting.save(fig)
 rec.check("fig2.13", c13.tip, 1e-4, label="fig 2.13 strip placed vertically, L = 2P", unit="m", applies=at_thesis)
 for number, d, ph, q, note, over in (
-        ("2.14", long_strip, np.pi / 2, "slope", note_s, None), ("2.15", long_drill, 0.0, "slope", note_d, long_strip),
-        ("2.16", long_strip, np.pi / 2, "curvature", note_s, None), ("2.17", long_drill, 0.0, "curvature", note_d, long_strip)):
+    ("2.14", long_strip, np.pi / 2, "slope", note_s, None),
+    ("2.15", long_drill, 0.0, "slope", note_d, long_strip),
+    ("2.16", long_strip, np.pi / 2, "curvature", note_s, None),
+    ("2.17", long_drill, 0.0, "curvature", note_d, long_strip),
+):
     fig, _ = curve_figure(number, d, ph, quantity=q, note=note, overlay=over)
     plotting.save(fig)
 
@@ -354,39 +405,72 @@ for number, p_mm in pitches_mm.items():
     fig, ax = plotting.figure(number, note=f"L = {d.length / MM:.0f} mm, P = {p_mm} mm")
     ax.plot(to_deg(phase_grid), tips / MM, label="quadrature")
     ph_b = np.radians(np.arange(0, 181, 15))
-    ax.plot(to_deg(ph_b), [static.tip_deflection(d, p, F, method="bvp") / MM for p in ph_b], "o", mfc="none",
-            ms=5, color="tab:orange", label="solve_bvp")
+    ax.plot(
+        to_deg(ph_b),
+        [static.tip_deflection(d, p, F, method="bvp") / MM for p in ph_b],
+        "o",
+        mfc="none",
+        ms=5,
+        color="tab:orange",
+        label="solve_bvp",
+    )
     ax.plot(to_deg(p_max), d_max / MM, "v", color="tab:red", ms=8, label=f"largest |δ| at Φ = {to_deg(p_max):.1f}°")
     ax.plot(to_deg(p_min), d_min / MM, "^", color="tab:green", ms=8, label=f"smallest |δ| at Φ = {to_deg(p_min):.1f}°")
     if number == "2.18":
         for a, lab in ((72, "thesis: largest near 72°"), (112, "thesis: smallest near 112°")):
             ax.axvline(a, color="0.5", ls=":", lw=1)
-            ax.text(a + 1.5, 0.03, lab, transform=ax.get_xaxis_transform(), fontsize=7.5, rotation=90,
-                    va="bottom", color="0.35")
+            ax.text(
+                a + 1.5,
+                0.03,
+                lab,
+                transform=ax.get_xaxis_transform(),
+                fontsize=7.5,
+                rotation=90,
+                va="bottom",
+                color="0.35",
+            )
     ax.set_xlabel("phase angle Φ [deg]")
     ax.set_ylabel("end deflection [mm]")
     ax.set_xticks(range(0, 181, 30))
     ax.legend(loc="best", fontsize=7.5)
     plotting.save(fig)
 
-print(f"{'P [mm]':>6s} {'Phi(max|d|)':>12s} {'Phi(min|d|)':>12s} {'max |d| [mm]':>13s} {'min |d| [mm]':>13s} {'ratio':>6s}")
+print(
+    f"{'P [mm]':>6s} {'Phi(max|d|)':>12s} {'Phi(min|d|)':>12s} {'max |d| [mm]':>13s} {'min |d| [mm]':>13s} {'ratio':>6s}"
+)
 for p_mm, (a, b_, dmax, dmin) in extremes.items():
     print(f"{p_mm:6d} {a:12.2f} {b_:12.2f} {abs(dmax) / MM:13.6f} {abs(dmin) / MM:13.6f} {dmax / dmin:6.3f}")
 rec.set("phase_extremes_deg", {str(p): [a, b_] for p, (a, b_, _, _) in extremes.items()})
 rec.set("phase_extreme_deflections_m", {str(p): [dmax, dmin] for p, (_, _, dmax, dmin) in extremes.items()})
 a80, b80 = extremes[80][:2]
-for key, ours, idx, lab in (("2.5-phase-max", a80, 0, "P = 80: phase of largest deflection [deg]"),
-                            ("2.5-phase-min", b80, 1, "P = 80: phase of smallest deflection [deg]"),
-                            ("2.5-phase-max-shifted", (a80 - 90) % 180, 0, "  same, Phi from the other axis (-90 deg)"),
-                            ("2.5-phase-min-shifted", (b80 + 90) % 180, 1, "  same, Phi from the other axis (+90 deg)")):
-    rec.check(key, ours, 0.0, ref=thesis.value("2.5-phase", idx), number_id="2.5-phase", label=lab, unit="deg",
-              applies=at_thesis, digits=4, atol=5.0)
+for key, ours, idx, lab in (
+    ("2.5-phase-max", a80, 0, "P = 80: phase of largest deflection [deg]"),
+    ("2.5-phase-min", b80, 1, "P = 80: phase of smallest deflection [deg]"),
+    ("2.5-phase-max-shifted", (a80 - 90) % 180, 0, "  same, Phi from the other axis (-90 deg)"),
+    ("2.5-phase-min-shifted", (b80 + 90) % 180, 1, "  same, Phi from the other axis (+90 deg)"),
+):
+    rec.check(
+        key,
+        ours,
+        0.0,
+        ref=thesis.value("2.5-phase", idx),
+        number_id="2.5-phase",
+        label=lab,
+        unit="deg",
+        applies=at_thesis,
+        digits=4,
+        atol=5.0,
+    )
 if at_thesis:
-    print(f"at the thesis's angles: delta(72 deg) = {report.fmt(static.tip_deflection(drill.replace(pitch=80 * MM), np.radians(72), F))} m, "
-          f"delta(112 deg) = {report.fmt(static.tip_deflection(drill.replace(pitch=80 * MM), np.radians(112), F))} m; "
-          f"beta L mod 180 deg for L = 96, P = 80 mm: {to_deg((drill.replace(pitch=80 * MM).beta * drill.length) % np.pi):.3f} deg")
-print("The range of the end deflection grows with the pitch (section 2.5):",
-      all(np.diff([extremes[p][2] / extremes[p][3] for p in sorted(extremes)]) > 0))
+    print(
+        f"at the thesis's angles: delta(72 deg) = {report.fmt(static.tip_deflection(drill.replace(pitch=80 * MM), np.radians(72), F))} m, "
+        f"delta(112 deg) = {report.fmt(static.tip_deflection(drill.replace(pitch=80 * MM), np.radians(112), F))} m; "
+        f"beta L mod 180 deg for L = 96, P = 80 mm: {to_deg((drill.replace(pitch=80 * MM).beta * drill.length) % np.pi):.3f} deg"
+    )
+print(
+    "The range of the end deflection grows with the pitch (section 2.5):",
+    all(np.diff([extremes[p][2] / extremes[p][3] for p in sorted(extremes)]) > 0),
+)
 
 # %% [markdown]
 # ## Eq 2.17 — the constant G
@@ -400,14 +484,25 @@ G_thesis = {32: 1, 48: 2, 56: 4, 52: 3, 60: 5, 64: 6, 80: 7}  # position of each
 for p_mm in sorted(G_thesis):
     G = static.eq217_G(drill.replace(pitch=p_mm * MM))
     ref = 0.5 * thesis.value("2.17-G", G_thesis[p_mm]) * 1e-7
-    rec.check(f"2.17-G-P{p_mm}", G, 1e-6, ref=ref, number_id="2.17-G", label=f"G of eq 2.17, P = {p_mm} mm",
-              unit="m^3", applies=at_thesis, digits=8)
+    rec.check(
+        f"2.17-G-P{p_mm}",
+        G,
+        1e-6,
+        ref=ref,
+        number_id="2.17-G",
+        label=f"G of eq 2.17, P = {p_mm} mm",
+        unit="m^3",
+        applies=at_thesis,
+        digits=8,
+    )
 d_plus = static.eq217_tip_deflection(drill, 0.0, F, G_sign=+1.0)
 d_minus = static.eq217_tip_deflection(drill, 0.0, F, G_sign=-1.0)
 rec.set("eq217_tip_printed_sign_m", d_plus)
 rec.set("eq217_tip_derived_sign_m", d_minus)
-print(f"eq 2.17 integrated with +G (as printed): tip {report.fmt(d_plus)} m;  with -G (derived): {report.fmt(d_minus)} m;"
-      f"  eq 2.15 directly: {report.fmt(static.tip_deflection(drill, 0.0, F))} m")
+print(
+    f"eq 2.17 integrated with +G (as printed): tip {report.fmt(d_plus)} m;  with -G (derived): {report.fmt(d_minus)} m;"
+    f"  eq 2.15 directly: {report.fmt(static.tip_deflection(drill, 0.0, F))} m"
+)
 
 # %% [markdown]
 # ## Figure 2.25 — Schematic of Cross-section at Drill Tip
@@ -415,8 +510,12 @@ print(f"eq 2.17 integrated with +G (as printed): tip {report.fmt(d_plus)} m;  wi
 # cutting force acts normal to the lips, i.e. normal to the tip section's long axis.
 
 # %%
-fig, ax = plotting.figure("2.25", note=f"L = {drill.length / MM:.0f} mm, P = {drill.pitch / MM:.0f} mm: "
-                          f"tip turned by βL = {to_deg(drill.beta * drill.length):.1f}°", figsize=(5.2, 5.0))
+fig, ax = plotting.figure(
+    "2.25",
+    note=f"L = {drill.length / MM:.0f} mm, P = {drill.pitch / MM:.0f} mm: "
+    f"tip turned by βL = {to_deg(drill.beta * drill.length):.1f}°",
+    figsize=(5.2, 5.0),
+)
 D, b = drill.diameter / MM, drill.web / MM
 turn = (drill.beta * drill.length) % np.pi
 for th_, col, lab in ((0.0, "0.45", "root section (reference)"), (turn, "tab:blue", "tip section (cutting lips)")):
@@ -427,8 +526,14 @@ arc = np.linspace(0, turn, 40)
 ax.plot(0.35 * D * np.cos(arc), 0.35 * D * np.sin(arc), color="tab:red")
 ax.text(0.4 * D * np.cos(turn / 2), 0.4 * D * np.sin(turn / 2), f"Φ = {to_deg(turn):.0f}°", color="tab:red")
 n_dir = turn + np.pi / 2
-ax.annotate("F", xy=(0, 0), xytext=(0.55 * D * np.cos(n_dir), 0.55 * D * np.sin(n_dir)), color="tab:green",
-            arrowprops=dict(arrowstyle="<|-", color="tab:green", lw=2), fontsize=11)
+ax.annotate(
+    "F",
+    xy=(0, 0),
+    xytext=(0.55 * D * np.cos(n_dir), 0.55 * D * np.sin(n_dir)),
+    color="tab:green",
+    arrowprops=dict(arrowstyle="<|-", color="tab:green", lw=2),
+    fontsize=11,
+)
 ax.set_aspect("equal")
 ax.set_xlim(-0.75 * D, 0.75 * D)
 ax.set_ylim(-0.75 * D, 0.75 * D)
@@ -457,13 +562,15 @@ plotting.save(fig)
 # normal to the lips (equivalently, the twist is taken with the opposite hand). We draw the thesis reading
 # (to reproduce the figures) with the other two beside it, and log it.
 
+
 # %%
 def fig226():
     fig, axs = plotting.figure("2.26", note=f"P = {drill.pitch / MM:.6g} mm", nrows=3, sharex=True, figsize=(6.4, 6.4))
     Ls = np.linspace(0.0, 0.300, 1501)
     for ax, (definition, col) in zip(axs, (("thesis", "tab:blue"), ("acute", "tab:orange"), ("physical", "tab:green"))):
-        phc = np.array([to_deg(static.characteristic_phase(drill.replace(length=max(Lv, 1e-9)), definition))
-                        for Lv in Ls])
+        phc = np.array(
+            [to_deg(static.characteristic_phase(drill.replace(length=max(Lv, 1e-9)), definition)) for Lv in Ls]
+        )
         phc[1:][np.abs(np.diff(phc)) > 90] = np.nan  # do not draw the wrap-around jumps
         ax.plot(Ls / MM, phc, color=col)
         ax.set_ylabel("Φ_c [deg]")
@@ -483,8 +590,13 @@ fig, ax = plotting.figure("2.27", note=f"P = {P_abs / MM:.6g} mm; the thesis plo
 UM = 1e-6
 for dfn, style in (("thesis", "-"), ("acute", "--"), ("physical", ":")):
     ax.plot(Ls / MM, np.abs(char[dfn]) / UM, style, label=f"{dfn} reading")
-ax.plot(Ls / MM, np.abs(static.cantilever_tip_deflection(F, Ls, drill.E, drill.Iyy)) / UM, color="0.6", lw=0.8,
-        label="untwisted strip, I = Iyy")
+ax.plot(
+    Ls / MM,
+    np.abs(static.cantilever_tip_deflection(F, Ls, drill.E, drill.Iyy)) / UM,
+    color="0.6",
+    lw=0.8,
+    label="untwisted strip, I = Iyy",
+)
 if drill.twisted:
     xmx, ymx, xmn, ymn = static.critical_lengths(drill, Ls, "thesis", F)
 else:
@@ -499,8 +611,10 @@ plotting.save(fig)
 
 print("critical lengths under the thesis reading (local extrema of |tip deflection| vs L, polished):")
 for xa, ya, xb, yb in zip(xmx, ymx, xmn, ymn):
-    print(f"  unfavourable L = {xa / MM:7.3f} mm (|d| = {ya / MM:.6f} mm), favourable L = {xb / MM:7.3f} mm "
-          f"(|d| = {yb / MM:.6f} mm); zone in units of P/2: {xa / (P_abs / 2):.3f}-{xb / (P_abs / 2):.3f}")
+    print(
+        f"  unfavourable L = {xa / MM:7.3f} mm (|d| = {ya / MM:.6f} mm), favourable L = {xb / MM:7.3f} mm "
+        f"(|d| = {yb / MM:.6f} mm); zone in units of P/2: {xa / (P_abs / 2):.3f}-{xb / (P_abs / 2):.3f}"
+    )
 mono = {dfn: bool(np.all(np.diff(np.abs(char[dfn])) > 0)) for dfn in char}
 print("|tip deflection| strictly increasing with L:", ", ".join(f"{k}: {v}" for k, v in mono.items()))
 rec.set("critical_lengths_mm", {"unfavourable": (xmx / MM).tolist(), "favourable": (xmn / MM).tolist()})
@@ -517,9 +631,11 @@ rec.set("characteristic_monotonic", mono)
 from drillcore import twisted  # noqa: E402
 
 two_plane = twisted.tip_displacement(drill, phase, F)
-print(f"single-plane (eq 2.15) |tip|: {abs(tip_quad) / MM:.6f} mm;  two-plane: along the load "
-      f"{abs(two_plane[0]) / MM:.6f} mm, across it {abs(two_plane[1]) / MM:.6f} mm "
-      f"(ratio along/single-plane {abs(two_plane[0]) / abs(tip_quad):.3f})")
+print(
+    f"single-plane (eq 2.15) |tip|: {abs(tip_quad) / MM:.6f} mm;  two-plane: along the load "
+    f"{abs(two_plane[0]) / MM:.6f} mm, across it {abs(two_plane[1]) / MM:.6f} mm "
+    f"(ratio along/single-plane {abs(two_plane[0]) / abs(tip_quad):.3f})"
+)
 rec.set("two_plane_tip_displacement_m", two_plane)
 
 # %% [markdown]

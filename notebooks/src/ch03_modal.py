@@ -36,28 +36,28 @@
 # `Izz_m4`/`Iyy_m4` takes the inertias of the D × b strip, and the mass follows the same strip.
 
 # %% tags=["parameters"]
-run_name = ""          # your run's name: outputs go to build/runs/<run_name>/ (empty: the thesis run, or automatic)
+run_name = ""  # your run's name: outputs go to build/runs/<run_name>/ (empty: the thesis run, or automatic)
 # The drill, in the thesis's units (section 2.3; figs 3.2, 3.3 state L = 100 mm)
-length_mm = 100.0      # fluted length L (chapter 4 uses 96 mm)
-pitch_mm = 56.0        # flute pitch P; float("inf") for an untwisted strip, negative for a left-hand twist
-phase_deg = 0.0        # phase angle Phi: section orientation at the fixed end
-diameter_mm = 13.0     # drill diameter D
-web_mm = 2.0           # web thickness b
-E_GPa = 210.0          # Young's modulus
-Izz_m4 = None          # weak principal second moment; None: 8.0e-12 (thesis) at 13 x 2 mm, else the D x b strip's
-Iyy_m4 = None          # strong principal second moment; None: 357e-12 (thesis) at 13 x 2 mm, else the strip's
+length_mm = 100.0  # fluted length L (chapter 4 uses 96 mm)
+pitch_mm = 56.0  # flute pitch P; float("inf") for an untwisted strip, negative for a left-hand twist
+phase_deg = 0.0  # phase angle Phi: section orientation at the fixed end
+diameter_mm = 13.0  # drill diameter D
+web_mm = 2.0  # web thickness b
+E_GPa = 210.0  # Young's modulus
+Izz_m4 = None  # weak principal second moment; None: 8.0e-12 (thesis) at 13 x 2 mm, else the D x b strip's
+Iyy_m4 = None  # strong principal second moment; None: 357e-12 (thesis) at 13 x 2 mm, else the strip's
 # The mass per unit length (not stated in the thesis)
-density_kg_m3 = 7850.0         # steel; the strip has m: density x D x b
-mass_per_length_kg_m = 0.0     # m [kg/m]; 0 means the D x b strip at density_kg_m3
+density_kg_m3 = 7850.0  # steel; the strip has m: density x D x b
+mass_per_length_kg_m = 0.0  # m [kg/m]; 0 means the D x b strip at density_kg_m3
 # The forcing-frequency sweep of fig 3.1
-force_N = 1.0          # tip force amplitude (the response is linear in it)
+force_N = 1.0  # tip force amplitude (the response is linear in it)
 sweep_max_Hz = 3000.0  # upper end of the sweep; 0 means automatic (1.25 x the eigen route's f2)
-sweep_points = 1201    # forcing frequencies from 0 to sweep_max_Hz
+sweep_points = 1201  # forcing frequencies from 0 to sweep_max_Hz
 
 # %%
 from drillcore import runs
 
-run = runs.start("ch03_modal", globals())   # checks every parameter above; prints where this run writes
+run = runs.start("ch03_modal", globals())  # checks every parameter above; prints where this run writes
 
 # %%
 import math
@@ -80,11 +80,12 @@ if mass_per_length_kg_m == 0.0:
 else:
     m = float(mass_per_length_kg_m)
     mass_source = "given (mass_per_length_kg_m)"
-n_sweep = run["sweep_points"]                  # as checked (an integer)
-at_thesis = run.compare                        # thesis comparisons apply only at the thesis's parameters
-thesis_label = "thesis" if at_thesis else "thesis drill"   # thesis numbers beside another drill are the thesis drill's
+n_sweep = run["sweep_points"]  # as checked (an integer)
+at_thesis = run.compare  # thesis comparisons apply only at the thesis's parameters
+thesis_label = "thesis" if at_thesis else "thesis drill"  # thesis numbers beside another drill are the thesis drill's
 rec = report.Record(run.stem, run=run)
 inertia_source = section_inertias(diameter_mm, web_mm, Izz_m4, Iyy_m4)[2]
+
 
 def err(e, floor=1e-10):
     """A relative error at fixed precision; values below ``floor`` print as a bound (stable under nbval)."""
@@ -130,14 +131,18 @@ strip = drill.replace(pitch=math.inf)
 BETA_L_TEXTBOOK = (1.87510407, 4.69409113, 7.85475744)
 bl = modal.cantilever_beta_L(3)
 uniform = {}
-print(f"{'mode':>4s} {'beta_n L (root)':>16s} {'textbook':>11s} {'I':>5s} {'f exact [Hz]':>13s} {'f FE [Hz]':>13s} {'rel err':>9s}")
+print(
+    f"{'mode':>4s} {'beta_n L (root)':>16s} {'textbook':>11s} {'I':>5s} {'f exact [Hz]':>13s} {'f FE [Hz]':>13s} {'rel err':>9s}"
+)
 for Iname, ph, I in (("Izz", 0.0, drill.Izz), ("Iyy", np.pi / 2, drill.Iyy)):
     exact = modal.uniform_cantilever_frequencies(drill.length, drill.E * I, m, 3)
     fe = modal.natural_frequencies(strip, m, 3, phase=ph)
     for k in range(3):
         e = fe[k] / exact[k] - 1
         assert abs(e) < 1e-5 and abs(bl[k] / BETA_L_TEXTBOOK[k] - 1) < 1e-8
-        print(f"{k + 1:4d} {bl[k]:16.8f} {BETA_L_TEXTBOOK[k]:11.8f} {Iname:>5s} {exact[k]:13.4f} {fe[k]:13.4f} {err(e)}")
+        print(
+            f"{k + 1:4d} {bl[k]:16.8f} {BETA_L_TEXTBOOK[k]:11.8f} {Iname:>5s} {exact[k]:13.4f} {fe[k]:13.4f} {err(e)}"
+        )
     uniform[Iname] = {"exact_Hz": exact, "fe_Hz": fe, "max_rel_err": float(np.max(np.abs(fe / exact - 1)))}
 _ = rec.set("uniform_cantilever", uniform)
 
@@ -196,42 +201,56 @@ assert np.all(np.abs(f_def / ref[:2] - 1) < 1e-6)
 # E I_zz(L) and move no peak.
 
 # %%
-eig = modal.natural_frequencies(drill, m, 2, phase)     # f1, f2 as the public API gives them
+eig = modal.natural_frequencies(drill, m, 2, phase)  # f1, f2 as the public API gives them
 f_top = sweep_max_Hz if sweep_max_Hz > 0 else 1.25 * eig[1]
 sw = modal.harmonic_sweep(drill, m, f_top, n=n_sweep, phase=phase, force=F)
 if sw.peaks_Hz.size == 0:
-    raise ValueError(f"sweep_max_Hz must exceed f1 = {eig[0]:.1f} Hz (the sweep to {f_top:.1f} Hz has no peak), "
-                     f"or be 0 for the automatic range")
+    raise ValueError(
+        f"sweep_max_Hz must exceed f1 = {eig[0]:.1f} Hz (the sweep to {f_top:.1f} Hz has no peak), "
+        f"or be 0 for the automatic range"
+    )
 m333 = modal.mass_for_frequency(drill, thesis.value("3.3a"), phase)
 f333 = modal.natural_frequencies(drill, m333, 2, phase)
 sw333 = modal.harmonic_sweep(drill, m333, f_top, n=n_sweep, phase=phase, force=F)
-f_bvp = (np.arange(1, 5) + 0.37) * f_top / 5           # four frequencies, none on a grid point
+f_bvp = (np.arange(1, 5) + 0.37) * f_top / 5  # four frequencies, none on a grid point
 y_bvp = modal.harmonic_tip_response(drill, m, f_bvp, phase, F, method="bvp")
 y_sh = modal.harmonic_tip_response(drill, m, f_bvp, phase, F)
 bvp_diff = float(np.max(np.abs(y_bvp / y_sh - 1)))
 assert bvp_diff < 1e-6
 y_static = static.tip_deflection(drill, phase, F)
-assert abs(sw.tip[0] / y_static - 1) < 1e-8          # the sweep starts at 0 Hz: chapter 2's static deflection
+assert abs(sw.tip[0] / y_static - 1) < 1e-8  # the sweep starts at 0 Hz: chapter 2's static deflection
 
-fig, ax = plotting.figure("3.1", note=f"L = {drill.length / MM:.0f} mm, P = {drill.pitch / MM:.0f} mm, "
-                          f"Φ = {phase_deg:.0f}°, F = {F:.0f} N; m = {m:.4f} kg/m (ours)")
+fig, ax = plotting.figure(
+    "3.1",
+    note=f"L = {drill.length / MM:.0f} mm, P = {drill.pitch / MM:.0f} mm, "
+    f"Φ = {phase_deg:.0f}°, F = {F:.0f} N; m = {m:.4f} kg/m (ours)",
+)
 ax.semilogy(sw.freq_Hz, sw.amplitude / MM, color="tab:blue", label=f"m = {m:.4f} kg/m (D × b strip)")
-ax.semilogy(sw333.freq_Hz, sw333.amplitude / MM, "--", color="tab:orange", lw=1.1,
-            label=f"m = {m333:.4f} kg/m (f1 = 333 Hz)")
+ax.semilogy(
+    sw333.freq_Hz, sw333.amplitude / MM, "--", color="tab:orange", lw=1.1, label=f"m = {m333:.4f} kg/m (f1 = 333 Hz)"
+)
 ax.semilogy(f_bvp, np.abs(y_bvp) / MM, "o", mfc="none", color="k", ms=6, label="solve_bvp on eq 3.9")
 for k, fk in enumerate(eig[:2]):
     ax.axvline(fk, color="tab:blue", lw=0.9, alpha=0.6)
     ax.text(fk, 1.02, f" f{k + 1} = {fk:.1f} Hz", transform=ax.get_xaxis_transform(), fontsize=7.5, color="tab:blue")
-for fk, y_txt, txt, ha in ((thesis.value("3.3a"), 0.86, f" {thesis_label} {{:.0f}} Hz", "left"),
-                           (thesis.value("3.3b"), 0.93, f"{thesis_label} {{:.0f}} Hz ", "right")):
+for fk, y_txt, txt, ha in (
+    (thesis.value("3.3a"), 0.86, f" {thesis_label} {{:.0f}} Hz", "left"),
+    (thesis.value("3.3b"), 0.93, f"{thesis_label} {{:.0f}} Hz ", "right"),
+):
     ax.axvline(fk, color="0.4", ls=":", lw=1.2)
     ax.text(fk, y_txt, txt.format(fk), transform=ax.get_xaxis_transform(), fontsize=7.5, color="0.3", ha=ha)
 ax.axvline(f333[1], color="tab:orange", ls="--", lw=0.8, alpha=0.7)
-ax.text(f333[1], 0.93, f" f2 = {f333[1]:.1f} Hz (dashed)", transform=ax.get_xaxis_transform(), fontsize=7.5,
-        color="tab:orange")
+ax.text(
+    f333[1],
+    0.93,
+    f" f2 = {f333[1]:.1f} Hz (dashed)",
+    transform=ax.get_xaxis_transform(),
+    fontsize=7.5,
+    color="tab:orange",
+)
 ax.plot([], [], ":", color="0.4", label=f"{thesis_label}: 333, 1950 Hz")
 ax.set_xlim(0, f_top)
-ax.set_ylim(bottom=1e-3 * abs(y_static) / MM)      # the antiresonance dips are as deep as the grid lets them be
+ax.set_ylim(bottom=1e-3 * abs(y_static) / MM)  # the antiresonance dips are as deep as the grid lets them be
 ax.set_xlabel("forcing frequency [Hz]")
 ax.set_ylabel(f"tip displacement amplitude |Y(L)| [mm] for F = {F:.0f} N")
 ax.legend(loc="lower left", fontsize=7.5)
@@ -274,7 +293,9 @@ for L_mm in sorted({96.0, 100.0, round(drill.length / MM, 6)}):
     f_sp = modal.natural_frequencies(dL, m, 2, phase)
     f_tp = twisted.natural_frequencies(dL, m, n_modes=4, phase=phase)
     two_plane[str(L_mm)] = {"single_plane_Hz": f_sp, "two_plane_Hz": f_tp}
-    print(f"{L_mm:7.1f} {f_sp[0]:12.2f} {f_sp[1]:12.2f}   {'  '.join(f'{v:8.2f}' for v in f_tp)}   {f_tp[0] / f_sp[0]:21.4f}")
+    print(
+        f"{L_mm:7.1f} {f_sp[0]:12.2f} {f_sp[1]:12.2f}   {'  '.join(f'{v:8.2f}' for v in f_tp)}   {f_tp[0] / f_sp[0]:21.4f}"
+    )
 f_two_plane = twisted.natural_frequencies(drill, m, n_modes=4, phase=phase)
 rec.set("f_two_plane_Hz", f_two_plane)
 _ = rec.set("two_plane_by_length", two_plane)
@@ -294,10 +315,12 @@ rec.set("mass_per_length_kg_m", m)
 rec.set("mass_source", mass_source)
 rec.set("length_mm", drill.length / MM)
 rec.set("omega_n_rad_s", 2 * math.pi * f1)
-print(f"f1 = {f1:.4f} Hz, f2 = {f2:.4f} Hz, f3 = {f3:.4f} Hz; f2/f1 = {f2 / f1:.5f}; "
-      f"omega_n = 2 pi f1 = {2 * math.pi * f1:.4f} rad/s")
+print(
+    f"f1 = {f1:.4f} Hz, f2 = {f2:.4f} Hz, f3 = {f3:.4f} Hz; f2/f1 = {f2 / f1:.5f}; "
+    f"omega_n = 2 pi f1 = {2 * math.pi * f1:.4f} rad/s"
+)
 ratio_thesis = thesis.value("3.3b") / thesis.value("3.3a")
-rec.check("3.3a", f1, 0.01, label="3.3a first natural frequency", unit="Hz")     # skipped at other parameters
+rec.check("3.3a", f1, 0.01, label="3.3a first natural frequency", unit="Hz")  # skipped at other parameters
 rec.check("3.3b", f2, 0.01, label="3.3b second natural frequency", unit="Hz")
 rec.check("f2_over_f1", f2 / f1, 0.01, ref=ratio_thesis, number_id="3.3b", label="f2/f1 (mass-free)")
 # f2 with m set for f1 = 333 Hz is (f2/f1) x 333 Hz: the same comparison as f2/f1, recorded but not checked twice
@@ -312,15 +335,32 @@ _ = rec.set("f2_Hz_m333", f333[1])
 
 # %%
 rows = []
-print(f"{'mass':>9s} {'L [mm]':>7s} {'m [kg/m]':>9s} {'m/rho [mm^2]':>13s} {'f1 [Hz]':>9s} {'f2 [Hz]':>9s} {'f2/f1':>7s}")
+print(
+    f"{'mass':>9s} {'L [mm]':>7s} {'m [kg/m]':>9s} {'m/rho [mm^2]':>13s} {'f1 [Hz]':>9s} {'f2 [Hz]':>9s} {'f2/f1':>7s}"
+)
 for L_mm in sorted({96.0, 100.0, round(drill.length / MM, 6)}):
     dL = drill.replace(length=L_mm * MM)
-    for label, mL in (("strip", dL.mass_per_length(density)), ("f1=333Hz", modal.mass_for_frequency(dL, thesis.value("3.3a"), phase))):
+    for label, mL in (
+        ("strip", dL.mass_per_length(density)),
+        ("f1=333Hz", modal.mass_for_frequency(dL, thesis.value("3.3a"), phase)),
+    ):
         fL = modal.natural_frequencies(dL, mL, 2, phase)
-        rows.append({"mass": label, "length_mm": L_mm, "m_kg_m": mL, "f1_Hz": fL[0], "f2_Hz": fL[1],
-                     "f2_over_f1": fL[1] / fL[0]})
-        print(f"{label:>9s} {L_mm:7.1f} {mL:9.5f} {mL / density / MM**2:13.3f} {fL[0]:9.2f} {fL[1]:9.2f} {fL[1] / fL[0]:7.4f}")
-print(f"{thesis_label:>9s} {'':7s} {'(not stated)':>23s} {thesis.value('3.3a'):9.2f} {thesis.value('3.3b'):9.2f} {ratio_thesis:7.4f}")
+        rows.append(
+            {
+                "mass": label,
+                "length_mm": L_mm,
+                "m_kg_m": mL,
+                "f1_Hz": fL[0],
+                "f2_Hz": fL[1],
+                "f2_over_f1": fL[1] / fL[0],
+            }
+        )
+        print(
+            f"{label:>9s} {L_mm:7.1f} {mL:9.5f} {mL / density / MM**2:13.3f} {fL[0]:9.2f} {fL[1]:9.2f} {fL[1] / fL[0]:7.4f}"
+        )
+print(
+    f"{thesis_label:>9s} {'':7s} {'(not stated)':>23s} {thesis.value('3.3a'):9.2f} {thesis.value('3.3b'):9.2f} {ratio_thesis:7.4f}"
+)
 rec.set("mass_table", rows)
 print(f"the notebook uses m = {m:.5f} kg/m ({mass_source})")
 
@@ -331,16 +371,22 @@ print(f"the notebook uses m = {m:.5f} kg/m ({mass_source})")
 # %%
 f2_333 = [r["f2_Hz"] for r in rows if r["mass"] == "f1=333Hz"]
 ratios = [r["f2_over_f1"] for r in rows if r["mass"] == "strip"]
-if at_thesis:      # the thesis's own drill: set beside its numbers
-    print(f"with f1 at 333 Hz, f2 = {min(f2_333):.1f}-{max(f2_333):.1f} Hz at L = 96-100 mm, "
-          f"{100 * (min(f2_333) / thesis.value('3.3b') - 1):+.1f} to {100 * (max(f2_333) / thesis.value('3.3b') - 1):+.1f} % "
-          f"from the thesis's {thesis.value('3.3b'):.0f} Hz")
-    print(f"f2/f1 = {min(ratios):.4f}-{max(ratios):.4f} against the thesis's {ratio_thesis:.4f} "
-          f"(uniform cantilever: {(bl[1] / bl[0]) ** 2:.4f})")
+if at_thesis:  # the thesis's own drill: set beside its numbers
+    print(
+        f"with f1 at 333 Hz, f2 = {min(f2_333):.1f}-{max(f2_333):.1f} Hz at L = 96-100 mm, "
+        f"{100 * (min(f2_333) / thesis.value('3.3b') - 1):+.1f} to {100 * (max(f2_333) / thesis.value('3.3b') - 1):+.1f} % "
+        f"from the thesis's {thesis.value('3.3b'):.0f} Hz"
+    )
+    print(
+        f"f2/f1 = {min(ratios):.4f}-{max(ratios):.4f} against the thesis's {ratio_thesis:.4f} "
+        f"(uniform cantilever: {(bl[1] / bl[0]) ** 2:.4f})"
+    )
 else:
-    print(f"f2/f1 = {min(ratios):.4f}-{max(ratios):.4f} for this section at L = "
-          f"{', '.join(format(r['length_mm'], 'g') for r in rows if r['mass'] == 'strip')} mm "
-          f"(uniform cantilever: {(bl[1] / bl[0]) ** 2:.4f}; the thesis drill's 1950/333 = {ratio_thesis:.4f})")
+    print(
+        f"f2/f1 = {min(ratios):.4f}-{max(ratios):.4f} for this section at L = "
+        f"{', '.join(format(r['length_mm'], 'g') for r in rows if r['mass'] == 'strip')} mm "
+        f"(uniform cantilever: {(bl[1] / bl[0]) ** 2:.4f}; the thesis drill's 1950/333 = {ratio_thesis:.4f})"
+    )
 
 # %% [markdown]
 # ## Figure 3.2 — First Mode Shape for fluted drill (D = 13.0 mm, L = 100.0 mm)
@@ -356,15 +402,25 @@ shape_diff = []
 
 
 def mode_figure(number, k, extra=None):
-    fig, ax = plotting.figure(number, note=f"ours: L = {drill.length / MM:.0f} mm, P = {drill.pitch / MM:.0f} mm, "
-                              f"Φ = {phase_deg:.0f}°, f{k + 1} = {md.frequencies_Hz[k]:.1f} Hz")
-    xs, ys = modal.resonance_mode_shape(drill, m, sw.peaks_Hz[k] if k < sw.peaks_Hz.size else md.frequencies_Hz[k],
-                                        phase, n=201)
+    fig, ax = plotting.figure(
+        number,
+        note=f"ours: L = {drill.length / MM:.0f} mm, P = {drill.pitch / MM:.0f} mm, "
+        f"Φ = {phase_deg:.0f}°, f{k + 1} = {md.frequencies_Hz[k]:.1f} Hz",
+    )
+    xs, ys = modal.resonance_mode_shape(
+        drill, m, sw.peaks_Hz[k] if k < sw.peaks_Hz.size else md.frequencies_Hz[k], phase, n=201
+    )
     shape_diff.append(float(np.max(np.abs(ys - md.shapes[k]))))
     ax.plot(md.x / MM, md.shapes[k], color="tab:blue", label=f"mode {k + 1}: eigen route (FE)")
     ax.plot(xs[::8] / MM, ys[::8], "o", mfc="none", color="tab:orange", ms=5, label="eq 3.9 at the refined peak")
-    ax.plot(md.x / MM, modal.uniform_cantilever_shape(bl[k], md.x / drill.length), ":", color="0.4", lw=1.1,
-            label=f"untwisted strip, mode {k + 1}")
+    ax.plot(
+        md.x / MM,
+        modal.uniform_cantilever_shape(bl[k], md.x / drill.length),
+        ":",
+        color="0.4",
+        lw=1.1,
+        label=f"untwisted strip, mode {k + 1}",
+    )
     if extra is not None:
         extra(ax)
     weak_axis_lines(ax, drill, phase)
@@ -377,11 +433,16 @@ def mode_figure(number, k, extra=None):
 
 c = static.deflection_curve(drill, phase, F, n=201)
 static_shape = c.deflection / c.deflection[-1]
-mode_figure("3.2", 0, lambda ax: ax.plot(c.x / MM, static_shape, "--", color="tab:green", lw=1.1,
-                                         label="static deflection (tip load)"))
+mode_figure(
+    "3.2",
+    0,
+    lambda ax: ax.plot(c.x / MM, static_shape, "--", color="tab:green", lw=1.1, label="static deflection (tip load)"),
+)
 static_diff = float(np.max(np.abs(md.shapes[0] - static_shape)))
-print(f"mode 1: eigen route vs eq 3.9 at the peak, largest difference {shape_diff[0]:.1e}; "
-      f"vs the static deflection shape {static_diff:.4f}")
+print(
+    f"mode 1: eigen route vs eq 3.9 at the peak, largest difference {shape_diff[0]:.1e}; "
+    f"vs the static deflection shape {static_diff:.4f}"
+)
 _ = rec.set("mode1_vs_static_max_diff", static_diff)
 
 # %% [markdown]
@@ -392,10 +453,12 @@ mode_figure("3.3", 1)
 node = md.x[np.nonzero(np.diff(np.sign(md.shapes[1][1:])))[0][0] + 1]
 xi_u = np.linspace(0.0, 1.0, 100001)
 s_u = modal.uniform_cantilever_shape(bl[1], xi_u)
-i_u = np.nonzero(np.diff(np.sign(s_u[1:])))[0][0] + 1          # sign change between xi_u[i_u] and xi_u[i_u + 1]
+i_u = np.nonzero(np.diff(np.sign(s_u[1:])))[0][0] + 1  # sign change between xi_u[i_u] and xi_u[i_u + 1]
 node_u = xi_u[i_u] - s_u[i_u] * (xi_u[i_u + 1] - xi_u[i_u]) / (s_u[i_u + 1] - s_u[i_u])
-print(f"mode 2: eigen route vs eq 3.9 at the peak, largest difference {shape_diff[1]:.1e}; "
-      f"node at x = {node / MM:.1f} mm = {node / drill.length:.3f} L (uniform cantilever: {node_u:.3f} L)")
+print(
+    f"mode 2: eigen route vs eq 3.9 at the peak, largest difference {shape_diff[1]:.1e}; "
+    f"node at x = {node / MM:.1f} mm = {node / drill.length:.3f} L (uniform cantilever: {node_u:.3f} L)"
+)
 assert max(shape_diff) < 1e-4
 rec.set("mode_shape_routes_max_diff", max(shape_diff))
 _ = rec.set("mode2_node_mm", node / MM)
@@ -420,7 +483,7 @@ _ = rec.set("mode2_node_mm", node / MM)
 # (the two routes agree on it).
 
 # %%
-proto = drill                  # the parameters' section; scaled_drill scales it with D and sets the length
+proto = drill  # the parameters' section; scaled_drill scales it with D and sets the length
 micro = modal.scaled_drill(proto, 0.3 * MM, 5.5 * MM)
 Ds, Ls = 1.0 * MM, 3.0 * MM
 shank = modal.Segment(Ls, density * math.pi * Ds**2 / 4, EI=micro.E * math.pi * Ds**4 / 64)
@@ -430,14 +493,29 @@ mm_check = modal.cantilever_modes([shank, flutes], 2, n_elements=2 * mm_.n_eleme
 assert np.all(np.abs(mm_.frequencies_Hz / mm_check - 1) < 1e-5)
 rigid = modal.modes(micro, micro.mass_per_length(density), 2, phase, n=301)
 
-fig, axes = plotting.figure("B3.1", note=f"ours, not Huang's: P = {micro.pitch / MM:.2f} mm, scaled strip section, "
-                            f"round steel shank", ncols=2, figsize=(8.6, 4.0))
+fig, axes = plotting.figure(
+    "B3.1",
+    note=f"ours, not Huang's: P = {micro.pitch / MM:.2f} mm, scaled strip section, round steel shank",
+    ncols=2,
+    figsize=(8.6, 4.0),
+)
 for k, ax in enumerate(axes):
     ax.axvspan(0, Ls / MM, color="0.9", zorder=0)
     ax.text(Ls / 2 / MM, 0.93, "shank", ha="center", fontsize=7.5, transform=ax.get_xaxis_transform())
-    ax.plot(mm_.x / MM, mm_.shapes[k], color="tab:blue", label=f"on its shank: f{k + 1} = {mm_.frequencies_Hz[k] / 1e3:.2f} kHz")
-    ax.plot((Ls + rigid.x) / MM, rigid.shapes[k], "--", color="tab:orange", lw=1.1,
-            label=f"flutes clamped at the shank end: {rigid.frequencies_Hz[k] / 1e3:.2f} kHz")
+    ax.plot(
+        mm_.x / MM,
+        mm_.shapes[k],
+        color="tab:blue",
+        label=f"on its shank: f{k + 1} = {mm_.frequencies_Hz[k] / 1e3:.2f} kHz",
+    )
+    ax.plot(
+        (Ls + rigid.x) / MM,
+        rigid.shapes[k],
+        "--",
+        color="tab:orange",
+        lw=1.1,
+        label=f"flutes clamped at the shank end: {rigid.frequencies_Hz[k] / 1e3:.2f} kHz",
+    )
     ax.axhline(0, color="0.6", lw=0.7)
     ax.set_title(f"({'ab'[k]}) mode {k + 1}", fontsize=9)
     ax.set_xlabel("distance from the clamp x [mm]")
@@ -445,16 +523,26 @@ for k, ax in enumerate(axes):
 axes[0].set_ylabel("normalised deflection")
 plotting.save(fig)
 j = np.searchsorted(mm_.x, Ls)
-print(f"micro-drill on its shank: f1 = {mm_.frequencies_Hz[0]:.1f} Hz, f2 = {mm_.frequencies_Hz[1]:.1f} Hz "
-      f"(steel); deflection at the shank end {abs(mm_.shapes[0][j]):.1e} of the tip: the bending is in the flutes")
-_ = rec.set("micro_drill", {"f_Hz": mm_.frequencies_Hz, "f_rigid_shank_Hz": rigid.frequencies_Hz,
-                            "pitch_mm": micro.pitch / MM, "shank_end_over_tip_mode1": float(abs(mm_.shapes[0][j]))})
+print(
+    f"micro-drill on its shank: f1 = {mm_.frequencies_Hz[0]:.1f} Hz, f2 = {mm_.frequencies_Hz[1]:.1f} Hz "
+    f"(steel); deflection at the shank end {abs(mm_.shapes[0][j]):.1e} of the tip: the bending is in the flutes"
+)
+_ = rec.set(
+    "micro_drill",
+    {
+        "f_Hz": mm_.frequencies_Hz,
+        "f_rigid_shank_Hz": rigid.frequencies_Hz,
+        "pitch_mm": micro.pitch / MM,
+        "shank_end_over_tip_mode1": float(abs(mm_.shapes[0][j])),
+    },
+)
 
 # %%
 kohring = modal.scaled_drill(proto, 19.05 * MM, 305.0 * MM)
 mk = modal.modes(kohring, kohring.mass_per_length(density), 3, phase, n=301)
-fig, ax = plotting.figure("B3.2", note=f"ours, not Kohring's: P = {kohring.pitch / MM:.1f} mm, scaled strip section, "
-                          f"clamped at the shank")
+fig, ax = plotting.figure(
+    "B3.2", note=f"ours, not Kohring's: P = {kohring.pitch / MM:.1f} mm, scaled strip section, clamped at the shank"
+)
 for k, style in enumerate(("-", "--", ":")):
     ax.plot(mk.x / MM, mk.shapes[k], style, label=f"mode {k + 1}: f = {mk.frequencies_Hz[k]:.1f} Hz")
 weak_axis_lines(ax, kohring, phase)
@@ -473,12 +561,13 @@ _ = rec.set("kohring_drill", {"f_Hz": mk.frequencies_Hz, "pitch_mm": kohring.pit
 # f2/f1 just above Φ = 0 (equivalently just above 180°) is drawn whole. The thesis's ratio 5.86 is drawn dotted.
 
 # %%
-phis = np.radians(np.arange(-90.0, 90.1, 1.0))     # one period, 1-deg grid (resolves the dip near Phi = 0)
-fig, (axf, axr) = plotting.figure("B3.3", note=f"P = {drill.pitch / MM:.0f} mm, m = {m:.4f} kg/m", ncols=2,
-                                  figsize=(8.6, 4.0))
+phis = np.radians(np.arange(-90.0, 90.1, 1.0))  # one period, 1-deg grid (resolves the dip near Phi = 0)
+fig, (axf, axr) = plotting.figure(
+    "B3.3", note=f"P = {drill.pitch / MM:.0f} mm, m = {m:.4f} kg/m", ncols=2, figsize=(8.6, 4.0)
+)
 phase_scan = {}
 scan_colours = {96.0: "tab:red", 100.0: "tab:blue"}
-for L_mm in sorted({96.0, 100.0, round(drill.length / MM, 6)}):   # the thesis's lengths and the parameters' L
+for L_mm in sorted({96.0, 100.0, round(drill.length / MM, 6)}):  # the thesis's lengths and the parameters' L
     col = scan_colours.get(L_mm, "tab:green")
     dL = drill.replace(length=L_mm * MM)
     fp = np.array([modal.natural_frequencies(dL, m, 2, p) for p in phis])
@@ -487,8 +576,10 @@ for L_mm in sorted({96.0, 100.0, round(drill.length / MM, 6)}):   # the thesis's
     axf.plot(to_deg(phis), fp[:, 1] / 6, "--", color=col, label=f"f2 / 6, L = {L_mm:.0f} mm")
     axr.plot(to_deg(phis), fp[:, 1] / fp[:, 0], color=col, label=f"L = {L_mm:.0f} mm")
     rat = fp[:, 1] / fp[:, 0]
-    print(f"L = {L_mm:5.1f} mm: f1 from {fp[:, 0].min():.1f} to {fp[:, 0].max():.1f} Hz; f2/f1 from {rat.min():.4f} "
-          f"(at Phi = {to_deg(phis[np.argmin(rat)]):.0f} deg, 1-deg grid) to {rat.max():.4f}")
+    print(
+        f"L = {L_mm:5.1f} mm: f1 from {fp[:, 0].min():.1f} to {fp[:, 0].max():.1f} Hz; f2/f1 from {rat.min():.4f} "
+        f"(at Phi = {to_deg(phis[np.argmin(rat)]):.0f} deg, 1-deg grid) to {rat.max():.4f}"
+    )
 axr.axhline(ratio_thesis, color="0.4", ls=":", label=f"{thesis_label} 1950/333")
 for ax in (axf, axr):
     ax.set_xlabel("root phase angle Φ [deg]")
@@ -514,10 +605,20 @@ L4_mm = 96.0 if run["length_mm"] == 100.0 else drill.length / MM
 d96 = drill.replace(length=L4_mm * MM)
 m96 = d96.mass_per_length(density) if mass_per_length_kg_m == 0.0 else m
 w96 = modal.first_natural_frequency_rad_s(d96, m96, phase)
-rec.set("chapter4", {"length_mm": L4_mm, "mass_per_length_kg_m": m96, "phase_deg": phase_deg,
-                     "f1_Hz": w96 / (2 * math.pi), "omega_n_rad_s": w96})
-print(f"L = {L4_mm:g} mm, m = {m96:.5f} kg/m: f1 = {w96 / (2 * math.pi):.4f} Hz, omega_n = {w96:.4f} rad/s "
-      f"({thesis_label}, section 4.5.4: {thesis.value('4.45'):.4f} rad/s)")
+rec.set(
+    "chapter4",
+    {
+        "length_mm": L4_mm,
+        "mass_per_length_kg_m": m96,
+        "phase_deg": phase_deg,
+        "f1_Hz": w96 / (2 * math.pi),
+        "omega_n_rad_s": w96,
+    },
+)
+print(
+    f"L = {L4_mm:g} mm, m = {m96:.5f} kg/m: f1 = {w96 / (2 * math.pi):.4f} Hz, omega_n = {w96:.4f} rad/s "
+    f"({thesis_label}, section 4.5.4: {thesis.value('4.45'):.4f} rad/s)"
+)
 
 # %% [markdown]
 # ## Summary and results record

@@ -39,41 +39,41 @@
 # instead of Table 4.1, and its lip radius D/2.
 
 # %% tags=["parameters"]
-run_name = ""             # your run's name: outputs go to build/runs/<run_name>/ (empty: the thesis run, or automatic)
-rpm = 100.0               # spindle speed N of figures 6.2-6.14
-revolutions = 3.0         # time span of every time plot, in spindle revolutions (the thesis does not state it)
-stiffness_model = "half-sine"   # the nonlinear model of figs 6.7, 6.9, 6.12-6.21: half-sine or bilinear
-kt_Nm_per_rad = None      # drill torsional stiffness; None: measured at a tested D (13 mm: eq 5.4), else the ch-5 fit c D^n
-Kc_Nm_rad = 100.0         # stiffness added by the work in the cutting direction (eq 6.1, the thesis's choice)
-J_kg_m2 = None            # tip inertia; None: the drill lumped at its tip (inertia_section below)
-inertia_section = "strip" # section for J: strip (D x b, as chapters 2-4) or cylinder (solid bar, upper bound)
-zeta = 0.07               # torsional damping ratio (Table 4.1's lateral value, reused)
-torque_Nm = None          # mean cutting torque T; None: the specific-cutting-force estimate below
-feed_mm_rev = 0.2         # feed per revolution of the 13 mm drill
-kc1_N_mm2 = 1350.0        # specific cutting force at a 1 mm chip thickness (ISCAR's material group 1, DIN/ISO 513 and VDI 3323: non-alloy steel < 0.25 % C)
-mc = 0.21                 # its chip-thickness exponent (same ISCAR table)
-point_angle_deg = 118.0   # drill point angle
-rake_deg = 0.0            # effective rake angle for the (1 - gamma/100) correction
-catalogue_K = 2.22        # material constant of the catalogue formula (low-carbon steel S20C), cross-check
-lam_A = 0.5               # torque type A: higher fluctuation, T (1 - 0.5 sin wt)
-lam_B = 0.2               # torque type B: lower fluctuation
-diameter_mm = 13.0        # drill diameter D (lip radius R: D/2)
-web_mm = 2.0              # web thickness b
-length_mm = 96.0          # fluted length L
-pitch_mm = 56.0           # flute pitch P (K_d and omega_n of the orbit at another drill)
-E_GPa = 210.0             # Young's modulus (ditto)
-Izz_m4 = None             # weak principal second moment; None: 8.0e-12 (thesis) at 13 x 2 mm, else the D x b strip's
-Iyy_m4 = None             # strong principal second moment; None: 357e-12 (thesis) at 13 x 2 mm, else the strip's
-density_kg_m3 = 7850.0    # steel
-force_N = 0.2             # orbit imbalance force of figs 6.10-6.14
-lam_orbit = 1.0           # orbit force modulation of figs 6.10-6.14
-coupled_cases = [[200.0, 0.3, 1.5], [200.0, 0.2, 2.0], [200.0, 0.2, 3.0]]   # [rpm, F_N, lambda]: 6.15-17, 6.18-20, 6.21
-n_out = 4001              # output samples per time plot
+run_name = ""  # your run's name: outputs go to build/runs/<run_name>/ (empty: the thesis run, or automatic)
+rpm = 100.0  # spindle speed N of figures 6.2-6.14
+revolutions = 3.0  # time span of every time plot, in spindle revolutions (the thesis does not state it)
+stiffness_model = "half-sine"  # the nonlinear model of figs 6.7, 6.9, 6.12-6.21: half-sine or bilinear
+kt_Nm_per_rad = None  # drill torsional stiffness; None: measured at a tested D (13 mm: eq 5.4), else the ch-5 fit c D^n
+Kc_Nm_rad = 100.0  # stiffness added by the work in the cutting direction (eq 6.1, the thesis's choice)
+J_kg_m2 = None  # tip inertia; None: the drill lumped at its tip (inertia_section below)
+inertia_section = "strip"  # section for J: strip (D x b, as chapters 2-4) or cylinder (solid bar, upper bound)
+zeta = 0.07  # torsional damping ratio (Table 4.1's lateral value, reused)
+torque_Nm = None  # mean cutting torque T; None: the specific-cutting-force estimate below
+feed_mm_rev = 0.2  # feed per revolution of the 13 mm drill
+kc1_N_mm2 = 1350.0  # specific cutting force at a 1 mm chip thickness (ISCAR's material group 1, DIN/ISO 513 and VDI 3323: non-alloy steel < 0.25 % C)
+mc = 0.21  # its chip-thickness exponent (same ISCAR table)
+point_angle_deg = 118.0  # drill point angle
+rake_deg = 0.0  # effective rake angle for the (1 - gamma/100) correction
+catalogue_K = 2.22  # material constant of the catalogue formula (low-carbon steel S20C), cross-check
+lam_A = 0.5  # torque type A: higher fluctuation, T (1 - 0.5 sin wt)
+lam_B = 0.2  # torque type B: lower fluctuation
+diameter_mm = 13.0  # drill diameter D (lip radius R: D/2)
+web_mm = 2.0  # web thickness b
+length_mm = 96.0  # fluted length L
+pitch_mm = 56.0  # flute pitch P (K_d and omega_n of the orbit at another drill)
+E_GPa = 210.0  # Young's modulus (ditto)
+Izz_m4 = None  # weak principal second moment; None: 8.0e-12 (thesis) at 13 x 2 mm, else the D x b strip's
+Iyy_m4 = None  # strong principal second moment; None: 357e-12 (thesis) at 13 x 2 mm, else the strip's
+density_kg_m3 = 7850.0  # steel
+force_N = 0.2  # orbit imbalance force of figs 6.10-6.14
+lam_orbit = 1.0  # orbit force modulation of figs 6.10-6.14
+coupled_cases = [[200.0, 0.3, 1.5], [200.0, 0.2, 2.0], [200.0, 0.2, 3.0]]  # [rpm, F_N, lambda]: 6.15-17, 6.18-20, 6.21
+n_out = 4001  # output samples per time plot
 
 # %%
 from drillcore import runs
 
-run = runs.start("ch06_torsional_vibration", globals())   # checks every parameter above; prints where this run writes
+run = runs.start("ch06_torsional_vibration", globals())  # checks every parameter above; prints where this run writes
 
 # %%
 import math
@@ -87,19 +87,20 @@ from drillcore.params import MM, rpm_to_rad_s, section_inertias
 plotting.use_style()
 
 drill = run.drill()
-at_thesis = run.compare                        # thesis comparisons apply only at the thesis's parameters
-own_drill = any(name in runs.DRILL_PARAMETERS for name, _, _ in run.differs)   # the drill is not the thesis's
+at_thesis = run.compare  # thesis comparisons apply only at the thesis's parameters
+own_drill = any(name in runs.DRILL_PARAMETERS for name, _, _ in run.differs)  # the drill is not the thesis's
 omega = float(rpm_to_rad_s(rpm))
 revs = float(revolutions)
 t_end = revs * 2 * math.pi / omega
-stiff = torsion.drill_torsional_stiffness(diameter_mm, kt_Nm_per_rad)   # given, measured at a tested D, or the fit
+stiff = torsion.drill_torsional_stiffness(diameter_mm, kt_Nm_per_rad)  # given, measured at a tested D, or the fit
 kt = stiff.kt
 kc = float(Kc_Nm_rad)
 feed = feed_mm_rev * MM
 J = torsion.tip_inertia(drill, density_kg_m3, inertia_section) if J_kg_m2 is None else float(J_kg_m2)
 C = torsion.damping_coefficient(zeta, kt, J)
-T_sandvik = torsion.drilling_torque(drill.diameter, feed, kc1_N_mm2 * 1e6, mc, math.radians(point_angle_deg),
-                                    math.radians(rake_deg))
+T_sandvik = torsion.drilling_torque(
+    drill.diameter, feed, kc1_N_mm2 * 1e6, mc, math.radians(point_angle_deg), math.radians(rake_deg)
+)
 T_catalogue = torsion.drilling_torque_catalogue(drill.diameter, feed, catalogue_K)
 T = T_sandvik if torque_Nm is None else float(torque_Nm)
 R = drill.diameter / 2
@@ -113,8 +114,10 @@ if own_drill:
     if der.omega_n is None:
         raise RuntimeError("the orbit at this drill needs omega_n from chapter 3: " + der.omega_n_note)
     orbit_base = orbit.OrbitParams(alpha=der.alpha, k=der.k, omega_n=der.omega_n)
-    orbit_src = (f"derived from this drill (eqs 4.6, 4.26, 4.27, ch. 3): alpha = {der.alpha:.4g}, "
-                 f"k = {der.k / 1e3:.4g} N/mm, omega_n = {der.omega_n:.4g} rad/s; xi, delta, mu of Table 4.1")
+    orbit_src = (
+        f"derived from this drill (eqs 4.6, 4.26, 4.27, ch. 3): alpha = {der.alpha:.4g}, "
+        f"k = {der.k / 1e3:.4g} N/mm, omega_n = {der.omega_n:.4g} rad/s; xi, delta, mu of Table 4.1"
+    )
     orbit_name = "derived"
 else:
     orbit_base = orbit.OrbitParams()
@@ -122,42 +125,94 @@ else:
     orbit_name = "Table 4.1"
 
 rows = [
-    ("K_t", f"{kt:.3f} Nm/rad", ("measured: 13 mm drill, cutting direction, 5.6992 Nm/deg x 180/pi (eq 5.4)"
-                                 if at_thesis else stiff.note)),
+    (
+        "K_t",
+        f"{kt:.3f} Nm/rad",
+        ("measured: 13 mm drill, cutting direction, 5.6992 Nm/deg x 180/pi (eq 5.4)" if at_thesis else stiff.note),
+    ),
     ("K_c", f"{kc:.3f} Nm/rad", "the thesis's choice (eq 6.1)" if Kc_Nm_rad == 100.0 else "parameter"),
-    ("J", f"{J:.4e} kg m^2", (f"{inertia_section} section, rho = {density_kg_m3:g} kg/m^3, lumped at the tip: "
-                              f"rho I_p L / 3 (Rayleigh, static twist shape); the {'cylinder' if inertia_section == 'strip' else 'strip'} "
-                              f"would give {J_other:.3e}") if J_kg_m2 is None else "parameter"),
+    (
+        "J",
+        f"{J:.4e} kg m^2",
+        (
+            f"{inertia_section} section, rho = {density_kg_m3:g} kg/m^3, lumped at the tip: "
+            f"rho I_p L / 3 (Rayleigh, static twist shape); the {'cylinder' if inertia_section == 'strip' else 'strip'} "
+            f"would give {J_other:.3e}"
+        )
+        if J_kg_m2 is None
+        else "parameter",
+    ),
     ("zeta", f"{zeta:.3f}", "Table 4.1's damping ratio (lateral), reused for torsion" if zeta == 0.07 else "parameter"),
     ("C_d", f"{C:.4e} N m s/rad", "2 zeta sqrt(K_t J)"),
     ("omega_t", f"{wt:.1f} rad/s = {wt / 2 / math.pi:.1f} Hz", f"sqrt(K_t/J): {wt / omega:.0f} x the spindle speed"),
-    ("T", f"{T:.3f} N m", (f"M_c = k_c f D^2/8, k_c = k_c1 h_m^-mc (1 - gamma/100), h_m = (f/2) sin(point/2) "
-                           f"(Sandvik Coromant's formula); f = {feed_mm_rev:g} mm/rev, k_c1 = {kc1_N_mm2:g} N/mm^2, m_c = {mc:g} "
-                           f"(ISCAR's material group 1 per DIN/ISO 513 and VDI 3323, non-alloy steel < 0.25 % C), point {point_angle_deg:g} deg, "
-                           f"gamma = {rake_deg:g} deg") if torque_Nm is None else "parameter"),
-    ("T (cross-check)", f"{T_catalogue:.3f} N m", f"catalogue formula K D^2 (0.630 + 16.84 f) 1e-2, K = {catalogue_K:g} "
-                                                  "(Tungaloy, S20C): includes the chisel edge; an upper estimate"),
+    (
+        "T",
+        f"{T:.3f} N m",
+        (
+            f"M_c = k_c f D^2/8, k_c = k_c1 h_m^-mc (1 - gamma/100), h_m = (f/2) sin(point/2) "
+            f"(Sandvik Coromant's formula); f = {feed_mm_rev:g} mm/rev, k_c1 = {kc1_N_mm2:g} N/mm^2, m_c = {mc:g} "
+            f"(ISCAR's material group 1 per DIN/ISO 513 and VDI 3323, non-alloy steel < 0.25 % C), point {point_angle_deg:g} deg, "
+            f"gamma = {rake_deg:g} deg"
+        )
+        if torque_Nm is None
+        else "parameter",
+    ),
+    (
+        "T (cross-check)",
+        f"{T_catalogue:.3f} N m",
+        f"catalogue formula K D^2 (0.630 + 16.84 f) 1e-2, K = {catalogue_K:g} "
+        "(Tungaloy, S20C): includes the chisel edge; an upper estimate",
+    ),
     ("lambda, type A", f"{lam['A']:.2f}", f"higher fluctuation: torque {1 - lam['A']:.2f} T .. {1 + lam['A']:.2f} T"),
     ("lambda, type B", f"{lam['B']:.2f}", f"lower fluctuation: torque {1 - lam['B']:.2f} T .. {1 + lam['B']:.2f} T"),
-    ("N, omega", f"{rpm:g} rpm = {omega:.4f} rad/s", ("the thesis's speed for figs 6.2-6.14" if at_thesis
-                                                      else "the speed of figs 6.2-6.14 (parameter rpm)")),
+    (
+        "N, omega",
+        f"{rpm:g} rpm = {omega:.4f} rad/s",
+        ("the thesis's speed for figs 6.2-6.14" if at_thesis else "the speed of figs 6.2-6.14 (parameter rpm)"),
+    ),
     ("R", f"{R / MM:.2f} mm", "lip radius D/2 in theta_c = S/R (eqs 6.9-6.10)"),
     ("orbit", orbit_name, orbit_src),
 ]
 print(f"{'parameter':<16s} {'value':<32s} source / reasoning")
 for name, value, src in rows:
     print(f"{name:<16s} {value:<32s} {src}")
-rec.set("derived", {"Kt_Nm_rad": kt, "Kc_Nm_rad": kc, "J_kg_m2": J, "J_other_section_kg_m2": J_other, "C_Nms_rad": C,
-                    "omega_t_rad_s": wt, "omega_rad_s": omega, "omega_t_over_omega": wt / omega, "torque_Nm": T,
-                    "torque_sandvik_Nm": T_sandvik, "torque_catalogue_Nm": T_catalogue, "t_end_s": t_end})
+rec.set(
+    "derived",
+    {
+        "Kt_Nm_rad": kt,
+        "Kc_Nm_rad": kc,
+        "J_kg_m2": J,
+        "J_other_section_kg_m2": J_other,
+        "C_Nms_rad": C,
+        "omega_t_rad_s": wt,
+        "omega_rad_s": omega,
+        "omega_t_over_omega": wt / omega,
+        "torque_Nm": T,
+        "torque_sandvik_Nm": T_sandvik,
+        "torque_catalogue_Nm": T_catalogue,
+        "t_end_s": t_end,
+    },
+)
 if own_drill:
-    print(f"this run's drill: {drill.describe()}; section inertias: {section_inertias(diameter_mm, web_mm, Izz_m4, Iyy_m4)[2]}")
-    rec.set("drill", {"kt_source": stiff.source, "kt_note": stiff.note, "orbit": orbit_name,
-                      "orbit_alpha": orbit_base.alpha, "orbit_k_N_per_m": orbit_base.k,
-                      "orbit_omega_n_rad_s": orbit_base.omega_n, "lip_radius_m": R})
+    print(
+        f"this run's drill: {drill.describe()}; section inertias: {section_inertias(diameter_mm, web_mm, Izz_m4, Iyy_m4)[2]}"
+    )
+    rec.set(
+        "drill",
+        {
+            "kt_source": stiff.source,
+            "kt_note": stiff.note,
+            "orbit": orbit_name,
+            "orbit_alpha": orbit_base.alpha,
+            "orbit_k_N_per_m": orbit_base.k,
+            "orbit_omega_n_rad_s": orbit_base.omega_n,
+            "lip_radius_m": R,
+        },
+    )
 rec.check("5.4a", kt, 5e-6, ref=thesis.value("5.4a", 1), label="K_snc = K_t (eqs 6.1, 6.2)", unit="Nm/rad", digits=6)
-rec.check("6.1", kc, 1e-12, label="K_c: an input taken from eq 6.1 (recorded, not a reproduction)", unit="Nm/rad",
-          digits=6)
+rec.check(
+    "6.1", kc, 1e-12, label="K_c: an input taken from eq 6.1 (recorded, not a reproduction)", unit="Nm/rad", digits=6
+)
 rec.check("6.3", kt + kc, 5e-6, label="K_sc = K_t + K_c (eq 6.3)", unit="Nm/rad", digits=6)
 
 
@@ -170,6 +225,7 @@ def mrad(x):
 # Redrawn from the model: the drill's torsional spring K_t between the spindle and the tip inertia J, and the
 # work's K_c in parallel, engaged only while the drill twists in the cutting direction (second half of each
 # revolution): K_s = K_t, or K_t + K_c.
+
 
 # %%
 def zigzag(x0, x1, y, n=8, amp=0.12):
@@ -213,20 +269,31 @@ plotting.save(fig)
 
 # %%
 tt = np.linspace(0.0, t_end, n_out)
-for number, model, note in (("6.2", "bilinear", "eqs 6.2-6.3"), ("6.3", "half-sine", "eqs 6.4-6.5 as intended: K_t + K_c |sin ωt|")):
+for number, model, note in (
+    ("6.2", "bilinear", "eqs 6.2-6.3"),
+    ("6.3", "half-sine", "eqs 6.4-6.5 as intended: K_t + K_c |sin ωt|"),
+):
     fig, ax = plotting.figure(number, note=f"N = {rpm:g} rpm; {note}")
     ax.plot(tt, torsion.system_stiffness(tt, omega, kt, kc, model), label=f"K_s(t), {model}")
     if model == "half-sine":
-        ax.plot(tt, torsion.system_stiffness(tt, omega, kt, kc, model, as_printed=True), "--", color="0.5", lw=1,
-                label="eq 6.5 as printed: K_t + K_c sin ωt (falls)")
+        ax.plot(
+            tt,
+            torsion.system_stiffness(tt, omega, kt, kc, model, as_printed=True),
+            "--",
+            color="0.5",
+            lw=1,
+            label="eq 6.5 as printed: K_t + K_c sin ωt (falls)",
+        )
     for k in range(1, int(2 * revs) + 1):
         ax.axvline(k * math.pi / omega, color="0.85", lw=0.8, zorder=0)
     ax.set_xlabel("time t [s]")
     ax.set_ylabel("system torsional stiffness K_s [Nm/rad]")
     ax.legend(loc="lower right", fontsize=8)
     plotting.save(fig)
-print(f"K_snc = {kt:.3f} Nm/rad, K_sc = {kt + kc:.3f} Nm/rad; half-sine: mean over a revolution "
-      f"{kt + kc / math.pi:.3f} Nm/rad (bilinear {kt + kc / 2:.3f})")
+print(
+    f"K_snc = {kt:.3f} Nm/rad, K_sc = {kt + kc:.3f} Nm/rad; half-sine: mean over a revolution "
+    f"{kt + kc / math.pi:.3f} Nm/rad (bilinear {kt + kc / 2:.3f})"
+)
 
 # %% [markdown]
 # ## Figures 6.4, 6.5 — Torque v/s Time, Type A and Type B (N = 100 rpm)
@@ -259,10 +326,15 @@ for typ in ("A", "B"):
 
 def response_figure(number, typ, model, note=""):
     r = responses[typ, model]
-    fig, ax = plotting.figure(number, note=f"torque type {typ} (λ = {lam[typ]:.2f}), {model} stiffness, N = {rpm:g} rpm"
-                              + (f"; {note}" if note else ""))
+    fig, ax = plotting.figure(
+        number,
+        note=f"torque type {typ} (λ = {lam[typ]:.2f}), {model} stiffness, N = {rpm:g} rpm"
+        + (f"; {note}" if note else ""),
+    )
     if model != "linear":
-        ax.plot(r.t, mrad(responses[typ, "linear"].theta), color="0.7", lw=0.9, label="linear stiffness (for comparison)")
+        ax.plot(
+            r.t, mrad(responses[typ, "linear"].theta), color="0.7", lw=0.9, label="linear stiffness (for comparison)"
+        )
     ax.plot(r.t, mrad(r.theta), color="tab:blue", label="θ(t), eq 6.6")
     ax.plot(r.t, mrad(r.quasi_static), "--", color="tab:orange", lw=1, label="quasi-static T(1 − λ sin ωt)/K_s(t)")
     ax.axhline(mrad(T / kt), color="0.5", ls=":", lw=1, label="static twist T/K_t")
@@ -296,9 +368,13 @@ response_figure("6.9", "B", stiffness_model)
 # %%
 decay = 1.0 / (zeta * wt) if zeta > 0 else t_end
 claims = {}
-ext = {key: torsion.response_extremes(t_end, T, lam[key[0]], omega, kt, kc, J, C, key[1], n_out=n_out) for key in responses}
-print(f"{'type':>4s} {'model':>9s} {'max θ [mrad]':>13s} {'min θ [mrad]':>13s} {'mean θ [mrad]':>14s} "
-      f"{'peak cut':>9s} {'expected':>9s} {'max |θ-θqs|/θ':>14s} {'θ̇-reading qs':>14s}")
+ext = {
+    key: torsion.response_extremes(t_end, T, lam[key[0]], omega, kt, kc, J, C, key[1], n_out=n_out) for key in responses
+}
+print(
+    f"{'type':>4s} {'model':>9s} {'max θ [mrad]':>13s} {'min θ [mrad]':>13s} {'mean θ [mrad]':>14s} "
+    f"{'peak cut':>9s} {'expected':>9s} {'max |θ-θqs|/θ':>14s} {'θ̇-reading qs':>14s}"
+)
 for typ in ("A", "B"):
     for model in ("linear", stiffness_model):
         r, e = responses[typ, model], ext[typ, model]
@@ -309,16 +385,25 @@ for typ in ("A", "B"):
         cut = 1.0 - e.max / ext[typ, "linear"].max
         expected = torsion.quasi_static_peak_suppression(lam[typ], kt, kc, model)
         rate = torsion.quasi_static_peak_suppression(lam[typ], kt, kc, model, engage="rate")
-        print(f"{typ:>4s} {model:>9s} {1e3 * e.max:13.5f} {1e3 * e.min:13.5f} {1e3 * r.theta.mean():14.5f} "
-              f"{100 * cut:8.2f}% {100 * expected:8.2f}% {dev:14.2e} {100 * rate:13.2f}%")
-        claims[f"{typ}_{model}"] = {"max_mrad": 1e3 * e.max, "min_mrad": 1e3 * e.min,
-                                    "mean_mrad": 1e3 * float(r.theta.mean()), "peak_suppression": cut,
-                                    "peak_suppression_quasi_static": expected,
-                                    "peak_suppression_quasi_static_rate_reading": rate, "quasi_static_deviation": dev}
+        print(
+            f"{typ:>4s} {model:>9s} {1e3 * e.max:13.5f} {1e3 * e.min:13.5f} {1e3 * r.theta.mean():14.5f} "
+            f"{100 * cut:8.2f}% {100 * expected:8.2f}% {dev:14.2e} {100 * rate:13.2f}%"
+        )
+        claims[f"{typ}_{model}"] = {
+            "max_mrad": 1e3 * e.max,
+            "min_mrad": 1e3 * e.min,
+            "mean_mrad": 1e3 * float(r.theta.mean()),
+            "peak_suppression": cut,
+            "peak_suppression_quasi_static": expected,
+            "peak_suppression_quasi_static_rate_reading": rate,
+            "quasi_static_deviation": dev,
+        }
 rec.set("section_6_4", claims)
 lag = float(np.angle(kt - J * omega**2 + 1j * C * omega))
-print(f"phase lag of the linear response: {math.degrees(lag):.3e} deg = {lag / omega:.3e} s "
-      f"(2 zeta omega/omega_t = {2 * zeta * omega / wt:.3e} rad): invisible on a {t_end:.2f} s plot")
+print(
+    f"phase lag of the linear response: {math.degrees(lag):.3e} deg = {lag / omega:.3e} s "
+    f"(2 zeta omega/omega_t = {2 * zeta * omega / wt:.3e} rad): invisible on a {t_end:.2f} s plot"
+)
 rec.set("phase_lag_rad", lag)
 rec.set("phase_lag_s", lag / omega)
 if stiffness_model == "bilinear":
@@ -333,18 +418,33 @@ if stiffness_model == "bilinear":
 # ωt = π.
 
 # %%
-eb = ext["A", "bilinear"] if stiffness_model == "bilinear" else torsion.response_extremes(t_end, T, lam["A"], omega, kt,
-                                                                                          kc, J, C, "bilinear", n_out=n_out)
+eb = (
+    ext["A", "bilinear"]
+    if stiffness_model == "bilinear"
+    else torsion.response_extremes(t_end, T, lam["A"], omega, kt, kc, J, C, "bilinear", n_out=n_out)
+)
 t_sw = math.pi / omega
 span = 8 * decay
-zoom = torsion.simulate(t_sw + span, T, lam["A"], omega, kt, kc, J, C, "bilinear", n_out=int(400 * (t_sw + span) / span) + 1)
+zoom = torsion.simulate(
+    t_sw + span, T, lam["A"], omega, kt, kc, J, C, "bilinear", n_out=int(400 * (t_sw + span) / span) + 1
+)
 f_hi = torsion.natural_frequency(kt + kc, J) / 2 / math.pi
-fig, (a1, a2) = plotting.figure("B6.1", note=f"type A, N = {rpm:g} rpm; ringing at {wt / 2 / math.pi / 1e3:.2f} kHz (K_t) and "
-                                f"{f_hi / 1e3:.2f} kHz (K_t + K_c), decay time 2J/C_d = {1e3 * decay:.2f} ms",
-                                ncols=2, figsize=(8.4, 4.0))
+fig, (a1, a2) = plotting.figure(
+    "B6.1",
+    note=f"type A, N = {rpm:g} rpm; ringing at {wt / 2 / math.pi / 1e3:.2f} kHz (K_t) and "
+    f"{f_hi / 1e3:.2f} kHz (K_t + K_c), decay time 2J/C_d = {1e3 * decay:.2f} ms",
+    ncols=2,
+    figsize=(8.4, 4.0),
+)
 a1.plot(eb.t, mrad(eb.theta), lw=0.6, label="θ(t), bilinear (switches resolved)")
-a1.plot(eb.t, mrad(torsion.quasi_static(eb.t, T, lam["A"], omega, kt, kc, "bilinear")), "--", color="tab:orange", lw=0.9,
-        label="quasi-static")
+a1.plot(
+    eb.t,
+    mrad(torsion.quasi_static(eb.t, T, lam["A"], omega, kt, kc, "bilinear")),
+    "--",
+    color="tab:orange",
+    lw=0.9,
+    label="quasi-static",
+)
 n_sw = int(math.floor(t_end * omega / math.pi + 1e-9))
 a1.plot([], [], " ", label=f"{n_sw} switches; max {mrad(eb.max):.2f}, min {mrad(eb.min):.2f} mrad")
 a1.set_xlabel("time t [s]")
@@ -357,10 +457,14 @@ a2.set_xlabel("time after the switch at ωt = π [ms]")
 a2.set_ylabel("θ [mrad]")
 plotting.save(fig)
 jump = T * (1 - lam["A"] * math.sin(math.pi)) * (1 / kt - 1 / (kt + kc))
-zx = torsion.response_extremes(t_sw + span, T, lam["A"], omega, kt, kc, J, C, "bilinear", n_out=zoom.t.size, t_from=t_sw)
-print(f"quasi-static jump at the switch {mrad(jump):.4f} mrad; overshoot below the new level "
-      f"{mrad(zoom.quasi_static[-1] - zx.min):.4f} mrad; over the span, with every switch "
-      f"resolved: max {mrad(eb.max):.4f} mrad at t = {eb.t_max:.4f} s, min {mrad(eb.min):.4f} mrad at t = {eb.t_min:.4f} s")
+zx = torsion.response_extremes(
+    t_sw + span, T, lam["A"], omega, kt, kc, J, C, "bilinear", n_out=zoom.t.size, t_from=t_sw
+)
+print(
+    f"quasi-static jump at the switch {mrad(jump):.4f} mrad; overshoot below the new level "
+    f"{mrad(zoom.quasi_static[-1] - zx.min):.4f} mrad; over the span, with every switch "
+    f"resolved: max {mrad(eb.max):.4f} mrad at t = {eb.t_max:.4f} s, min {mrad(eb.min):.4f} mrad at t = {eb.t_min:.4f} s"
+)
 
 # %% [markdown]
 # ## The coupled model (section 6.5): the orbit of chapter 4 and θ_c = S/R
@@ -378,12 +482,16 @@ coupled = {}
 for number, (n_rpm, F, lo) in cases.items():
     p = orbit_base.replace(rpm=n_rpm, force=F, lam=lo)
     te = revs * 60.0 / n_rpm
-    coupled[number] = (p, torsion.simulate_coupled(p, te, T, lam["A"], kt, kc, J, C, stiffness_model, radius=R,
-                                                   n_out=n_out, warn=False))
+    coupled[number] = (
+        p,
+        torsion.simulate_coupled(p, te, T, lam["A"], kt, kc, J, C, stiffness_model, radius=R, n_out=n_out, warn=False),
+    )
     if not coupled[number][1].bounded:
-        print(f"fig {number}: the orbit at N = {n_rpm:g} rpm, F = {F:g} N, λ = {lo:g} is unbounded (friction-driven "
-              f"whirl, chapter 4): no coupled torsional response; its lip-locus and θ figures are skipped "
-              f"(change coupled_cases / force_N, lam_orbit)")
+        print(
+            f"fig {number}: the orbit at N = {n_rpm:g} rpm, F = {F:g} N, λ = {lo:g} is unbounded (friction-driven "
+            f"whirl, chapter 4): no coupled torsional response; its lip-locus and θ figures are skipped "
+            f"(change coupled_cases / force_N, lam_orbit)"
+        )
 
 
 def bounded_only(fn):
@@ -393,12 +501,17 @@ def bounded_only(fn):
             print(f"figure {number} skipped: unbounded orbit")
             return
         fn(number, *args, **kw)
+
     return wrapped
 
 
 def trajectory_figure(number, p, cr):
-    fig, ax = plotting.figure(number, note=f"N = {p.rpm:g} rpm, F = {p.force:g} N, λ = {p.lam:g}; "
-                              f"τ = 0–{cr.orbit.tau[-1]:.0f} ({revs:g} revolutions)", figsize=(6.4, 6.0))
+    fig, ax = plotting.figure(
+        number,
+        note=f"N = {p.rpm:g} rpm, F = {p.force:g} N, λ = {p.lam:g}; "
+        f"τ = 0–{cr.orbit.tau[-1]:.0f} ({revs:g} revolutions)",
+        figsize=(6.4, 6.0),
+    )
     ax.plot(cr.orbit.x, cr.orbit.y, lw=0.7)
     c = np.linspace(0, 2 * np.pi, 361)
     ax.plot(np.cos(c), np.sin(c), color="0.6", ls="--", lw=0.8, label="clearance r = 1 (δ)")
@@ -417,14 +530,19 @@ def trajectory_figure(number, p, cr):
 def locus_figure(number, p, cr):
     """As in chapter 4: the lips' radial deviation from the nominal circle R = D/2, magnified (R/delta = 162.5 at the
     thesis drill)."""
-    tau_cut = 14.0 / p.xi                                        # 14 decay times of the start-up transient
+    tau_cut = 14.0 / p.xi  # 14 decay times of the start-up transient
     loc = orbit.lip_locus(cr.orbit, cr.orbit.tau[cr.orbit.tau > tau_cut], radius=R)
     mag = 0.25 * R / np.max(np.abs(loc.deviation))
-    fig, ax = plotting.figure(number, note=f"N = {p.rpm:g} rpm, F = {p.force:g} N, λ = {p.lam:g}; t > {tau_cut / p.omega_n:.2f} s;\n"
-                              f"radial deviation magnified x{mag:.0f} (max {1e6 * np.max(np.abs(loc.deviation)):.3f} µm)",
-                              figsize=(6.4, 6.2))
+    fig, ax = plotting.figure(
+        number,
+        note=f"N = {p.rpm:g} rpm, F = {p.force:g} N, λ = {p.lam:g}; t > {tau_cut / p.omega_n:.2f} s;\n"
+        f"radial deviation magnified x{mag:.0f} (max {1e6 * np.max(np.abs(loc.deviation)):.3f} µm)",
+        figsize=(6.4, 6.2),
+    )
     c = np.linspace(0, 2 * np.pi, 361)
-    ax.plot(R / MM * np.cos(c), R / MM * np.sin(c), color="0.6", ls="--", lw=0.8, label=f"nominal circle R = {R / MM:g} mm")
+    ax.plot(
+        R / MM * np.cos(c), R / MM * np.sin(c), color="0.6", ls="--", lw=0.8, label=f"nominal circle R = {R / MM:g} mm"
+    )
     for k, col in ((0, "tab:blue"), (1, "tab:orange")):
         rr = (R + mag * loc.deviation[k]) / MM
         ax.plot(rr * np.cos(loc.angle[k]), rr * np.sin(loc.angle[k]), lw=0.6, color=col, label=f"lip {k + 1}")
@@ -449,9 +567,14 @@ def theta_figure(number, cr, which, note):
 
 @bounded_only
 def overlap_figure(number, p, cr):
-    fig, (a1, a2) = plotting.figure(number, note=f"N = {p.rpm:g} rpm, F = {p.force:g} N, λ = {p.lam:g}; torque type A, "
-                                    f"{stiffness_model} stiffness", nrows=2, sharex=True, figsize=(6.4, 5.6),
-                                    gridspec_kw={"height_ratios": [2, 1]})
+    fig, (a1, a2) = plotting.figure(
+        number,
+        note=f"N = {p.rpm:g} rpm, F = {p.force:g} N, λ = {p.lam:g}; torque type A, {stiffness_model} stiffness",
+        nrows=2,
+        sharex=True,
+        figsize=(6.4, 5.6),
+        gridspec_kw={"height_ratios": [2, 1]},
+    )
     u, c = cr.uncoupled, cr.coupled
     a1.plot(u.t, mrad(u.theta), color="tab:blue", lw=1.1, label="uncoupled (eq 6.6)")
     a1.plot(c.t, mrad(c.theta), color="tab:red", lw=1.1, label="coupled (eq 6.11)")
@@ -515,6 +638,7 @@ overlap_figure("6.21", p, cr)
 # lateral transient (t > 20 ms): the bound on |Δθ + θ_c|, the largest Δθ and where, and the mean shift relative to
 # the mean twist.
 
+
 # %%
 def up2(x):
     """x rounded up to two significant figures (printed bounds)."""
@@ -524,8 +648,10 @@ def up2(x):
     return math.copysign(math.ceil(abs(x) / 10**e) * 10**e, x)
 
 
-print(f"{'fig':>5s} {'N':>5s} {'F [N]':>6s} {'λ':>4s} {'max r':>6s} {'max θc [mrad]':>14s} {'Δθ min [mrad]':>14s} "
-      f"{'|Δθ+θc| ≤ [rad]':>16s} {'max Δθ [rad]':>13s} {'at t [ms]':>10s} {'θc there [rad]':>15s} {'mean shift':>11s}")
+print(
+    f"{'fig':>5s} {'N':>5s} {'F [N]':>6s} {'λ':>4s} {'max r':>6s} {'max θc [mrad]':>14s} {'Δθ min [mrad]':>14s} "
+    f"{'|Δθ+θc| ≤ [rad]':>16s} {'max Δθ [rad]':>13s} {'at t [ms]':>10s} {'θc there [rad]':>15s} {'mean shift':>11s}"
+)
 coupling = {}
 for number, (p, cr) in coupled.items():
     if not cr.bounded:
@@ -537,20 +663,34 @@ for number, (p, cr) in coupled.items():
     d = (c.theta - u.theta)[late]
     cd = torsion.coupling_difference(cr, t_from=0.02)
     smaller = cd.excursion < 0
-    verdict = (f"smaller by θ_c to within |Δθ + θ_c| ≤ {up2(cd.bound):.1e} rad"
-               + ("; at every instant (dense check)" if smaller else
-                  f"; not strictly at centre passages (+{up2(cd.excursion):.1e} rad)"))
-    entry = {"rpm": p.rpm, "force_N": p.force, "lam_orbit": p.lam, "bounded": True,
-             "max_r": float(np.max(np.hypot(cr.orbit.x, cr.orbit.y))),
-             "max_theta_c_mrad": 1e3 * float(np.max(c.theta_c)), "diff_min_mrad": 1e3 * float(d.min()),
-             "bound_rad": cd.bound, "excursion_rad": cd.excursion, "t_excursion_s": cd.t_excursion,
-             "theta_c_at_excursion_rad": cd.theta_c_at_excursion, "n_positive_dense": cd.n_positive,
-             "always_smaller": bool(smaller), "verdict": verdict,
-             "mean_shift_relative": float(-d.mean() / u.theta[late].mean())}
+    verdict = f"smaller by θ_c to within |Δθ + θ_c| ≤ {up2(cd.bound):.1e} rad" + (
+        "; at every instant (dense check)"
+        if smaller
+        else f"; not strictly at centre passages (+{up2(cd.excursion):.1e} rad)"
+    )
+    entry = {
+        "rpm": p.rpm,
+        "force_N": p.force,
+        "lam_orbit": p.lam,
+        "bounded": True,
+        "max_r": float(np.max(np.hypot(cr.orbit.x, cr.orbit.y))),
+        "max_theta_c_mrad": 1e3 * float(np.max(c.theta_c)),
+        "diff_min_mrad": 1e3 * float(d.min()),
+        "bound_rad": cd.bound,
+        "excursion_rad": cd.excursion,
+        "t_excursion_s": cd.t_excursion,
+        "theta_c_at_excursion_rad": cd.theta_c_at_excursion,
+        "n_positive_dense": cd.n_positive,
+        "always_smaller": bool(smaller),
+        "verdict": verdict,
+        "mean_shift_relative": float(-d.mean() / u.theta[late].mean()),
+    }
     coupling[number] = entry
-    print(f"{number:>5s} {p.rpm:5.0f} {p.force:6.2f} {p.lam:4.1f} {entry['max_r']:6.3f} {entry['max_theta_c_mrad']:14.5f} "
-          f"{entry['diff_min_mrad']:14.5f} {up2(cd.bound):16.1e} {cd.excursion:+13.1e} {1e3 * cd.t_excursion:10.2f} "
-          f"{cd.theta_c_at_excursion:15.1e} {100 * entry['mean_shift_relative']:10.2f}%")
+    print(
+        f"{number:>5s} {p.rpm:5.0f} {p.force:6.2f} {p.lam:4.1f} {entry['max_r']:6.3f} {entry['max_theta_c_mrad']:14.5f} "
+        f"{entry['diff_min_mrad']:14.5f} {up2(cd.bound):16.1e} {cd.excursion:+13.1e} {1e3 * cd.t_excursion:10.2f} "
+        f"{cd.theta_c_at_excursion:15.1e} {100 * entry['mean_shift_relative']:10.2f}%"
+    )
 rec.set("coupling", coupling)
 for number, e in coupling.items():
     if e["bounded"]:
@@ -568,26 +708,39 @@ k = int(np.argmax(np.hypot(cr.orbit.x, cr.orbit.y)))
 S_dir = math.atan2(cr.orbit.y[k], cr.orbit.x[k])
 S_true = p.delta * math.hypot(cr.orbit.x[k], cr.orbit.y[k])
 mag = 0.25 * R / S_true
-fig, ax = plotting.figure("6.22", note=f"S = {S_true * 1e6:.2f} µm drawn x{mag:.0f}; θ_c = S/R = {1e3 * S_true / R:.3f} mrad",
-                          figsize=(6.4, 6.0))
+fig, ax = plotting.figure(
+    "6.22",
+    note=f"S = {S_true * 1e6:.2f} µm drawn x{mag:.0f}; θ_c = S/R = {1e3 * S_true / R:.3f} mrad",
+    figsize=(6.4, 6.0),
+)
 cx, cy = mag * S_true * math.cos(S_dir) / MM, mag * S_true * math.sin(S_dir) / MM
 Rm = R / MM
 c = np.linspace(0, 2 * np.pi, 361)
 ax.plot(Rm * np.cos(c), Rm * np.sin(c), color="0.6", ls="--", lw=0.8, label="nominal hole")
 ax.plot(cx + Rm * np.cos(c), cy + Rm * np.sin(c), color="tab:blue", lw=1.2, label="drill tip section, displaced")
 lip = S_dir + 0.5 * math.pi
-ax.plot([cx - Rm * math.cos(lip), cx + Rm * math.cos(lip)], [cy - Rm * math.sin(lip), cy + Rm * math.sin(lip)],
-        color="tab:blue", lw=2.5, label="cutting lips")
+ax.plot(
+    [cx - Rm * math.cos(lip), cx + Rm * math.cos(lip)],
+    [cy - Rm * math.sin(lip), cy + Rm * math.sin(lip)],
+    color="tab:blue",
+    lw=2.5,
+    label="cutting lips",
+)
 ax.annotate("", xy=(cx, cy), xytext=(0, 0), arrowprops=dict(arrowstyle="->", color="k"))
 ax.text(0.5 * cx, 0.5 * cy + 0.4, "S", fontsize=11)
-for r_arc, a0, a1, col, lab in ((1.15 * Rm, 0.2, 1.0, "tab:green", "ω (rotation)"),
-                                (0.75 * Rm, 1.0, 0.5, "tab:purple", "static twist (mean torque)"),
-                                (0.55 * Rm, 0.4, 0.9, "tab:red", "θ_c = S/R (with ω)")):
+for r_arc, a0, a1, col, lab in (
+    (1.15 * Rm, 0.2, 1.0, "tab:green", "ω (rotation)"),
+    (0.75 * Rm, 1.0, 0.5, "tab:purple", "static twist (mean torque)"),
+    (0.55 * Rm, 0.4, 0.9, "tab:red", "θ_c = S/R (with ω)"),
+):
     arc = np.linspace(a0, a1, 40) * math.pi
     ax.plot(cx + r_arc * np.cos(arc), cy + r_arc * np.sin(arc), color=col, lw=1.5, label=lab)
-    ax.annotate("", xy=(cx + r_arc * math.cos(arc[-1]), cy + r_arc * math.sin(arc[-1])),
-                xytext=(cx + r_arc * math.cos(arc[-3]), cy + r_arc * math.sin(arc[-3])),
-                arrowprops=dict(arrowstyle="-|>", color=col))
+    ax.annotate(
+        "",
+        xy=(cx + r_arc * math.cos(arc[-1]), cy + r_arc * math.sin(arc[-1])),
+        xytext=(cx + r_arc * math.cos(arc[-3]), cy + r_arc * math.sin(arc[-3])),
+        arrowprops=dict(arrowstyle="-|>", color=col),
+    )
 ax.set_aspect("equal")
 ax.set_xlim(-1.6 * Rm, 1.6 * Rm)
 ax.set_ylim(-1.6 * Rm, 1.6 * Rm)
@@ -602,13 +755,17 @@ plotting.save(fig)
 # %%
 A = claims[f"A_{stiffness_model}"]
 B = claims[f"B_{stiffness_model}"]
-print(f"nonlinear stiffness lowers the peak twist by {100 * A['peak_suppression']:.2f} % (type A) and "
-      f"{100 * B['peak_suppression']:.2f} % (type B); troughs unchanged")
-print("coupled twist after 20 ms: smaller than uncoupled by θ_c to within "
-      f"{up2(max(v['bound_rad'] for v in coupling.values() if v['bounded'])):.1e} rad; strictly smaller at every "
-      f"instant in {sum(v['always_smaller'] for v in coupling.values() if v['bounded'])} of "
-      f"{sum(v['bounded'] for v in coupling.values())} cases; mean shift "
-      + ", ".join(f"{100 * v['mean_shift_relative']:.2f} % (fig {k})" for k, v in coupling.items() if v["bounded"]))
+print(
+    f"nonlinear stiffness lowers the peak twist by {100 * A['peak_suppression']:.2f} % (type A) and "
+    f"{100 * B['peak_suppression']:.2f} % (type B); troughs unchanged"
+)
+print(
+    "coupled twist after 20 ms: smaller than uncoupled by θ_c to within "
+    f"{up2(max(v['bound_rad'] for v in coupling.values() if v['bounded'])):.1e} rad; strictly smaller at every "
+    f"instant in {sum(v['always_smaller'] for v in coupling.values() if v['bounded'])} of "
+    f"{sum(v['bounded'] for v in coupling.values())} cases; mean shift "
+    + ", ".join(f"{100 * v['mean_shift_relative']:.2f} % (fig {k})" for k, v in coupling.items() if v["bounded"])
+)
 rec.summary()
 rec.write()
 

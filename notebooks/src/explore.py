@@ -15,25 +15,25 @@
 
 # %% tags=["parameters"]
 # The drill (chapter 2 view), thesis units
-length_mm = 96.0        # fluted length L
-pitch_mm = 56.0         # flute pitch P
-diameter_mm = 13.0      # drill diameter D (lip radius D/2 in the orbit view)
-web_mm = 2.0            # web thickness b
-E_GPa = 210.0           # Young's modulus
-Izz_m4 = None           # None: 8.0e-12 (thesis) at 13 x 2 mm, else the D x b strip's
-Iyy_m4 = None           # None: 357e-12 (thesis) at 13 x 2 mm, else the D x b strip's
-phase_deg = 0.0         # root phase Phi
-force_N = 1.0           # tip load
+length_mm = 96.0  # fluted length L
+pitch_mm = 56.0  # flute pitch P
+diameter_mm = 13.0  # drill diameter D (lip radius D/2 in the orbit view)
+web_mm = 2.0  # web thickness b
+E_GPa = 210.0  # Young's modulus
+Izz_m4 = None  # None: 8.0e-12 (thesis) at 13 x 2 mm, else the D x b strip's
+Iyy_m4 = None  # None: 357e-12 (thesis) at 13 x 2 mm, else the D x b strip's
+phase_deg = 0.0  # root phase Phi
+force_N = 1.0  # tip load
 # The orbit (chapter 4 view), Table 4.1 otherwise
-rpm = 100.0             # spindle speed
-orbit_force_N = 1.0     # imbalance force
-lam = 1.0               # force modulation lambda
-delta_mm = 0.04         # radial clearance
+rpm = 100.0  # spindle speed
+orbit_force_N = 1.0  # imbalance force
+lam = 1.0  # force modulation lambda
+delta_mm = 0.04  # radial clearance
 
 # %%
 from drillcore import runs
 
-p = runs.parameters("explore", globals())   # checks every parameter above (the explorer writes nothing)
+p = runs.parameters("explore", globals())  # checks every parameter above (the explorer writes nothing)
 
 # %%
 import math
@@ -43,8 +43,9 @@ import matplotlib.pyplot as plt
 from drillcore import Drill, explore, report
 from drillcore.orbit import OrbitParams
 
-drill = Drill.from_thesis_units(**{k: p[k] for k in ("length_mm", "pitch_mm", "diameter_mm", "web_mm", "E_GPa",
-                                                      "Izz_m4", "Iyy_m4")})
+drill = Drill.from_thesis_units(
+    **{k: p[k] for k in ("length_mm", "pitch_mm", "diameter_mm", "web_mm", "E_GPa", "Izz_m4", "Iyy_m4")}
+)
 orbit_params = OrbitParams.from_thesis_units(rpm=rpm, force_N=orbit_force_N, lam=lam, delta_mm=delta_mm)
 print(drill.describe())
 print(orbit_params.label())
@@ -68,8 +69,10 @@ explore.drill_explorer(drill, phase_deg, force_N)
 # %%
 oview = explore.orbit_view(orbit_params, radius=drill.diameter / 2.0)
 m = oview.metrics
-print(f"bounded: {oview.result.bounded}; last-revolution hole: {m['lobes']} lobes, out of round "
-      f"{m['ron_mz'] * 1e6:.4f} um (minimum zone), centre offset {m['offset'] * 1e6:.4f} um")
+print(
+    f"bounded: {oview.result.bounded}; last-revolution hole: {m['lobes']} lobes, out of round "
+    f"{m['ron_mz'] * 1e6:.4f} um (minimum zone), centre offset {m['offset'] * 1e6:.4f} um"
+)
 fig, axes = plt.subplots(1, 2, figsize=(9.6, 3.6))
 explore.draw_orbit(oview, axes)
 fig.tight_layout()
