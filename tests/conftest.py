@@ -7,6 +7,7 @@ hand without them, those tests are skipped with a message saying so.
 """
 
 import hashlib
+import shutil
 import json
 import os
 from concurrent.futures import ThreadPoolExecutor
@@ -38,6 +39,18 @@ def results():
 
 
 ROOT = Path(__file__).resolve().parent.parent
+#: Debian's headless chromium for the browser tests (gallery, docs site); .ci/run installs it
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+#: flags for a root, offline machine (no sandbox, no background network)
+CHROMIUM_FLAGS = [
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+]
 
 
 def execute(stem, out_dir, **parameters):

@@ -17,7 +17,6 @@ import functools
 import html.parser
 import http.server
 import os
-import shutil
 import sys
 import threading
 import urllib.parse
@@ -25,20 +24,11 @@ from pathlib import Path
 
 import pytest
 
+from conftest import CHROMIUM, CHROMIUM_FLAGS
+
 ROOT = Path(__file__).resolve().parent.parent
 HTML = ROOT / "build" / "docs" / "html"
 REQUIRE = bool(os.environ.get("DRILLCORE_REQUIRE_RESULTS"))
-CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
-CHROMIUM_FLAGS = [
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-]
-
 sys.path.insert(0, str(ROOT / "tools"))
 import docs as docs_tool  # noqa: E402
 

@@ -9,28 +9,19 @@ makes every <img> eager and waits for it; the page marks a failed image on its e
 
 import html.parser
 import os
-import shutil
 import sys
 from pathlib import Path
 
 import pytest
 
+from conftest import CHROMIUM
+from conftest import CHROMIUM_FLAGS as _FLAGS
 from drillcore import catalogue, report
+
+CHROMIUM_FLAGS = ["--headless", *_FLAGS]
 
 ROOT = Path(__file__).resolve().parent.parent
 REQUIRE = bool(os.environ.get("DRILLCORE_REQUIRE_RESULTS"))
-CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
-CHROMIUM_FLAGS = [
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-]
-
 sys.path.insert(0, str(ROOT / "tools"))
 import gallery  # noqa: E402
 
