@@ -72,9 +72,9 @@ from scipy.integrate import solve_bvp, solve_ivp
 from scipy.linalg import cholesky, eigh, solve_triangular
 from scipy.optimize import brentq
 
-from .params import Drill, require_finite, require_int, require_nonnegative, require_positive
-from .section import Izz_along, dIzz_dx, orientation
 from .numerics import gauss_legendre
+from .params import Drill, require_choice, require_finite, require_int, require_nonnegative, require_positive
+from .section import Izz_along, dIzz_dx, orientation
 from .static import panel_count
 
 __all__ = [
@@ -692,11 +692,6 @@ def printed_eq39_resonances(
     return np.array([brentq(d1, f[i], f[i + 1], xtol=1e-10, rtol=1e-13) for i in idx])
 
 
-def _check_method(method):
-    if method not in RESPONSE_METHODS:
-        raise ValueError(f"method must be one of {RESPONSE_METHODS}, got {method!r}")
-
-
 def harmonic_tip_response(
     drill: Drill, mass_per_length, freq_Hz, phase=0.0, force=1.0, method: str = "shooting"
 ) -> np.ndarray:
@@ -711,7 +706,7 @@ def harmonic_tip_response(
     m = require_positive("mass_per_length", mass_per_length)
     phase = require_finite("phase", phase)
     force = require_finite("force", force)
-    _check_method(method)
+    require_choice("method", method, RESPONSE_METHODS)
     f = _freqs(freq_Hz)
     if method == "bvp":
         return np.array([_eq39_bvp(drill, m, fk, phase, force) for fk in f])
@@ -728,7 +723,7 @@ def harmonic_response(
     phase = require_finite("phase", phase)
     force = require_finite("force", force)
     n = require_int("n", n, minimum=2)
-    _check_method(method)
+    require_choice("method", method, RESPONSE_METHODS)
     f = _freqs(freq_Hz)
     if f.size != 1:
         raise ValueError(f"freq_Hz must be a single frequency here, got {f.size}")

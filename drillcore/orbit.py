@@ -68,9 +68,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.integrate import solve_ivp
-from .numerics import dop853 as _dop
 from scipy.optimize import brentq, linprog
 
+from .modal import first_natural_frequency_rad_s
+from .numerics import dop853 as _dop
 from .params import (
     MM,
     STEEL_DENSITY,
@@ -299,20 +300,11 @@ def equivalent_stiffness(Kd: float, Kw: float) -> float:
 def natural_frequency(drill: Drill | None = None, density: float = STEEL_DENSITY, phase: float = 0.0) -> float:
     """omega_n [rad/s]: the first bending natural frequency of chapter 3 (section 4.5.4).
 
-    Computed by :func:`drillcore.modal.natural_frequencies` for the drill with the
-    mass per length of its D x b strip at ``density``.
+    :func:`drillcore.modal.first_natural_frequency_rad_s` for the drill with the mass per length of its
+    D x b strip at ``density``.
     """
     drill = drill or Drill()
-    try:
-        from . import modal
-
-        f1 = modal.natural_frequencies(drill, drill.mass_per_length(density), 1, phase)[0]
-    except (ImportError, AttributeError) as e:  # chapter 3 not available
-        raise RuntimeError(
-            "omega_n comes from chapter 3: drillcore.modal.natural_frequencies(drill, "
-            f"mass_per_length, n_modes, phase) is needed ({e})"
-        ) from e
-    return 2.0 * math.pi * float(f1)
+    return first_natural_frequency_rad_s(drill, drill.mass_per_length(density), phase)
 
 
 @dataclass(frozen=True)

@@ -23,6 +23,7 @@ __all__ = [
     "require_finite",
     "require_positive",
     "require_nonnegative",
+    "require_choice",
     "require_int",
     "Drill",
     "THESIS_DRILL",
@@ -87,6 +88,15 @@ def require_nonnegative(name: str, value) -> float:
     if v < 0:
         raise ValueError(f"{name} must be >= 0, got {value!r}")
     return v
+
+
+def require_choice(name: str, value, allowed):
+    """Return ``value`` if it is one of ``allowed``, or raise ``ValueError`` naming ``name`` and the choices."""
+    if isinstance(value, str) and value in allowed:
+        return value
+    if not isinstance(value, str) and any(value is a or (type(value) is type(a) and value == a) for a in allowed):
+        return value
+    raise ValueError(f"{name} must be one of {tuple(allowed)}, got {value!r}")
 
 
 def require_int(name: str, value, minimum: int = 1) -> int:

@@ -35,7 +35,7 @@ from scipy.integrate import solve_bvp
 from scipy.optimize import minimize_scalar
 
 from .numerics import GL_ORDER, gauss_legendre
-from .params import Drill, require_finite, require_int, require_positive
+from .params import Drill, require_choice, require_finite, require_int, require_positive
 from .section import Izz_along, singularity_distance
 
 __all__ = [
@@ -93,11 +93,6 @@ def uniform_cantilever_curve(force, x, length, E, I):
     return -force * x**2 * (3.0 * length - x) / (6.0 * E * I)
 
 
-def _check_method(method):
-    if method not in METHODS:
-        raise ValueError(f"method must be one of {METHODS}, got {method!r}")
-
-
 def panel_count(drill: Drill, a: float, b: float) -> int:
     """Gauss-Legendre panels for [a, b]: none longer than the analytic strip width of 1/I_zz(x)
     (:func:`drillcore.section.singularity_distance`, twice it) nor than an eighth of the pitch."""
@@ -128,7 +123,7 @@ def tip_deflection(drill: Drill, phase=0.0, force=1.0, method="quad") -> float:
     """
     phase = require_finite("phase", phase)
     force = require_finite("force", force)
-    _check_method(method)
+    require_choice("method", method, METHODS)
     if method == "bvp":
         return tip_deflection_bvp(drill, phase, force)
     return tip_deflection_quadrature(drill, phase, force)
@@ -222,7 +217,7 @@ def deflection_curve(drill: Drill, phase=0.0, force=1.0, n=401, method="quad") -
     phase = require_finite("phase", phase)
     force = require_finite("force", force)
     n = require_int("n", n, minimum=2)
-    _check_method(method)
+    require_choice("method", method, METHODS)
     L = drill.length
     xs = np.linspace(0.0, L, n)
     kappa = curvature(drill, xs, phase, force)

@@ -59,6 +59,7 @@ from .params import (
     STEEL_DENSITY,
     THESIS_DRILL,
     Drill,
+    require_choice,
     require_finite,
     require_int,
     require_nonnegative,
@@ -487,11 +488,6 @@ def drilling_torque_catalogue(diameter: float, feed: float, material_constant: f
 MODELS = ("linear", "bilinear", "half-sine")
 
 
-def _check_model(model):
-    if model not in MODELS:
-        raise ValueError(f"model must be one of {MODELS}, got {model!r}")
-
-
 def _high_half(t, omega):
     """True where the spindle phase omega t (mod 2 pi) lies in (pi, 2 pi] (phase 0 counts as 2 pi)."""
     ph = np.mod(omega * np.asarray(t, dtype=float), 2.0 * np.pi)
@@ -510,7 +506,7 @@ def system_stiffness(t, omega, kt, kc, model, as_printed: bool = False):
 
     ``t`` [s] may be an array; ``omega`` [rad/s] is the spindle speed.
     """
-    _check_model(model)
+    require_choice("model", model, MODELS)
     omega = require_positive("omega", omega)
     kt = require_positive("kt", kt)
     kc = require_nonnegative("kc", kc)
@@ -588,7 +584,7 @@ def quasi_static_peak_suppression(lam, kt, kc, model="half-sine", engage="phase"
     where K_c (a step, or a half sine K_c |cos wt|) then acts; evaluated on ``n_phase``
     phases. Independent of T.
     """
-    _check_model(model)
+    require_choice("model", model, MODELS)
     if engage not in ENGAGEMENT_READINGS:
         raise ValueError(f"engage must be one of {ENGAGEMENT_READINGS}, got {engage!r}")
     lam = require_nonnegative("lam", lam)
@@ -639,7 +635,7 @@ class TorsionResult:
 
 
 def _validate_common(t_end, mean_torque, lam, omega, kt, kc, J, C, model, n_out):
-    _check_model(model)
+    require_choice("model", model, MODELS)
     return (
         require_positive("t_end", t_end),
         require_finite("mean_torque", mean_torque),

@@ -75,9 +75,10 @@ from scipy.linalg import eigh
 from scipy.optimize import brentq
 from scipy.sparse.linalg import eigsh, splu
 
-from .params import Drill, require_finite, require_int, require_nonnegative, require_positive
-from .section import inertia_tensor_along, singularity_distance
+from .modal import cantilever_beta_L
 from .numerics import gauss_legendre
+from .params import Drill, require_choice, require_finite, require_int, require_nonnegative, require_positive
+from .section import inertia_tensor_along, singularity_distance
 from .static import characteristic_phase, panel_count
 
 __all__ = [
@@ -130,12 +131,6 @@ def _check_bool(name, value):
     if not isinstance(value, (bool, np.bool_)):
         raise ValueError(f"{name} must be True or False, got {value!r}")
     return bool(value)
-
-
-def _check_choice(name, value, allowed):
-    if value not in allowed:
-        raise ValueError(f"{name} must be one of {allowed}, got {value!r}")
-    return value
 
 
 # --- the section tensor in the load frame ---------------------------------------------
@@ -210,7 +205,7 @@ def tip_displacement(drill: Drill, phase=0.0, force=1.0, load_angle=0.0, couplin
         the closed form (coupled model only).
     """
     phase, force, load_angle, coupling = _static_args(drill, phase, force, load_angle, coupling)
-    _check_choice("method", method, STATIC_METHODS)
+    require_choice("method", method, STATIC_METHODS)
     rel = phase - load_angle
     if method == "bvp":
         return force * _solve_bvp_unit(drill, rel, coupling).sol(1.0)[:2] * _bvp_scale(drill)
@@ -264,7 +259,7 @@ def compliance_matrix(drill: Drill, phase=0.0, method="quad") -> np.ndarray:
     """
     _check_drill(drill)
     phase = require_finite("phase", phase)
-    _check_choice("method", method, ("quad", "closed"))
+    require_choice("method", method, ("quad", "closed"))
     L, E = drill.length, drill.E
     if method == "quad":
         x, w = gauss_legendre(0.0, L, panel_count(drill, 0.0, L))
@@ -372,7 +367,7 @@ def deflection_curve(
     """
     phase, force, load_angle, coupling = _static_args(drill, phase, force, load_angle, coupling)
     n = require_int("n", n, minimum=2)
-    _check_choice("method", method, ("quad", "bvp"))
+    require_choice("method", method, ("quad", "bvp"))
     L = drill.length
     xs = np.linspace(0.0, L, n)
     kappa = curvature(drill, xs, phase, force, load_angle, coupling)
@@ -416,7 +411,7 @@ def lateral_stiffness(drill: Drill, phase=0.0, coupling=True, definition="along"
     load's direction; the work-conjugate stiffness); ``"magnitude"``: F / |u|
     with the cross-plane component included.
     """
-    _check_choice("definition", definition, ("along", "magnitude"))
+    require_choice("definition", definition, ("along", "magnitude"))
     u = tip_displacement(drill, phase, 1.0, 0.0, coupling)
     return float(1.0 / (abs(u[0]) if definition == "along" else np.hypot(*u)))
 
@@ -680,7 +675,7 @@ def natural_frequencies(
         free-end conditions swept in frequency (no discretisation in x at all).
     """
     mass_per_length, n_modes, phase, coupling = _modal_args(drill, mass_per_length, n_modes, phase, coupling)
-    _check_choice("method", method, MODAL_METHODS)
+    require_choice("method", method, MODAL_METHODS)
     if method == "shooting":
         lam = shooting_eigenvalues(drill, n_modes, phase, coupling)
     elif method == "ritz":
@@ -865,10 +860,6 @@ def shooting_eigenvalues(drill: Drill, n_modes=4, phase=0.0, coupling=True, step
 
 
 def uniform_cantilever_roots(n: int) -> np.ndarray:
-    """beta_n L of the uniform clamped-free beam: roots of 1 + cos(b) cosh(b) = 0 (1.87510407, 4.69409113, ...)."""
-    n = require_int("n", n, minimum=1)
-    out = []
-    for k in range(1, n + 1):
-        g = (2 * k - 1) * math.pi / 2
-        out.append(brentq(lambda b: math.cos(b) + 1.0 / math.cosh(b), g - 1.0, g + 1.0, xtol=1e-15))
-    return np.array(out)
+    """beta_n L of the uniform clamped-free beam, roots of 1 + cos(b) cosh(b) = 0 (1.87510407, 4.69409113, ...):
+    :func:`drillcore.modal.cantilever_beta_L`, under the name this module has always given it."""
+    return cantilever_beta_L(require_int("n", n, minimum=1))
