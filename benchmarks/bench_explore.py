@@ -13,12 +13,11 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from _timing import best_of  # noqa: E402  (benchmarks/ is on sys.path when run as a script)
 
 from drillcore import Drill, explore  # noqa: E402
 from drillcore.orbit import OrbitParams  # noqa: E402
 from drillcore.params import MM  # noqa: E402
-
-from _timing import best_of  # noqa: E402  (benchmarks/ is on sys.path when run as a script)
 
 GOAL_S = 0.3
 

@@ -9,11 +9,10 @@ setting is printed.
 import os
 
 import numpy as np
+from _timing import best_of  # noqa: E402  (benchmarks/ is on sys.path when run as a script)
 
 from drillcore import Drill, modal
 from drillcore.params import MM
-
-from _timing import best_of  # noqa: E402  (benchmarks/ is on sys.path when run as a script)
 
 
 def main():

@@ -12,11 +12,10 @@ inside the right-hand side), which is how solve_ivp would be used on them.
 """
 
 import numpy as np
+from _timing import fastest_of  # noqa: E402  (benchmarks/ is on sys.path when run as a script)
 from scipy.integrate import solve_ivp
 
 from drillcore.orbit import OrbitParams, compiled_available, rhs_4_40, simulate, simulate_reference
-
-from _timing import fastest_of  # noqa: E402  (benchmarks/ is on sys.path when run as a script)
 
 TARGET = 1e-6
 LADDER = [10.0 ** (-k / 2) for k in range(10, 27)]  # 1e-5 ... 1e-13 in half decades

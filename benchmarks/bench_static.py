@@ -6,10 +6,9 @@ Errors are relative to the quadrature at 8x the default panels and order 32.
 """
 
 import numpy as np
+from _timing import best_of  # noqa: E402  (benchmarks/ is on sys.path when run as a script)
 
 from drillcore import Drill, static
-
-from _timing import best_of  # noqa: E402  (benchmarks/ is on sys.path when run as a script)
 
 
 def main():

@@ -7,11 +7,10 @@ and prints a small table."""
 import math
 
 import numpy as np
+from _timing import fastest_of  # noqa: E402  (benchmarks/ is on sys.path when run as a script)
 
 from drillcore import torsion
 from drillcore.params import rpm_to_rad_s
-
-from _timing import fastest_of  # noqa: E402  (benchmarks/ is on sys.path when run as a script)
 
 W = float(rpm_to_rad_s(100.0))
 KT, KC, T = torsion.measured_kt(), 100.0, 9.55

@@ -6,11 +6,10 @@ Legendre-Ritz route with 60 terms for frequencies), so speed and accuracy are re
 """
 
 import numpy as np
+from _timing import best_of  # noqa: E402  (benchmarks/ is on sys.path when run as a script)
 
 from drillcore import Drill
 from drillcore import twisted as tw
-
-from _timing import best_of  # noqa: E402  (benchmarks/ is on sys.path when run as a script)
 
 
 def main():

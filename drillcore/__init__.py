@@ -19,7 +19,7 @@ Subjected to Cutting Loads", one module per physical model, in SI units.
 
 from importlib import import_module
 
-from .params import Drill, THESIS_DRILL  # noqa: F401
+from .params import THESIS_DRILL, Drill  # noqa: F401
 
 __version__ = "0.1.0"
 

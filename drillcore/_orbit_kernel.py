@@ -11,6 +11,7 @@ tests/test_orbit.py requires the two to agree to rounding.
 from __future__ import annotations
 
 import numpy as np
+
 from .numerics import dop853 as _dop
 
 try:  # pragma: no cover - the except branch runs only where numba cannot be imported

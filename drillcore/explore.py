@@ -24,8 +24,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from . import orbit, plotting, static
-from .params import MM, Drill
 from .orbit import OrbitParams
+from .params import MM, Drill
 
 __all__ = [
     "DrillView",

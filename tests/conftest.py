@@ -7,9 +7,9 @@ hand without them, those tests are skipped with a message saying so.
 """
 
 import hashlib
-import shutil
 import json
 import os
+import shutil
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 

@@ -23,7 +23,6 @@ import urllib.parse
 from pathlib import Path
 
 import pytest
-
 from conftest import CHROMIUM, CHROMIUM_FLAGS
 
 ROOT = Path(__file__).resolve().parent.parent

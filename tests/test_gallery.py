@@ -13,9 +13,9 @@ import sys
 from pathlib import Path
 
 import pytest
-
 from conftest import CHROMIUM
 from conftest import CHROMIUM_FLAGS as _FLAGS
+
 from drillcore import catalogue, report
 
 CHROMIUM_FLAGS = ["--headless", *_FLAGS]

@@ -4,8 +4,8 @@ import math
 
 import numpy as np
 import pytest
-
 from conftest import chapter_ids
+
 from drillcore import Drill, modal, static
 from drillcore.params import MM
 

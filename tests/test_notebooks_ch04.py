@@ -3,8 +3,8 @@
 import math
 
 import pytest
-
 from conftest import OWN_DRILL, chapter_ids
+
 from drillcore import orbit, runs, torsion
 from drillcore.orbit import OrbitParams
 from drillcore.params import Drill

@@ -4,9 +4,9 @@ import math
 
 import numpy as np
 import pytest
-
 from conftest import OWN_DRILL as DRILL10  # the 10 mm drill of issue 10
 from conftest import chapter_ids
+
 from drillcore import Drill, orbit, runs, torsion
 
 CH5 = "ch05_torsion_tests"

@@ -11,8 +11,8 @@ parameter as it was typed.
 import ast
 
 import pytest
-
 from conftest import OWN_DRILL, ROOT, thesis_outputs
+
 from drillcore import runs
 
 

@@ -5,9 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from drillcore.numerics import gauss_legendre
-
 from drillcore import Drill, static, thesis
+from drillcore.numerics import gauss_legendre
 from drillcore.params import MM
 
 D = Drill()
@@ -158,6 +157,7 @@ def test_eq217_G_and_its_sign():
     # independent route for the printed equation: integrate y3 = -(F/E)[G (L-x) sin 2bx - I]/I^2 (load down)
     # as an initial-value problem, shooting on y''(0) so that y''(L) = 0 (the problem is linear)
     from scipy.integrate import solve_ivp
+
     from drillcore.section import Izz_along
 
     G, L, E = static.eq217_G(D), D.length, D.E

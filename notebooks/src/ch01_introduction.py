@@ -39,8 +39,8 @@ import math
 
 import matplotlib
 import matplotlib.patches as mpatches
-from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 import numpy as np
+from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from drillcore import plotting, report, section
 from drillcore.params import MM, section_inertias, to_deg
