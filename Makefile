@@ -13,7 +13,7 @@ export MKL_NUM_THREADS := 1
 
 NBVAL  := --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg
 
-.PHONY: help venv figures notebooks report test unit nbval bench lab docs clean
+.PHONY: help venv figures notebooks report test unit nbval bench lab docs maps clean
 
 help:           ## list the targets
 	@grep -E '^[a-z]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/:.*## /\t/' | expand -t 12
@@ -51,6 +51,9 @@ unit: $(STAMP)  ## unit tests of drillcore only (fast; tests needing `make figur
 
 bench: $(STAMP)  ## benchmarks (timings live here, never in tests)
 	@for b in benchmarks/bench_*.py; do echo "== $$b"; $(PY) $$b || exit 1; done
+
+maps: $(STAMP)  ## full-resolution regime maps (drillcore.regimes) cached in build/maps/*.zarr; resumes if interrupted; ch09 uses them
+	$(PY) tools/maps.py
 
 docs: $(STAMP)  ## the documentation site build/docs/html/ from the committed notebooks, nothing re-executed (after `make figures`, for the gallery's images)
 	$(PY) tools/docs.py

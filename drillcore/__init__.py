@@ -8,6 +8,7 @@ Subjected to Cutting Loads", one module per physical model, in SI units.
     torsion   torsional stiffness data and vibration, coupling (ch. 5, 6)
     twisted   the coupled two-plane model of the pre-twisted drill (beyond the thesis)
     fluted    the real two-flute section by finite elements, K_t predicted (beyond the thesis)
+    regimes   every orbit classified, swept over parameter grids, boundaries located (beyond the thesis)
     explore   the explorer's views and sliders (notebooks/explore.ipynb)
     numerics  shared numerics: Gauss-Legendre quadrature, the DOP853 table
     params    the Drill, units and validation
@@ -31,6 +32,7 @@ _SUBMODULES = (
     "torsion",
     "twisted",
     "fluted",
+    "regimes",
     "explore",
     "numerics",
     "params",

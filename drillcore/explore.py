@@ -7,7 +7,8 @@ ipywidgets front end that calls it on every slider change:
   and the deflection curve of a drill of given pitch, phase and length;
 * :func:`orbit_view` -- the chapter-4 orbit in its hole (eqs 4.40/4.41, :func:`drillcore.orbit.simulate`)
   at a speed, force, modulation and clearance: trajectory, hole profile of the last revolution and its
-  metrics (:func:`drillcore.orbit.hole_metrics`).
+  metrics (:func:`drillcore.orbit.hole_metrics`), and its steady-state regime
+  (:func:`drillcore.regimes.classify`).
 
 :func:`drill_explorer` and :func:`orbit_explorer` wrap them in sliders (thesis units) that redraw one
 figure in place. Run headless (papermill), a notebook shows the default state only: the views draw
@@ -23,7 +24,7 @@ from dataclasses import dataclass
 import matplotlib.pyplot as plt
 import numpy as np
 
-from . import orbit, plotting, static
+from . import orbit, plotting, regimes, static
 from .orbit import OrbitParams
 from .params import MM, Drill
 
@@ -83,13 +84,15 @@ def draw_drill(view: DrillView, ax) -> None:
 @dataclass(frozen=True)
 class OrbitView:
     """What :func:`orbit_view` computed: the orbit, the hole of its last revolution (None when the
-    orbit left the hole first) and that hole's metrics (lengths in m)."""
+    orbit left the hole first), that hole's metrics (lengths in m) and the steady state's regime
+    (:func:`drillcore.regimes.classify`: contact, lobes, whirl, period)."""
 
     params: OrbitParams
     result: orbit.OrbitResult
     radius: float
     profile: orbit.HoleProfile | None
     metrics: dict | None
+    regime: regimes.Regime
 
 
 def orbit_view(params: OrbitParams, radius: float = 6.5e-3) -> OrbitView:
@@ -104,7 +107,7 @@ def orbit_view(params: OrbitParams, radius: float = 6.5e-3) -> OrbitView:
         t1 = res.tau_stop
         profile = orbit.hole_profile(res, t1 - params.tau_per_rev, t1, radius=radius, n_theta=360)
         metrics = orbit.hole_metrics(profile)
-    return OrbitView(params, res, float(radius), profile, metrics)
+    return OrbitView(params, res, float(radius), profile, metrics, regimes.classify(params, radius=radius))
 
 
 def draw_orbit(view: OrbitView, axes) -> None:
@@ -121,7 +124,8 @@ def draw_orbit(view: OrbitView, axes) -> None:
     ax.set_ylim(-lim, lim)
     ax.set_xlabel("x = X/delta")
     ax.set_ylabel("y = Y/delta")
-    ax.set_title(p.label(), fontsize=8)
+    g = view.regime
+    ax.set_title(f"{p.label()}\nregime: {g.contact}, whirl {g.whirl}, period {g.period}", fontsize=8)
     axh.clear()
     if view.profile is None:
         why = (

@@ -101,6 +101,7 @@ __all__ = [
     "OrbitResult",
     "compiled_available",
     "simulate",
+    "OrbitIntegrator",
     "WHIRL_CONTACT_PERIODS",
     "unbounded_cause",
     "MAX_DEFAULT_N_OUT",
@@ -1001,6 +1002,72 @@ def rhs_4_40(params: OrbitParams, region: str = "heaviside"):
         return [vx, vy, fx - 2 * xi * vx - a * x - g * x + g * mu * y, fy - 2 * xi * vy - a * y - g * y - g * mu * x]
 
     return rhs
+
+
+class OrbitIntegrator:
+    """An orbit by :func:`simulate`'s algorithm (exact free flight, the compiled DOP853 contact kernel,
+    switches located) that can be continued: :meth:`advance` to a later tau returns the orbit so far.
+    One advance from 0 is simulate's orbit exactly; continuing only restarts the contact step-size
+    control. Used by :mod:`drillcore.regimes` to extend an orbit that has not settled instead of
+    recomputing it."""
+
+    def __init__(self, params: OrbitParams, tol: float, r_limit: float):
+        if not compiled_available():
+            raise RuntimeError("numba (a dependency of drillcore) cannot be imported: reinstall drillcore")
+        self.p, self.tol, self.r_limit = params, tol, r_limit
+        self.m = _Model(params)
+        self.t, self.z, self.v, self.in_contact, self.bounded = 0.0, 0j, 0j, False, True
+        self.free, self.chunks, self.events, self.counts = [], [], [], [0, 0]
+
+    def advance(self, tau_end: float) -> OrbitResult:
+        """Integrate on to ``tau_end`` (or until the orbit leaves the hole); the result has no output grid."""
+        m, t, z, v = self.m, self.t, self.z, self.v
+        while t < tau_end and self.bounded:
+            if len(self.events) > 2_000_000:
+                raise RuntimeError(f"more than 2e6 contact events before tau = {t:.6g} ({self.p.label()})")
+            if self.in_contact:
+                t, z, v, status = _contact_phase_compiled(
+                    m, t, z, v, tau_end, self.tol, self.r_limit, self.chunks, self.counts
+                )
+                if status == "unbounded":
+                    self.bounded = False
+                elif status == "exit":
+                    z = z / abs(z)
+                    self.events.append(t)
+                    self.in_contact = False
+                continue
+            c1, c2 = m.free_coeffs(t, z, v)
+            te = m.find_contact(t, tau_end, c1, c2)
+            t_next = tau_end if te is None else te
+            self.free.append(_Free(t, t_next, c1, c2))
+            z, v = m.free_scalar(t_next, t, c1, c2)
+            t = t_next
+            if te is not None:
+                z = z / abs(z)  # exactly on the wall
+                self.events.append(te)
+                self.in_contact = True
+        self.t, self.z, self.v = t, z, v
+        return self.result()
+
+    def result(self) -> OrbitResult:
+        e = np.empty(0)
+        return OrbitResult(
+            params=self.p,
+            tau=e,
+            x=e,
+            y=e,
+            vx=e,
+            vy=e,
+            bounded=self.bounded,
+            tau_end=self.t,
+            tau_stop=self.t,
+            events=np.array(self.events),
+            n_steps=self.counts[0],
+            n_rejected=self.counts[1],
+            tol=self.tol,
+            _free=list(self.free),
+            _steps=_pack_chunks(self.chunks),
+        )
 
 
 def simulate_reference(

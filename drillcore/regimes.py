@@ -21,13 +21,13 @@ p = q / gcd(q, 3) forcing periods (revolutions): q = 1 is the 3-fold symmetric p
 three-lobed hole), q = 3 an asymmetric period-1 orbit, q = 2 period 2. Sampling every third of a
 revolution lets a slow orbit (100 rpm: T = 1200 tau) be checked within the one revolution its hole needs.
 """
+
 from __future__ import annotations
 
 import dataclasses
 import math
 import os
 import time
-import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -36,24 +36,54 @@ from . import orbit
 from .orbit import OrbitParams
 from .params import require_int, require_positive
 
-__all__ = ["Regime", "classify", "sweep", "open_store", "CONTACT_CLASSES", "WHIRL_CLASSES", "PARAM_UNITS",
-           "SETTLE_TOL", "PERIOD_TOL", "SENSITIVE_TOL", "MAP_TOL", "THESIS_LIP_RADIUS", "DEFAULT_CHUNK"]
+__all__ = [
+    "Regime",
+    "classify",
+    "sweep",
+    "open_store",
+    "settle_span",
+    "stiffness_base",
+    "standard_maps",
+    "THESIS_CASES",
+    "CONTACT_CLASSES",
+    "WHIRL_CLASSES",
+    "PARAM_UNITS",
+    "SETTLE_TOL",
+    "PERIOD_TOL",
+    "SENSITIVE_TOL",
+    "ROUND_FACTOR",
+    "MAP_TOL",
+    "THESIS_LIP_RADIUS",
+    "DEFAULT_CHUNK",
+]
 
+TABLE_4_1 = OrbitParams()  #: the thesis's Table 4.1 parameters (lambda = 1, F = 0.2 N, 100 rpm): sweep's default base
 CONTACT_CLASSES = ("free", "intermittent", "continuous", "unbounded", "failed")
-WHIRL_CLASSES = ("forward", "backward", "none", "")      # "" only for a failed orbit
+WHIRL_CLASSES = ("forward", "backward", "none", "")  # "" only for a failed orbit
 
 #: units of the OrbitParams fields (SI; non-dimensional ones "1")
-PARAM_UNITS = {"xi": "1", "alpha": "1", "k": "N/m", "delta": "m", "lam": "1", "mu": "1", "omega_n": "rad/s",
-               "rpm": "rev/min", "force": "N", "phi": "rad"}
+PARAM_UNITS = {
+    "xi": "1",
+    "alpha": "1",
+    "k": "N/m",
+    "delta": "m",
+    "lam": "1",
+    "mu": "1",
+    "omega_n": "rad/s",
+    "rpm": "rev/min",
+    "force": "N",
+    "phi": "rad",
+}
 
-SETTLE_TOL = 1e-5      #: settle until the linear transient e^{-xi tau} has decayed below this (relative)
-PERIOD_TOL = 1e-4      #: Poincare points repeat when |dz| and |dz'|/w_c are below this [clearances]
-SENSITIVE_TOL = 1e-6   #: the tol/10 orbit departs by more than this [clearances]: tolerance-sensitive (ch04)
-MAP_TOL = 1e-9         #: local error tolerance of the contact steps in maps (ch04 figures: 1e-11)
-MAX_PERIOD = 4         #: longest period (revolutions) looked for
-MAX_TAU = 4000.0       #: longest span simulated for one orbit [tau]
-THESIS_LIP_RADIUS = 6.5e-3   #: D/2 of the thesis's 13 mm drill, whose Table 4.1 parameters OrbitParams defaults to
-DEFAULT_CHUNK = 40     #: orbits per task
+SETTLE_TOL = 1e-5  #: settle until the linear transient e^{-xi tau} has decayed below this (relative)
+PERIOD_TOL = 1e-4  #: Poincare points repeat when |dz| and |dz'|/w_c are below this [clearances]
+SENSITIVE_TOL = 1e-6  #: the tol/10 orbit departs by more than this [clearances]: tolerance-sensitive (ch04)
+ROUND_FACTOR = 2.0  #: a hole whose lobe amplitude is below ROUND_FACTOR * settle_tol * delta is round (lobes 0)
+MAP_TOL = 1e-9  #: local error tolerance of the contact steps in maps (ch04 figures: 1e-11)
+MAX_PERIOD = 4  #: longest period (revolutions) looked for
+MAX_TAU = 4000.0  #: longest span simulated for one orbit [tau]
+THESIS_LIP_RADIUS = 6.5e-3  #: D/2 of the thesis's 13 mm drill, whose Table 4.1 parameters OrbitParams defaults to
+DEFAULT_CHUNK = 40  #: orbits per task
 
 
 # --- one orbit ----------------------------------------------------------------------------------------
@@ -64,7 +94,9 @@ class Regime:
     contact : 'free' (no wall contact over the measured span), 'intermittent', 'continuous' (in contact over
         the whole measured span), 'unbounded' (r exceeded ``r_limit``: :func:`drillcore.orbit.unbounded_cause`
         in ``message``) or 'failed' (the orbit raised; the error in ``message``).
-    lobes : dominant harmonic n >= 2 of the hole cut over the measured span (0: a round hole, -1: none).
+    lobes : dominant harmonic n >= 2 of the hole cut over the measured span; 0: a round hole (that harmonic's
+        amplitude below ``ROUND_FACTOR`` settle_tol delta, 0.8 nm at Table 4.1: what the settle criterion resolves);
+        -1: no hole (unbounded or failed).
     out_of_roundness_m : minimum-zone width of that hole; centre_offset_m : its least-squares centre's
         distance from the spindle axis.
     whirl : sign of the dominant non-constant Fourier component of z = x + i y in the fixed frame against the
@@ -95,30 +127,65 @@ class Regime:
 
 
 FIELDS = tuple(f.name for f in dataclasses.fields(Regime))
-_DTYPES = {"contact": str, "lobes": np.int32, "out_of_roundness_m": np.float64, "centre_offset_m": np.float64,
-           "whirl": str, "frequency_ratio": np.float64, "period": np.int32, "sensitive": bool,
-           "settle_tau": np.float64, "measured_tau": np.float64, "contact_fraction": np.float64,
-           "max_r": np.float64, "message": str}
-_UNITS = {"out_of_roundness_m": "m", "centre_offset_m": "m", "frequency_ratio": "1", "settle_tau": "1 (tau)",
-          "measured_tau": "1 (tau)", "contact_fraction": "1", "max_r": "1 (clearances delta)", "lobes": "1",
-          "period": "revolutions"}
+_DTYPES = {
+    "contact": str,
+    "lobes": np.int32,
+    "out_of_roundness_m": np.float64,
+    "centre_offset_m": np.float64,
+    "whirl": str,
+    "frequency_ratio": np.float64,
+    "period": np.int32,
+    "sensitive": bool,
+    "settle_tau": np.float64,
+    "measured_tau": np.float64,
+    "contact_fraction": np.float64,
+    "max_r": np.float64,
+    "message": str,
+}
+_UNITS = {
+    "out_of_roundness_m": "m",
+    "centre_offset_m": "m",
+    "frequency_ratio": "1",
+    "settle_tau": "1 (tau)",
+    "measured_tau": "1 (tau)",
+    "contact_fraction": "1",
+    "max_r": "1 (clearances delta)",
+    "lobes": "1",
+    "period": "revolutions",
+}
 
 
 def _failed(message: str) -> Regime:
-    return Regime("failed", -1, math.nan, math.nan, "", math.nan, -1, False, math.nan, math.nan, math.nan,
-                  math.nan, message)
+    return Regime(
+        "failed", -1, math.nan, math.nan, "", math.nan, -1, False, math.nan, math.nan, math.nan, math.nan, message
+    )
 
 
-def _options(radius=THESIS_LIP_RADIUS, lip_angle=orbit.LIP_ANGLE, tol=MAP_TOL, settle_tol=SETTLE_TOL,
-             period_tol=PERIOD_TOL, max_period=MAX_PERIOD, max_tau=MAX_TAU, n_theta=360, sensitivity=True,
-             r_limit=50.0) -> dict:
+def _options(
+    radius=THESIS_LIP_RADIUS,
+    lip_angle=orbit.LIP_ANGLE,
+    tol=MAP_TOL,
+    settle_tol=SETTLE_TOL,
+    period_tol=PERIOD_TOL,
+    max_period=MAX_PERIOD,
+    max_tau=MAX_TAU,
+    n_theta=360,
+    sensitivity=True,
+    r_limit=50.0,
+) -> dict:
     """The classification options, checked (ValueError naming the option)."""
-    out = {"radius": require_positive("radius", radius), "lip_angle": float(lip_angle),
-           "tol": require_positive("tol", tol), "settle_tol": require_positive("settle_tol", settle_tol),
-           "period_tol": require_positive("period_tol", period_tol),
-           "max_period": require_int("max_period", max_period), "max_tau": require_positive("max_tau", max_tau),
-           "n_theta": require_int("n_theta", n_theta, minimum=8), "sensitivity": bool(sensitivity),
-           "r_limit": require_positive("r_limit", r_limit)}
+    out = {
+        "radius": require_positive("radius", radius),
+        "lip_angle": float(lip_angle),
+        "tol": require_positive("tol", tol),
+        "settle_tol": require_positive("settle_tol", settle_tol),
+        "period_tol": require_positive("period_tol", period_tol),
+        "max_period": require_int("max_period", max_period),
+        "max_tau": require_positive("max_tau", max_tau),
+        "n_theta": require_int("n_theta", n_theta, minimum=8),
+        "sensitivity": bool(sensitivity),
+        "r_limit": require_positive("r_limit", r_limit),
+    }
     if not out["settle_tol"] < 1:
         raise ValueError(f"settle_tol must be < 1, got {settle_tol!r}")
     if not 1e-14 <= out["tol"] <= 1e-3:
@@ -131,55 +198,6 @@ def settle_span(params: OrbitParams, settle_tol: float = SETTLE_TOL) -> float:
     transient has decayed below ``settle_tol`` of its start (both regions of eqs 4.40/4.41 damp at the rate xi:
     eigenvalues -xi +- i sqrt(a - xi^2) free, -xi +- i sqrt(a + b - xi^2) in contact)."""
     return math.log(1.0 / settle_tol) / params.xi
-
-
-class _Orbit:
-    """An orbit by :func:`drillcore.orbit.simulate`'s algorithm (exact free flight, the compiled DOP853
-    contact kernel, switches located) that can be continued: :meth:`advance` to a later tau. One advance
-    from 0 is simulate's orbit exactly; continuing only restarts the contact step-size control."""
-
-    def __init__(self, params: OrbitParams, tol: float, r_limit: float):
-        if not orbit.compiled_available():
-            raise RuntimeError("numba (a dependency of drillcore) cannot be imported: reinstall drillcore")
-        self.p, self.tol, self.r_limit = params, tol, r_limit
-        self.m = orbit._Model(params)
-        self.t, self.z, self.v, self.in_contact, self.bounded = 0.0, 0j, 0j, False, True
-        self.free, self.chunks, self.events, self.counts = [], [], [], [0, 0]
-
-    def advance(self, tau_end: float):
-        m, t, z, v = self.m, self.t, self.z, self.v
-        while t < tau_end and self.bounded:
-            if len(self.events) > 2_000_000:
-                raise RuntimeError(f"more than 2e6 contact events before tau = {t:.6g} ({self.p.label()})")
-            if self.in_contact:
-                t, z, v, status = orbit._contact_phase_compiled(m, t, z, v, tau_end, self.tol, self.r_limit,
-                                                                self.chunks, self.counts)
-                if status == "unbounded":
-                    self.bounded = False
-                elif status == "exit":
-                    z = z / abs(z)
-                    self.events.append(t)
-                    self.in_contact = False
-                continue
-            c1, c2 = m.free_coeffs(t, z, v)
-            te = m.find_contact(t, tau_end, c1, c2)
-            t_next = tau_end if te is None else te
-            self.free.append(orbit._Free(t, t_next, c1, c2))
-            z, v = m.free_scalar(t_next, t, c1, c2)
-            t = t_next
-            if te is not None:
-                z = z / abs(z)  # exactly on the wall
-                self.events.append(te)
-                self.in_contact = True
-        self.t, self.z, self.v = t, z, v
-        return self.result()
-
-    def result(self) -> orbit.OrbitResult:
-        e = np.empty(0)
-        return orbit.OrbitResult(params=self.p, tau=e, x=e, y=e, vx=e, vy=e, bounded=self.bounded, tau_end=self.t,
-                                 tau_stop=self.t, events=np.array(self.events), n_steps=self.counts[0],
-                                 n_rejected=self.counts[1], tol=self.tol, _free=list(self.free),
-                                 _steps=orbit._pack_chunks(self.chunks))
 
 
 def _poincare(res, t0: float, m: int, third: float, wc: float) -> np.ndarray:
@@ -263,18 +281,18 @@ def _classify(p: OrbitParams, o: dict) -> Regime:
     third = T / 3.0
     wc = math.sqrt(p.a + p.b)
     ts1 = settle_span(p, o["settle_tol"])
-    attempts = [(ts1, 3)]                 # one revolution after the settle span: lag 1 (symmetric period 1)
+    attempts = [(ts1, 3)]  # one revolution after the settle span: lag 1 (symmetric period 1)
     ts2 = max(2 * ts1, ts1 + T)
     if ts2 + 2 * T <= o["max_tau"]:
-        attempts.append((ts2, 6))         # settle doubled, two revolutions: lags up to 3 (asymmetric period 1)
+        attempts.append((ts2, 6))  # settle doubled, two revolutions: lags up to 3 (asymmetric period 1)
     ts3 = max(2 * ts2, ts2 + 2 * T)
     m3 = min(6 * o["max_period"], int(math.floor((o["max_tau"] - ts3) / third)))
     if m3 >= 12:
-        attempts.append((ts3, m3))        # settle doubled again, up to 2 max_period revolutions
-    orb = _Orbit(p, o["tol"], o["r_limit"])
+        attempts.append((ts3, m3))  # settle doubled again, up to 2 max_period revolutions
+    orb = orbit.OrbitIntegrator(p, o["tol"], o["r_limit"])
     for t0, m in attempts:
         orb.advance(t0)
-        start = (orb.t, orb.z, orb.v, orb.in_contact, orb.bounded)   # the state the window starts from
+        start = (orb.t, orb.z, orb.v, orb.in_contact, orb.bounded)  # the state the window starts from
         res = orb.advance(t0 + m * third)
         if not res.bounded:
             return _unbounded(p, res, t0)
@@ -285,7 +303,9 @@ def _classify(p: OrbitParams, o: dict) -> Regime:
     t1 = t0 + m * third
     sensitive = False
     if not q and o["sensitivity"]:
-        fine = _Orbit(p, o["tol"] / 10.0, o["r_limit"])   # the measured window again from its start, tol/10
+        fine = orbit.OrbitIntegrator(
+            p, o["tol"] / 10.0, o["r_limit"]
+        )  # the measured window again from its start, tol/10
         fine.t, fine.z, fine.v, fine.in_contact, fine.bounded = start
         fine.advance(t1)
         if not fine.bounded:
@@ -301,11 +321,25 @@ def _classify(p: OrbitParams, o: dict) -> Regime:
     span = period * T if period else (t1 - t0)
     tw = _samples(p, t1 - span, t1)
     whirl, ratio = _whirl(p, res.evaluate(tw)[0], tw[1] - tw[0])
-    hm = orbit.hole_metrics(orbit.hole_profile(res, t0, t1, n_theta=o["n_theta"], radius=o["radius"],
-                                               lip_angle=o["lip_angle"]))
-    lobes = hm["lobes"] if hm["lobe_amplitude"] > 1e-12 else 0
-    return Regime(contact, int(lobes), float(hm["ron_mz"]), float(hm["offset"]), whirl, float(ratio), int(period),
-                  sensitive, float(t0), float(t1 - t0), float(cf), max_r, "")
+    hm = orbit.hole_metrics(
+        orbit.hole_profile(res, t0, t1, n_theta=o["n_theta"], radius=o["radius"], lip_angle=o["lip_angle"])
+    )
+    lobes = hm["lobes"] if hm["lobe_amplitude"] > ROUND_FACTOR * o["settle_tol"] * p.delta else 0
+    return Regime(
+        contact,
+        int(lobes),
+        float(hm["ron_mz"]),
+        float(hm["offset"]),
+        whirl,
+        float(ratio),
+        int(period),
+        sensitive,
+        float(t0),
+        float(t1 - t0),
+        float(cf),
+        max_r,
+        "",
+    )
 
 
 def _unbounded(p: OrbitParams, res, settle: float) -> Regime:
@@ -315,8 +349,21 @@ def _unbounded(p: OrbitParams, res, settle: float) -> Regime:
     z, v = res.evaluate(t)
     w = float(np.mean((np.conj(z) * v).imag / np.maximum(np.abs(z) ** 2, 1e-300)))
     whirl = "none" if abs(w) < 1e-12 else ("forward" if w > 0 else "backward")
-    return Regime("unbounded", -1, math.nan, math.nan, whirl, abs(w) / p.rho, 0, False, float(min(settle, t1)),
-                  0.0, math.nan, math.nan, orbit.unbounded_cause(res) or "unbounded")
+    return Regime(
+        "unbounded",
+        -1,
+        math.nan,
+        math.nan,
+        whirl,
+        abs(w) / p.rho,
+        0,
+        False,
+        float(min(settle, t1)),
+        0.0,
+        math.nan,
+        math.nan,
+        orbit.unbounded_cause(res) or "unbounded",
+    )
 
 
 # --- chunks of orbits (what a worker runs) -----------------------------------------------------------
@@ -366,6 +413,7 @@ def _run_bisect(task):
 # --- backends ------------------------------------------------------------------------------------------
 def _mp_context():
     import multiprocessing as mp
+
     return mp.get_context("forkserver" if "forkserver" in mp.get_all_start_methods() else "spawn")
 
 
@@ -376,6 +424,7 @@ def _execute(fn, tasks, client, workers, on_done):
         return
     if client is not None:
         from distributed import as_completed
+
         futs = client.map(fn, list(tasks.values()), pure=False)
         index = {f.key: i for f, i in zip(futs, tasks)}
         for fut, result in as_completed(futs, with_results=True):
@@ -386,6 +435,7 @@ def _execute(fn, tasks, client, workers, on_done):
             on_done(i, fn(t))
         return
     from concurrent.futures import as_completed
+
     ex = _pool(workers)
     futs = {ex.submit(fn, t): i for i, t in tasks.items()}
     try:
@@ -400,14 +450,34 @@ def _execute(fn, tasks, client, workers, on_done):
 _POOLS: dict = {}
 
 
+def _watch_parent(pid: int):
+    """In a pool worker: exit when the sweeping process ``pid`` is gone (killed), instead of idling forever."""
+    import threading
+
+    def watch():
+        while True:
+            time.sleep(1.0)
+            try:
+                os.kill(pid, 0)
+            except ProcessLookupError:
+                os._exit(1)
+            except PermissionError:
+                pass
+
+    threading.Thread(target=watch, daemon=True).start()
+
+
 def _pool(workers: int):
     """The process pool of ``workers`` processes, started once and reused by later sweeps (the workers' imports
     and numba's kernel loading are paid once); shut down at exit or when it broke."""
     import atexit
     from concurrent.futures import ProcessPoolExecutor
+
     ex = _POOLS.get(workers)
     if ex is None or getattr(ex, "_broken", False) or getattr(ex, "_shutdown_thread", False):
-        ex = _POOLS[workers] = ProcessPoolExecutor(max_workers=workers, mp_context=_mp_context())
+        ex = _POOLS[workers] = ProcessPoolExecutor(
+            max_workers=workers, mp_context=_mp_context(), initializer=_watch_parent, initargs=(os.getpid(),)
+        )
         atexit.register(ex.shutdown, wait=True, cancel_futures=True)
     return ex
 
@@ -435,23 +505,26 @@ def _check_grid(grid, base: OrbitParams) -> dict:
         if not np.all(np.isfinite(a)):
             raise ValueError(f"grid axis {name!r} must hold finite numbers, got {values!r}")
         if a.size > 1 and not np.all(np.diff(a) > 0):
-            raise ValueError(f"grid axis {name!r} must be strictly increasing (boundaries are bisected between "
-                             f"neighbours), got {a.tolist()!r}")
+            raise ValueError(
+                f"grid axis {name!r} must be strictly increasing (boundaries are bisected between "
+                f"neighbours), got {a.tolist()!r}"
+            )
         for v in a:
             try:
                 base.replace(**{name: float(v)})
             except ValueError as e:
                 raise ValueError(f"grid axis {name!r}: value {v:g} is rejected by OrbitParams: {e}") from None
         out[name] = a
-    if "xi" in out or "alpha" in out:     # the one cross-field rule of OrbitParams: under-damped free drill
+    if "xi" in out or "alpha" in out:  # the one cross-field rule of OrbitParams: under-damped free drill
         for xi in out.get("xi", [base.xi]):
             for al in out.get("alpha", [base.alpha]):
                 try:
                     base.replace(xi=float(xi), alpha=float(al))
                 except ValueError as e:
                     ax = "xi" if "xi" in out else "alpha"
-                    raise ValueError(f"grid axis {ax!r}: xi = {xi:g} with alpha = {al:g} is rejected by "
-                                     f"OrbitParams: {e}") from None
+                    raise ValueError(
+                        f"grid axis {ax!r}: xi = {xi:g} with alpha = {al:g} is rejected by OrbitParams: {e}"
+                    ) from None
     return out
 
 
@@ -464,12 +537,19 @@ def _cell_values(grid: dict, start: int, stop: int) -> list:
 
 # --- the store -----------------------------------------------------------------------------------------
 def _describe(grid, base, chunk_size, o) -> dict:
-    return {"version": 1, "dims": list(grid), "grid": {k: [float(x) for x in v] for k, v in grid.items()},
-            "base": dataclasses.asdict(base), "chunk_size": int(chunk_size), "options": o}
+    return {
+        "version": 1,
+        "dims": list(grid),
+        "grid": {k: [float(x) for x in v] for k, v in grid.items()},
+        "base": dataclasses.asdict(base),
+        "chunk_size": int(chunk_size),
+        "options": o,
+    }
 
 
 def _open_store(store, desc, n):
     import zarr
+
     path = os.fspath(store)
     if os.path.exists(path):
         g = zarr.open_group(path, mode="r+")
@@ -478,8 +558,10 @@ def _open_store(store, desc, n):
             raise ValueError(f"store {path!r} exists but holds no drillcore regime sweep: give another path")
         if old != desc:
             diff = [k for k in desc if old.get(k) != desc[k]]
-            raise ValueError(f"store {path!r} holds a different sweep (its {', '.join(diff)} differ): give another "
-                             "store path, or delete it to start again")
+            raise ValueError(
+                f"store {path!r} holds a different sweep (its {', '.join(diff)} differ): give another "
+                "store path, or delete it to start again"
+            )
         return g
     g = zarr.open_group(path, mode="w")
     cs = desc["chunk_size"]
@@ -494,6 +576,7 @@ def _open_store(store, desc, n):
 
 def _dataset(grid, base, flat, boundaries, attrs):
     import xarray as xr
+
     dims = list(grid)
     shape = tuple(a.size for a in grid.values())
     coords = {k: (k, v, {"units": PARAM_UNITS[k]}) for k, v in grid.items()}
@@ -509,7 +592,8 @@ def _dataset(grid, base, flat, boundaries, attrs):
     if boundaries is not None:
         for k, v in boundaries.items():
             v = np.asarray(v)
-            v = v.astype("U") if v.dtype.kind in "OTU" else v      # zarr gives numpy StringDType back
+            if v.dtype.kind in "OTU":  # zarr gives numpy StringDType back
+                v = np.array([str(x) for x in v.tolist()], dtype="U") if v.size else np.empty(0, dtype="U1")
             data[f"boundary_{k}"] = ("boundary", v, {"units": PARAM_UNITS[k]} if k in PARAM_UNITS else {})
     return xr.Dataset(data, coords=coords, attrs=attrs)
 
@@ -518,6 +602,7 @@ def open_store(store):
     """The map (xarray.Dataset, as :func:`sweep` returns it) held by a complete ``store``; ValueError when the
     store is missing, incomplete or holds no boundaries yet (rerun its :func:`sweep` to finish it)."""
     import zarr
+
     path = os.fspath(store)
     if not os.path.exists(path):
         raise ValueError(f"no regime store at {path!r}: run its sweep first (make maps)")
@@ -534,8 +619,19 @@ def open_store(store):
 
 
 # --- the sweep -------------------------------------------------------------------------------------------
-def sweep(grid, base: OrbitParams = OrbitParams(), client=None, store=None, progress=True, *, workers=None,
-          chunk_size=None, boundaries=("contact",), boundary_steps=4, **options):
+def sweep(
+    grid,
+    base: OrbitParams = TABLE_4_1,
+    client=None,
+    store=None,
+    progress=True,
+    *,
+    workers=None,
+    chunk_size=None,
+    boundaries=("contact",),
+    boundary_steps=4,
+    **options,
+):
     """Classify every orbit of ``grid`` (:func:`classify`) and locate the class boundaries; an xarray.Dataset.
 
     grid : {OrbitParams field: strictly increasing 1-D array}, e.g. ``{"rpm": ..., "force": ...}`` (SI, as
@@ -571,8 +667,9 @@ def sweep(grid, base: OrbitParams = OrbitParams(), client=None, store=None, prog
     bfields = tuple(boundaries or ())
     for f in bfields:
         if f not in ("contact", "lobes", "whirl", "period"):
-            raise ValueError(f"boundaries must name Regime fields among 'contact', 'lobes', 'whirl', 'period', "
-                             f"got {f!r}")
+            raise ValueError(
+                f"boundaries must name Regime fields among 'contact', 'lobes', 'whirl', 'period', got {f!r}"
+            )
     steps = require_int("boundary_steps", boundary_steps, minimum=1)
     if client is None:
         workers = (os.cpu_count() or 1) if workers is None else require_int("workers", workers)
@@ -580,9 +677,10 @@ def sweep(grid, base: OrbitParams = OrbitParams(), client=None, store=None, prog
     g = None
     if store is not None and chunk_size is None and os.path.exists(os.fspath(store)):
         import zarr
+
         old = zarr.open_group(os.fspath(store), mode="r").attrs.get("drillcore_regimes") or {}
         chunk_size = old.get("chunk_size")
-    if chunk_size is None:   # at most DEFAULT_CHUNK orbits, and >= 8 tasks per worker (load balance)
+    if chunk_size is None:  # at most DEFAULT_CHUNK orbits, and >= 8 tasks per worker (load balance)
         n_workers = len(client.scheduler_info()["workers"]) if client is not None else workers
         chunk_size = max(1, min(DEFAULT_CHUNK, math.ceil(n / (8 * max(1, n_workers)))))
     cs = require_int("chunk_size", chunk_size)
@@ -600,8 +698,11 @@ def sweep(grid, base: OrbitParams = OrbitParams(), client=None, store=None, prog
                 flat[f][sl] = arrays[f][sl].tolist()
     base_d = dataclasses.asdict(base)
     names = list(grid)
-    tasks = {int(i): (base_d, names, _cell_values(grid, i * cs, min(n, (i + 1) * cs)), o)
-             for i in range(n_chunks) if not done[i]}
+    tasks = {
+        int(i): (base_d, names, _cell_values(grid, i * cs, min(n, (i + 1) * cs)), o)
+        for i in range(n_chunks)
+        if not done[i]
+    }
     computed = sum(len(t[2]) for t in tasks.values())
     bar = _bar(progress, computed, "regime map")
 
@@ -630,26 +731,42 @@ def sweep(grid, base: OrbitParams = OrbitParams(), client=None, store=None, prog
             b = g.create_group("boundaries")
             for k, v in bd.items():
                 v = np.asarray(v)
-                b.create_array(k, shape=v.shape, chunks=(max(1, v.size),), dtype=str if v.dtype.kind == "U" else v.dtype,
-                               fill_value="" if v.dtype.kind == "U" else None)
+                b.create_array(
+                    k,
+                    shape=v.shape,
+                    chunks=(max(1, v.size),),
+                    dtype=str if v.dtype.kind == "U" else v.dtype,
+                    fill_value="" if v.dtype.kind == "U" else None,
+                )
                 if v.size:
                     b[k][:] = v
     wall = time.perf_counter() - t_start
-    attrs = {"settle_criterion": "settle span: first multiple of T/3 after ln(1/settle_tol)/xi, verified by the "
-                                 "reduced Poincare section (drillcore.regimes.classify)",
-             "settle_tol": o["settle_tol"], "period_tol": o["period_tol"], "tol": o["tol"], "lip_radius_m": o["radius"],
-             "boundary_fields": ",".join(bfields), "boundary_steps": steps,
-             "boundary_tolerance": f"cell spacing / 2**{steps}", "n_orbits": n, "computed_orbits": computed,
-             "map_wall_s": t_map, "wall_s": wall,
-             "backend": "dask" if client is not None else ("serial" if workers == 1 else f"process pool ({workers})")}
+    attrs = {
+        "settle_criterion": "settle span: first multiple of T/3 after ln(1/settle_tol)/xi, verified by the "
+        "reduced Poincare section (drillcore.regimes.classify)",
+        "settle_tol": o["settle_tol"],
+        "period_tol": o["period_tol"],
+        "tol": o["tol"],
+        "lip_radius_m": o["radius"],
+        "boundary_fields": ",".join(bfields),
+        "boundary_steps": steps,
+        "boundary_tolerance": f"cell spacing / 2**{steps}",
+        "n_orbits": n,
+        "computed_orbits": computed,
+        "map_wall_s": t_map,
+        "wall_s": wall,
+        "backend": "dask" if client is not None else ("serial" if workers == 1 else f"process pool ({workers})"),
+    }
     if g is not None:
-        g["boundaries"].attrs["attrs"] = {k: v for k, v in attrs.items()
-                                          if k not in ("computed_orbits", "wall_s", "map_wall_s", "backend")}
+        g["boundaries"].attrs["attrs"] = {
+            k: v for k, v in attrs.items() if k not in ("computed_orbits", "wall_s", "map_wall_s", "backend")
+        }
     return _dataset(grid, base, flat, bd, attrs)
 
 
 def _bar(progress, total, desc):
     from tqdm.auto import tqdm
+
     return tqdm(total=total, unit="orbit", desc=desc, disable=not progress or total == 0, smoothing=0.1)
 
 
@@ -667,19 +784,18 @@ def _boundaries(grid, base_d, flat, fields, steps, o, client, workers, progress)
             for idx in np.ndindex(*shape):
                 if idx[ax] + 1 >= shape[ax]:
                     continue
-                j = idx[:ax] + (idx[ax] + 1,) + idx[ax + 1:]
+                j = idx[:ax] + (idx[ax] + 1,) + idx[ax + 1 :]
                 if cls[idx] == cls[j] or "failed" in (contact[idx], contact[j]):
                     continue
                 vals = tuple(float(grid[nm][idx[d]]) for d, nm in enumerate(names))
-                pairs.append((vals, ax, float(axis[idx[ax]]), float(axis[idx[ax] + 1]), field,
-                              cls[idx], cls[j], steps))
+                pairs.append((vals, ax, float(axis[idx[ax]]), float(axis[idx[ax] + 1]), field, cls[idx], cls[j], steps))
     per = max(1, DEFAULT_CHUNK // steps)
-    tasks = {i: (base_d, names, o, pairs[i * per:(i + 1) * per]) for i in range(math.ceil(len(pairs) / per))}
+    tasks = {i: (base_d, names, o, pairs[i * per : (i + 1) * per]) for i in range(math.ceil(len(pairs) / per))}
     found = [None] * len(pairs)
     bar = _bar(progress, len(pairs) * steps, "boundaries")
 
     def done(i, result):
-        found[i * per:i * per + len(result)] = result
+        found[i * per : i * per + len(result)] = result
         bar.update(len(result) * steps)
 
     try:
@@ -705,12 +821,17 @@ def _boundaries(grid, base_d, flat, fields, steps, o, client, workers, progress)
 #: the thesis's 25 figure cases of section 4.6 (rpm, force [N], lambda): the force sweep (figs 4.6-4.29), the
 #: lambda sweep (4.30-4.49, its lambda = 1 case is the force sweep's first), the combined sweep (4.50-4.57)
 #: and the speed sweep (4.62-4.98)
-THESIS_CASES = tuple(dict.fromkeys(
-    [(100.0, F, 1.0) for F in (0.2, 0.5, 1.0, 1.5, 2.0, 3.0)]
-    + [(100.0, 0.2, L) for L in (1.0, 2.0, 3.0, 4.0, 5.0)]
-    + [(100.0, F, 3.0) for F in (0.4, 0.7, 1.0)]
-    + [(N, 1.0, 1.0) for N in (100.0, 300.0, 500.0, 1000.0, 1200.0, 3000.0, 6000.0, 10000.0, 14000.0, 18000.0,
-                               20000.0, 25000.0)]))
+THESIS_CASES = tuple(
+    dict.fromkeys(
+        [(100.0, F, 1.0) for F in (0.2, 0.5, 1.0, 1.5, 2.0, 3.0)]
+        + [(100.0, 0.2, L) for L in (1.0, 2.0, 3.0, 4.0, 5.0)]
+        + [(100.0, F, 3.0) for F in (0.4, 0.7, 1.0)]
+        + [
+            (N, 1.0, 1.0)
+            for N in (100.0, 300.0, 500.0, 1000.0, 1200.0, 3000.0, 6000.0, 10000.0, 14000.0, 18000.0, 20000.0, 25000.0)
+        ]
+    )
+)
 
 
 def stiffness_base(model: str, drill=None, phase: float = 0.0, **fields) -> OrbitParams:
@@ -720,21 +841,24 @@ def stiffness_base(model: str, drill=None, phase: float = 0.0, **fields) -> Orbi
     ``fields`` override other OrbitParams fields."""
     from . import modal, torsion
     from . import twisted as tw
-    from .params import Drill, MM
+    from .params import MM, Drill
+
     if model not in ("single-plane", "two-plane"):
         raise ValueError(f"model must be 'single-plane' or 'two-plane', got {model!r}")
     drill = drill or Drill()
     m = drill.mass_per_length()
     two = model == "two-plane"
-    f1 = (tw.natural_frequencies(drill, m, 1, method="ritz")[0] if two
-          else modal.natural_frequencies(drill, m, 1, phase)[0])
+    f1 = (
+        tw.natural_frequencies(drill, m, 1, method="ritz")[0]
+        if two
+        else modal.natural_frequencies(drill, m, 1, phase)[0]
+    )
     kt = torsion.drill_torsional_stiffness(drill.diameter / MM).kt
     lp = tw.lumped_parameters(kt, tw.lateral_stiffness(drill, phase, two), f1, drill.diameter / 2.0, model)
     return OrbitParams(**{**dict(alpha=lp["alpha"], k=lp["k_N_per_m"], omega_n=lp["omega_n_rad_s"]), **fields})
 
 
-def standard_maps(n_rpm: int = 100, n_other: int = 100, n_model: int | None = None,
-                  n_force: int | None = None) -> dict:
+def standard_maps(n_rpm: int = 100, n_other: int = 100, n_model: int | None = None, n_force: int | None = None) -> dict:
     """{name: (grid, base, caption)} of the chapter-9 maps: rpm 100-25000 (geometric) against the force
     0.1-3 N (geometric, lambda = 1), lambda 0-5 (F = 1 N), the clearance 10-100 um (geometric) and the
     friction 0-0.5 (F = 1 N, lambda = 1: the speed sweep's case), and rpm x force with the single-plane and the
@@ -756,12 +880,24 @@ def standard_maps(n_rpm: int = 100, n_other: int = 100, n_model: int | None = No
     return {
         "rpm_force": ({"rpm": rpm, "force": force}, OrbitParams(lam=1.0), "rpm x force, lambda = 1"),
         "rpm_lam": ({"rpm": rpm, "lam": axis(np.linspace(0.0, 5.0, n_other), 1.0)}, case, "rpm x lambda, F = 1 N"),
-        "rpm_delta": ({"rpm": rpm, "delta": axis(np.geomspace(10e-6, 100e-6, n_other), 40e-6)}, case,
-                      "rpm x clearance, F = 1 N, lambda = 1"),
-        "rpm_mu": ({"rpm": rpm, "mu": axis(np.linspace(0.0, 0.5, n_other), 0.25)}, case,
-                   "rpm x friction, F = 1 N, lambda = 1"),
-        "rpm_force_single": ({"rpm": rpm, "force": force_m}, stiffness_base("single-plane", lam=1.0),
-                             "rpm x force, single-plane K_d, omega_n"),
-        "rpm_force_two": ({"rpm": rpm, "force": force_m}, stiffness_base("two-plane", lam=1.0),
-                          "rpm x force, two-plane K_d, omega_n"),
+        "rpm_delta": (
+            {"rpm": rpm, "delta": axis(np.geomspace(10e-6, 100e-6, n_other), 40e-6)},
+            case,
+            "rpm x clearance, F = 1 N, lambda = 1",
+        ),
+        "rpm_mu": (
+            {"rpm": rpm, "mu": axis(np.linspace(0.0, 0.5, n_other), 0.25)},
+            case,
+            "rpm x friction, F = 1 N, lambda = 1",
+        ),
+        "rpm_force_single": (
+            {"rpm": rpm, "force": force_m},
+            stiffness_base("single-plane", lam=1.0),
+            "rpm x force, single-plane K_d, omega_n",
+        ),
+        "rpm_force_two": (
+            {"rpm": rpm, "force": force_m},
+            stiffness_base("two-plane", lam=1.0),
+            "rpm x force, two-plane K_d, omega_n",
+        ),
     }

@@ -8,7 +8,7 @@ import pytest
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from drillcore import Drill, explore, orbit, static  # noqa: E402
+from drillcore import Drill, explore, orbit, regimes, static  # noqa: E402
 from drillcore.orbit import OrbitParams  # noqa: E402
 from drillcore.params import MM  # noqa: E402
 
@@ -31,6 +31,7 @@ def test_orbit_view_measures_the_last_revolution():
     t1 = (explore.ORBIT_SETTLE_REVOLUTIONS + 1) * p.tau_per_rev
     assert (v.profile.tau0, v.profile.tau1) == pytest.approx((t1 - p.tau_per_rev, t1), rel=1e-12)
     assert v.metrics["lobes"] == 3  # chapter 4: three-lobed holes at 100 rpm
+    assert v.regime == regimes.classify(p, radius=6.5e-3) and v.regime.contact == "intermittent"
     assert v.metrics == orbit.hole_metrics(v.profile)
     fig, axes = plt.subplots(1, 2)
     explore.draw_orbit(v, axes)
