@@ -283,3 +283,18 @@ def test_web_sweep():
     assert sw["circular"]["J"][1] == pytest.approx(fluted.section_properties(D, 0.3 * D).J, rel=1e-12)
     with pytest.raises(ValueError, match="web_ratios"):
         fluted.web_sweep(D, [0.0, 1.2])
+
+
+def test_speed_regimes_find_the_whirl_window_and_the_last_contact():
+    """Table 4.1 at F = 1 N: the unbounded window of chapter 4 (bounded at 6000 and 10000 rpm, unbounded at
+    7000-9000) and no contact at 18000 rpm and above; a stiff drill (the real section's k) never touches."""
+    from drillcore.orbit import OrbitParams
+
+    speeds = np.geomspace(100.0, 25000.0, 16)
+    g = fluted.speed_regimes(OrbitParams(force=1.0), speeds, boundary_steps=4)
+    ((lo, hi),) = g.unbounded
+    assert 6000 < lo < 7000 and 9000 < hi < 10000
+    assert 10000 < g.last_contact_rpm < 18000
+    assert g.resolution_rpm == pytest.approx(np.max(np.diff(speeds)) / 16, rel=1e-12)
+    stiff = fluted.speed_regimes(OrbitParams(force=1.0, k=1.0e6, alpha=20.0, omega_n=5600.0), speeds, 2)
+    assert stiff.unbounded == () and math.isnan(stiff.last_contact_rpm) and set(stiff.contact) == {"free"}

@@ -422,10 +422,39 @@ axs[1].set_ylabel("hole radius - D/2 [nm] (last revolution)")
 plotting.save(fig)
 
 # %% [markdown]
+# ## Regime boundaries along the speed axis (`drillcore.regimes`)
+# The speed claims of section 4.6.6 rest on where the drill leaves the hole and where it stops touching the
+# wall. `fluted.speed_regimes` classifies each parameter set above at 24 speeds from 100 to 25000 rpm (F = 1 N,
+# λ = 1: the speed sweep of figs 4.62–4.96) and bisects every change of contact class five times
+# (`regimes.sweep`): the friction-driven unbounded window and the last speed with wall contact, each to the
+# resolution printed. The full maps over speed × force, λ, clearance and friction are chapter 9's.
+
+# %%
+speeds = np.geomspace(100.0, 25000.0, 24)
+regime_sets = {
+    name: fluted.speed_regimes(
+        orbit.OrbitParams(alpha=a, k=k, omega_n=wn, force=1.0), speeds, boundary_steps=5, radius=r_lip
+    )
+    for name, (a, k, wn, r_lip) in sets.items()
+}
+print(f"{'parameters':<26s} {'unbounded window(s) [rpm]':>30s} {'last contact [rpm]':>19s} {'resolution':>11s}")
+for name, g in regime_sets.items():
+    win = ", ".join(f"{lo_:.0f}-{hi_:.0f}" for lo_, hi_ in g.unbounded) or "none"
+    shown = name if run.compare or name != "Table 4.1" else "thesis drill, T4.1"
+    last = "never" if math.isnan(g.last_contact_rpm) else f"{g.last_contact_rpm:.0f}"
+    print(f"{shown:<26s} {win:>30s} {last:>19s} {g.resolution_rpm:11.0f}")
+rec.set(
+    "speed_regimes",
+    {
+        n: {"unbounded_rpm": [list(w) for w in g.unbounded], "last_contact_rpm": g.last_contact_rpm}
+        for n, g in regime_sets.items()
+    },
+)
+
+# %% [markdown]
 # ## Which thesis claims survive
 # Each claim with the thesis's parameters (Table 4.1, the strip) and on the real section (every flute form and
-# model above). The regime boundaries (speed / force maps) are not recomputed: that work does not exist in
-# drillcore yet.
+# model above), the speed claims read off the regime boundaries just computed.
 
 # %%
 real = [f"{s}, {m}" for s, m in cols if s != "strip"]
@@ -444,6 +473,14 @@ claims = {  # claim: (holds with Table 4.1 / the strip, real-section cases where
     f"the drill reaches the wall at F = {F_max:g} N (end of the figs 4.6-4.29 sweep)": (
         at[F_max]["Table 4.1"]["contact_fraction"] > 0,
         sum(at[F_max][n]["contact_fraction"] > 0 for n in real),
+    ),
+    "an unbounded (whirl) window near 7000-9000 rpm at F = 1 N (our chapter 4, section 4.6.6)": (
+        any(lo_ < 9000 and hi_ > 7000 for lo_, hi_ in regime_sets["Table 4.1"].unbounded),
+        sum(any(lo_ < 9000 and hi_ > 7000 for lo_, hi_ in regime_sets[n].unbounded) for n in real),
+    ),
+    "no wall contact at 18000 rpm and above (section 4.6.6.3)": (
+        not regime_sets["Table 4.1"].last_contact_rpm >= 18000,
+        sum(not regime_sets[n].last_contact_rpm >= 18000 for n in real),
     ),
     "K_d = 37.1 N/mm within 10 % (eq 4.43)": (
         True,
@@ -464,10 +501,10 @@ print(
     f"the 13 mm strip: {min(kt_strip_all):.3f} (G J/L) to {max(kt_strip_all):.3f} (small-twist)"
 )
 if run.compare:
-    print(f"{'claim':<68s} {'Table 4.1 / strip':>17s} {'real section':>13s}")
+    print(f"{'claim':<88s} {'Table 4.1 / strip':>17s} {'real section':>13s}")
     for c, (t, r) in claims.items():
         n = len(real) if "K_t" not in c else len(ratios_kt)
-        print(f"{c:<68s} {str(t):>17s} {f'{r} of {n}':>13s}")
+        print(f"{c:<88s} {str(t):>17s} {f'{r} of {n}':>13s}")
     rec.set("claims", {c: {"thesis_parameters": t, "real_section_cases": int(r)} for c, (t, r) in claims.items()})
 else:
     print("claim verdicts: evaluated only at the thesis's parameters (" + run.differs_text() + ")")
