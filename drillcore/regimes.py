@@ -91,24 +91,40 @@ DEFAULT_CHUNK = 40  #: orbits per task
 class Regime:
     """The classified steady state of one orbit (lengths in m, spans in tau = omega_n t).
 
-    contact : 'free' (no wall contact over the measured span), 'intermittent', 'continuous' (in contact over
-        the whole measured span), 'unbounded' (r exceeded ``r_limit``: :func:`drillcore.orbit.unbounded_cause`
-        in ``message``) or 'failed' (the orbit raised; the error in ``message``).
-    lobes : dominant harmonic n >= 2 of the hole cut over the measured span; 0: a round hole (that harmonic's
-        amplitude below ``ROUND_FACTOR`` settle_tol delta, 0.8 nm at Table 4.1: what the settle criterion resolves);
-        -1: no hole (unbounded or failed).
-    out_of_roundness_m : minimum-zone width of that hole; centre_offset_m : its least-squares centre's
-        distance from the spindle axis.
-    whirl : sign of the dominant non-constant Fourier component of z = x + i y in the fixed frame against the
+    Attributes
+    ----------
+    contact : str
+        'free' (no wall contact over the measured span), 'intermittent', 'continuous' (in contact over the
+        whole measured span), 'unbounded' (r exceeded ``r_limit``: :func:`drillcore.orbit.unbounded_cause` in
+        ``message``) or 'failed' (the orbit raised; the error in ``message``).
+    lobes : int
+        Dominant harmonic n >= 2 of the hole cut over the measured span; 0: a round hole (that harmonic's
+        amplitude below ``ROUND_FACTOR`` settle_tol delta, 0.8 nm at Table 4.1: what the settle criterion
+        resolves); -1: no hole (unbounded or failed).
+    out_of_roundness_m : float
+        Minimum-zone width of that hole.
+    centre_offset_m : float
+        Its least-squares centre's distance from the spindle axis.
+    whirl : str
+        Sign of the dominant non-constant Fourier component of z = x + i y in the fixed frame against the
         spin (counter-clockwise): 'forward', 'backward', or 'none' (orbit amplitude below 1e-9 clearance).
-    frequency_ratio : |dominant frequency| / spin frequency rho.
-    period : 1, n (revolutions: p = q / gcd(q, 3) for the smallest lag q, in thirds of a revolution, at which
-        the reduced Poincare points repeat, q up to half the measured thirds), 0 for non-periodic (no repeat,
-        or unbounded), -1 failed.
-    sensitive : the orbit at tol/10 departs by more than ``SENSITIVE_TOL`` over the measured span (the ch04
-        tolerance-sensitivity test; only run for non-periodic orbits) - a chaotic orbit.
-    settle_tau, measured_tau : spans skipped and measured; contact_fraction : share of the measured span in
-        contact; max_r : largest r over it [clearances].
+    frequency_ratio : float
+        Absolute dominant frequency over the spin frequency rho.
+    period : int
+        1, n (revolutions: p = q / gcd(q, 3) for the smallest lag q, in thirds of a revolution, at which the
+        reduced Poincare points repeat, q up to half the measured thirds), 0 for non-periodic (no repeat, or
+        unbounded), -1 failed.
+    sensitive : bool
+        The orbit at tol/10 departs by more than ``SENSITIVE_TOL`` over the measured span (the ch04
+        tolerance-sensitivity test; only run for non-periodic orbits): a chaotic orbit.
+    settle_tau, measured_tau : float
+        Spans skipped and measured.
+    contact_fraction : float
+        Share of the measured span in contact.
+    max_r : float
+        Largest r over it [clearances].
+    message : str
+        Why an orbit is unbounded or failed ('' otherwise).
     """
 
     contact: str
@@ -634,32 +650,46 @@ def sweep(
 ):
     """Classify every orbit of ``grid`` (:func:`classify`) and locate the class boundaries; an xarray.Dataset.
 
-    grid : {OrbitParams field: strictly increasing 1-D array}, e.g. ``{"rpm": ..., "force": ...}`` (SI, as
+    Parameters
+    ----------
+    grid : dict
+        {OrbitParams field: strictly increasing 1-D array}, e.g. ``{"rpm": ..., "force": ...}`` (SI, as
         OrbitParams: force in N, delta in m); the dataset's dimensions, in that order. ``base`` gives every
         other field. A bad grid (unknown field, empty or non-monotonic axis, a value OrbitParams rejects)
         raises ValueError naming the axis before any work.
-    client : a ``dask.distributed.Client``: the chunks run on its workers. Without it, ``workers`` processes
-        (default: every core, ``os.cpu_count()``) of a ``concurrent.futures.ProcessPoolExecutor`` (forkserver
-        or spawn context: safe with numba); ``workers=1`` runs in this process. The result is identical
-        whatever the backend and the number of workers (each orbit is deterministic, placed by its index).
-    store : a zarr store path: every finished chunk is written there (with a done flag) as it arrives, so a
-        rerun of the same sweep skips finished chunks and an interrupted sweep resumes; the boundaries are
-        stored last. A store holding a different sweep is refused (ValueError).
-    progress : a tqdm bar over the orbits (orbits/s).
-    chunk_size : orbits per task (default: ``DEFAULT_CHUNK``, fewer when that leaves a worker under 8 tasks; a
-        store keeps the one it was made with). The results do not depend on it.
-    boundaries : Regime fields whose class boundaries are located ('contact', 'lobes', 'whirl', 'period'):
-        between every two neighbouring cells (along each axis of more than one value) whose class differs
-        (neither 'failed'), the parameter of that axis is bisected ``boundary_steps`` times (the other fields
-        fixed at the cells' values), locating the boundary to (cell spacing) / 2**boundary_steps.
-    options : passed to :func:`classify` (``radius``, ``tol``, ...), checked first.
+    base : OrbitParams
+        The parameters of every field not swept (default: Table 4.1).
+    client : dask.distributed.Client, optional
+        The chunks run on its workers. Without it, ``workers`` processes (default: every core,
+        ``os.cpu_count()``) of a ``concurrent.futures.ProcessPoolExecutor`` (forkserver or spawn context:
+        safe with numba); ``workers=1`` runs in this process. The result is identical whatever the backend
+        and the number of workers (each orbit is deterministic, placed by its index).
+    store : str or path, optional
+        A zarr store: every finished chunk is written there (with a done flag) as it arrives, so a rerun of
+        the same sweep skips finished chunks and an interrupted sweep resumes; the boundaries are stored
+        last. A store holding a different sweep is refused (ValueError).
+    progress : bool
+        A tqdm bar over the orbits (orbits/s).
+    chunk_size : int, optional
+        Orbits per task (default: ``DEFAULT_CHUNK``, fewer when that leaves a worker under 8 tasks; a store
+        keeps the one it was made with). The results do not depend on it.
+    boundaries : tuple of str
+        Regime fields whose class boundaries are located ('contact', 'lobes', 'whirl', 'period'): between
+        every two neighbouring cells (along each axis of more than one value) whose class differs (neither
+        'failed'), the parameter of that axis is bisected ``boundary_steps`` times (the other fields fixed
+        at the cells' values), locating the boundary to (cell spacing) / 2 ** ``boundary_steps``.
+    options
+        Passed to :func:`classify` (``radius``, ``tol``, ...), checked first.
 
-    Returns a Dataset with one variable per Regime field over the grid dimensions, the grid axes as
-    coordinates (and the other OrbitParams fields as scalar coordinates), units in the attributes, and the
-    boundary points along dimension ``boundary``: ``boundary_<axis name>`` (the point), ``boundary_axis``
-    (the axis bisected), ``boundary_field``, ``boundary_low`` / ``boundary_high`` (the classes either side),
-    ``boundary_width`` (the final bracket). ``attrs``: the criteria, ``n_orbits``, ``computed_orbits`` (this
-    call), ``wall_s``, ``backend``.
+    Returns
+    -------
+    xarray.Dataset
+        One variable per Regime field over the grid dimensions, the grid axes as coordinates (and the
+        other OrbitParams fields as scalar coordinates), units in the attributes, and the boundary points
+        along dimension ``boundary``: ``boundary_<axis name>`` (the point), ``boundary_axis`` (the axis
+        bisected), ``boundary_field``, ``boundary_low`` / ``boundary_high`` (the classes either side),
+        ``boundary_width`` (the final bracket). ``attrs``: the criteria, ``n_orbits``, ``computed_orbits``
+        (this call), ``wall_s``, ``backend``.
     """
     t_start = time.perf_counter()
     grid = _check_grid(grid, base)

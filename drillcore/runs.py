@@ -457,7 +457,9 @@ SPECS: dict[str, tuple[Param, ...]] = {
         integer("n_other", 4, ge=2, doc="values of each map's second axis (plus the thesis's value)"),
         integer("boundary_steps", 2, ge=1, le=10, doc="bisections per boundary: located to spacing / 2**steps"),
         flag("use_maps", True, doc="use the full-resolution maps of `make maps` (build/maps/) when complete"),
-        integer("workers", 0, ge=0, neutral=True, doc="process-pool workers; 0: every core (same results)"),
+        integer(
+            "workers", 1, ge=0, neutral=True, doc="process-pool workers; 1: in-process, 0: every core (same results)"
+        ),
     ),
 }
 

@@ -24,7 +24,7 @@ n_rpm = 20  # speeds 100-25000 rpm (geometric) of the notebook's own maps
 n_other = 4  # values of each map's second axis (plus the thesis's value)
 boundary_steps = 2  # bisections per boundary: located to (cell spacing) / 2**boundary_steps
 use_maps = True  # use the full-resolution maps of `make maps` (build/maps/) when complete
-workers = 0  # process-pool workers; 0: every core (the results do not depend on it)
+workers = 1  # process-pool workers; 1: in this process (make figures runs two notebooks at once); 0: every core
 
 # %%
 from drillcore import runs

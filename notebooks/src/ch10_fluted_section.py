@@ -160,7 +160,8 @@ plotting.save(fig)
 
 # %%
 ratios = sorted({0.08, 0.12, 0.16, 0.2, 0.3, 0.4, round(web_mm / diameter_mm, 6)})
-sweep = fluted.web_sweep(diameter_mm * MM, ratios, flutes, math.radians(point_angle_deg), helix)
+# a mesh twice as coarse as the default for the sweep: J within about 1e-3 of the converged value, 3x faster
+sweep = fluted.web_sweep(diameter_mm * MM, ratios, flutes, math.radians(point_angle_deg), helix, mesh_size=0.08)
 fig, axs = plotting.figure("B10.2", note=f"D = {diameter_mm:g} mm", ncols=4, figsize=(13.0, 3.6))
 for ax, (key, lab, sc) in zip(
     axs,
@@ -424,13 +425,13 @@ plotting.save(fig)
 # %% [markdown]
 # ## Regime boundaries along the speed axis (`drillcore.regimes`)
 # The speed claims of section 4.6.6 rest on where the drill leaves the hole and where it stops touching the
-# wall. `fluted.speed_regimes` classifies each parameter set above at 24 speeds from 100 to 25000 rpm (F = 1 N,
+# wall. `fluted.speed_regimes` classifies each parameter set above at 16 speeds from 100 to 25000 rpm (F = 1 N,
 # λ = 1: the speed sweep of figs 4.62–4.96) and bisects every change of contact class five times
 # (`regimes.sweep`): the friction-driven unbounded window and the last speed with wall contact, each to the
 # resolution printed. The full maps over speed × force, λ, clearance and friction are chapter 9's.
 
 # %%
-speeds = np.geomspace(100.0, 25000.0, 24)
+speeds = np.geomspace(100.0, 25000.0, 16)
 regime_sets = {
     name: fluted.speed_regimes(
         orbit.OrbitParams(alpha=a, k=k, omega_n=wn, force=1.0), speeds, boundary_steps=5, radius=r_lip
