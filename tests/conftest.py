@@ -68,6 +68,35 @@ def execute(stem, out_dir, **parameters):
     )
 
 
+def execute_in_process(stem, out_dir, **parameters):
+    """:func:`execute` in a separate papermill process (the parameters as YAML); raises on failure."""
+    import subprocess
+    import sys
+
+    import yaml
+
+    out_dir.mkdir(parents=True, exist_ok=True)
+    params = out_dir / f"{stem}.parameters.yaml"
+    params.write_text(yaml.safe_dump(parameters), encoding="utf-8")
+    cmd = [
+        sys.executable,
+        "-m",
+        "papermill",
+        "-k",
+        "python3",
+        "--cwd",
+        str(ROOT / "notebooks"),
+        "--no-progress-bar",
+        "-f",
+        str(params),
+        str(ROOT / "notebooks" / f"{stem}.ipynb"),
+        str(out_dir / f"{stem}.out.ipynb"),
+    ]
+    out = subprocess.run(cmd, capture_output=True, text=True)
+    if out.returncode:
+        raise RuntimeError(f"papermill {stem} {parameters} failed:\n{out.stderr[-4000:]}")
+
+
 @pytest.fixture
 def run_notebook(tmp_path, monkeypatch):
     """run_notebook('ch02_static_bending', pitch_mm=64) executes the notebook with papermill as *your run*
@@ -181,15 +210,16 @@ def own_drill_runs(tmp_path_factory):
         mp.setenv("DRILLCORE_RUNS", str(tmp / "runs"))
 
         def one(job):
+            # each run in its own papermill process (not in-process threads, whose event loops would leak)
             stem, name, params = job
             t0 = time.perf_counter()
-            execute(stem, tmp / name, run_name=name, **params)
+            execute_in_process(stem, tmp / name, run_name=name, **params)
             return job, time.perf_counter() - t0
 
         with ThreadPoolExecutor(max_workers=2) as pool:
             done = list(pool.map(one, sorted(jobs, key=lambda j: j[0] != "ch04_orbit")))
         t0 = time.perf_counter()
-        execute("ch07_conclusions", tmp / "own10mm", run_name="own10mm")
+        execute_in_process("ch07_conclusions", tmp / "own10mm", run_name="own10mm")
         done.append((("ch07_conclusions", "own10mm", {}), time.perf_counter() - t0))
     after = thesis_outputs()
     out = {}
