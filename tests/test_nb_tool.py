@@ -101,3 +101,12 @@ def test_committed_notebooks_are_light_and_show_their_figures():
                     images += 1
                     assert Image.open(io.BytesIO(base64.b64decode(png))).mode == "P", path.name
         assert images >= min(saves, 1), f"{path.name} saves figures but shows none inline"
+
+
+def test_nbval_markers_stand_alone():
+    """nbval honours ``# NBVAL_IGNORE_OUTPUT`` only as the whole comment: an explanation goes on its own line."""
+    import re
+
+    for twin in sorted((ROOT / "notebooks" / "src").glob("*.py")):
+        bad = re.findall(r"^#\s*NBVAL_[A-Z_]+[ \t]+\S.*$", twin.read_text(encoding="utf-8"), flags=re.M)
+        assert not bad, f"{twin.name}: {bad}"

@@ -47,7 +47,8 @@ maps = regimes.standard_maps(n_rpm, n_other)
 store_dir = runs.project_root() / "build" / "maps"
 
 # %%
-# NBVAL_IGNORE_OUTPUT (wall times; and the maps come from `make maps` when its stores are complete)
+# NBVAL_IGNORE_OUTPUT
+# (wall times; and the maps come from `make maps` when its stores are complete)
 ds, source = {}, {}
 t_all = time.perf_counter()
 for name, (grid, base, caption) in maps.items():
@@ -230,7 +231,8 @@ def read(r, bounds, widths, N):
 
 
 # %%
-# NBVAL_IGNORE_OUTPUT (the numbers read off the map depend on whether `make maps` ran)
+# NBVAL_IGNORE_OUTPUT
+# (the numbers read off the map depend on whether `make maps` ran)
 row, bounds, widths = row_classes(ds["rpm_force"], force=1.0)
 unb = row.rpm.values[row.contact.values == "unbounded"]
 window = [float(bounds[bounds < unb.min()].max()), float(bounds[bounds > unb.max()].min())] if unb.size else None
@@ -276,7 +278,8 @@ rec.set("single_runs", {str(N): {"contact": r.contact, "lobes": r.lobes, "whirl"
 # single-plane model (chapters 2, 3) and the two-plane model (ch08, about 3.4 times softer, ω_n about half).
 
 # %%
-# NBVAL_IGNORE_OUTPUT (as above)
+# NBVAL_IGNORE_OUTPUT
+# (as above)
 fig, axs = plotting.figure(
     "B9.5", note="λ = 1; left: contact class, right: out-of-roundness", nrows=2, ncols=2, figsize=(10, 8)
 )
