@@ -90,7 +90,8 @@ CHAPTER_TITLES = {
     5: "Torsional stiffness measurements",
     6: "Nonlinear torsional vibration, bending-torsion coupling",
     7: "Conclusions",
-    8: "Beyond the thesis",
+    8: "Beyond the thesis: the two-plane model",
+    9: "Beyond the thesis: regime maps",
     10: "Beyond the thesis: a real fluted section",
 }
 _STEM = re.compile(r"^ch(\d{2})((?:_\d{2})*)_")
