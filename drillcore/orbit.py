@@ -806,53 +806,9 @@ def simulate(
         compiled = compiled_available()
     elif compiled and not compiled_available():
         raise ValueError("compiled must be False or None: numba (a dependency of drillcore) cannot be imported")
-    m = _Model(params)
-    t, z, v = 0.0, 0j, 0j
-    free, steps, events, chunks = [], [], [], []
-    counts = [0, 0]
-    status = "end"
-    while t < tau_end:
-        if len(events) > 2_000_000:
-            raise RuntimeError(f"more than 2e6 contact events before tau = {t:.6g} ({params.label()})")
-        c1, c2 = m.free_coeffs(t, z, v)
-        te = m.find_contact(t, tau_end, c1, c2)
-        if te is None:
-            free.append(_Free(t, tau_end, c1, c2))
-            t = tau_end
-            break
-        free.append(_Free(t, te, c1, c2))
-        z, v = m.free_scalar(te, t, c1, c2)
-        z = z / abs(z)  # exactly on the wall
-        t = te
-        events.append(te)
-        if compiled:
-            t, z, v, status = _contact_phase_compiled(m, t, z, v, tau_end, tol, r_limit, chunks, counts)
-        else:
-            t, z, v, status, _ = _contact_phase(m, t, z, v, tau_end, tol, r_limit, None, steps, counts)
-        if status == "unbounded":
-            break
-        if status == "exit":
-            z = z / abs(z)
-            events.append(t)
-    bounded = status != "unbounded"
-    tau_stop = t if not bounded else tau_end
-    res = OrbitResult(
-        params=params,
-        tau=np.empty(0),
-        x=np.empty(0),
-        y=np.empty(0),
-        vx=np.empty(0),
-        vy=np.empty(0),
-        bounded=bounded,
-        tau_end=tau_end,
-        tau_stop=tau_stop,
-        events=np.array(events),
-        n_steps=counts[0],
-        n_rejected=counts[1],
-        tol=tol,
-        _free=free,
-        _steps=_pack_steps(steps) if not compiled else _pack_chunks(chunks),
-    )
+    res = OrbitIntegrator(params, tol, r_limit, compiled).advance(tau_end)
+    res.tau_end = tau_end
+    bounded, tau_stop = res.bounded, res.tau_stop
     tau = np.linspace(0.0, tau_end, n_out)
     tau = tau[tau <= tau_stop]
     zz, vv = _evaluate(res, tau)
@@ -1005,19 +961,19 @@ def rhs_4_40(params: OrbitParams, region: str = "heaviside"):
 
 
 class OrbitIntegrator:
-    """An orbit by :func:`simulate`'s algorithm (exact free flight, the compiled DOP853 contact kernel,
-    switches located) that can be continued: :meth:`advance` to a later tau returns the orbit so far.
+    """The orbit integrator of :func:`simulate` (exact free flight, DOP853 steps in contact: the compiled
+    kernel, or with ``compiled=False`` the Python loop; switches located) that can be continued: :meth:`advance` to a later tau returns the orbit so far.
     One advance from 0 is simulate's orbit exactly; continuing only restarts the contact step-size
     control. Used by :mod:`drillcore.regimes` to extend an orbit that has not settled instead of
     recomputing it."""
 
-    def __init__(self, params: OrbitParams, tol: float, r_limit: float):
-        if not compiled_available():
+    def __init__(self, params: OrbitParams, tol: float, r_limit: float, compiled: bool = True):
+        if compiled and not compiled_available():
             raise RuntimeError("numba (a dependency of drillcore) cannot be imported: reinstall drillcore")
-        self.p, self.tol, self.r_limit = params, tol, r_limit
+        self.p, self.tol, self.r_limit, self.compiled = params, tol, r_limit, bool(compiled)
         self.m = _Model(params)
         self.t, self.z, self.v, self.in_contact, self.bounded = 0.0, 0j, 0j, False, True
-        self.free, self.chunks, self.events, self.counts = [], [], [], [0, 0]
+        self.free, self.chunks, self.steps, self.events, self.counts = [], [], [], [], [0, 0]
 
     def advance(self, tau_end: float) -> OrbitResult:
         """Integrate on to ``tau_end`` (or until the orbit leaves the hole); the result has no output grid."""
@@ -1026,9 +982,14 @@ class OrbitIntegrator:
             if len(self.events) > 2_000_000:
                 raise RuntimeError(f"more than 2e6 contact events before tau = {t:.6g} ({self.p.label()})")
             if self.in_contact:
-                t, z, v, status = _contact_phase_compiled(
-                    m, t, z, v, tau_end, self.tol, self.r_limit, self.chunks, self.counts
-                )
+                if self.compiled:
+                    t, z, v, status = _contact_phase_compiled(
+                        m, t, z, v, tau_end, self.tol, self.r_limit, self.chunks, self.counts
+                    )
+                else:
+                    t, z, v, status, _ = _contact_phase(
+                        m, t, z, v, tau_end, self.tol, self.r_limit, None, self.steps, self.counts
+                    )
                 if status == "unbounded":
                     self.bounded = False
                 elif status == "exit":
@@ -1066,7 +1027,7 @@ class OrbitIntegrator:
             n_rejected=self.counts[1],
             tol=self.tol,
             _free=list(self.free),
-            _steps=_pack_chunks(self.chunks),
+            _steps=_pack_chunks(self.chunks) if self.compiled else _pack_steps(self.steps),
         )
 
 
