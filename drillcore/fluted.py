@@ -849,8 +849,10 @@ def speed_regimes(params, rpm, boundary_steps: int = 4, radius: float | None = N
         elif a == "unbounded" and b != "unbounded":
             windows.append((rpm[0] if start is None else start, r))
             start = None
-    if start is not None or (contact and contact[-1] == "unbounded" and start is None and not windows):
-        windows.append((start if start is not None else float(rpm[0]), float(rpm[-1])))
+    if start is not None:  # still unbounded at the top speed
+        windows.append((start, float(rpm[-1])))
+    elif not edges and contact[0] == "unbounded":  # unbounded at every speed
+        windows.append((float(rpm[0]), float(rpm[-1])))
     touching = [r for r, a, b in edges if a in ("intermittent", "continuous", "unbounded") and b == "free"]
     if touching:
         last = max(touching)

@@ -153,12 +153,11 @@ def _record_written(stem: str, log: Path) -> list[str]:
 
 
 def _write_manifest(path: Path, data: dict):
+    from drillcore.runs import write_json_atomic
+
     # every chapter notebook (the catalogue expects each), and any other notebook only if it wrote figures
-    data = {k: data[k] for k in sorted(data) if (SRC_DIR / f"{k}.py").is_file() and (k.startswith("ch") or data[k])}
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(f".{os.getpid()}.tmp")
-    tmp.write_text(json.dumps(data, indent=1) + "\n", encoding="utf-8")
-    os.replace(tmp, path)  # readers never see a half-written file
+    keep = {k: v for k, v in data.items() if (SRC_DIR / f"{k}.py").is_file() and (k.startswith("ch") or v)}
+    write_json_atomic(path, keep)  # readers never see a half-written file
 
 
 def _swap_in(todo: list[str], everything: bool):
