@@ -7,6 +7,7 @@ hand without them, those tests are skipped with a message saying so.
 """
 
 import hashlib
+import importlib.util
 import json
 import os
 import shutil
@@ -39,6 +40,17 @@ def results():
 
 
 ROOT = Path(__file__).resolve().parent.parent
+
+
+def _nb_tool():
+    spec = importlib.util.spec_from_file_location("nb_tool", ROOT / "tools" / "nb.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+#: tools/nb.py, whose kernel-start retry the papermill runs here share
+NB_TOOL = _nb_tool()
 #: Debian's headless chromium for the browser tests (gallery, docs site); .ci/run installs it
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 #: flags for a root, offline machine (no sandbox, no background network)
@@ -55,17 +67,9 @@ CHROMIUM_FLAGS = [
 
 def execute(stem, out_dir, **parameters):
     """Execute notebooks/<stem>.ipynb with papermill at ``parameters``; the executed copy goes to ``out_dir``."""
-    import papermill as pm
-
     out_dir.mkdir(parents=True, exist_ok=True)
-    pm.execute_notebook(
-        str(ROOT / "notebooks" / f"{stem}.ipynb"),
-        str(out_dir / f"{stem}.out.ipynb"),
-        parameters=parameters,
-        kernel_name="python3",
-        cwd=str(ROOT / "notebooks"),
-        progress_bar=False,
-    )
+    src = ROOT / "notebooks" / f"{stem}.ipynb"
+    NB_TOOL.execute(src, out_dir / f"{stem}.out.ipynb", progress=False, parameters=parameters)
 
 
 def execute_in_process(stem, out_dir, **parameters):
@@ -92,7 +96,12 @@ def execute_in_process(stem, out_dir, **parameters):
         str(ROOT / "notebooks" / f"{stem}.ipynb"),
         str(out_dir / f"{stem}.out.ipynb"),
     ]
-    out = subprocess.run(cmd, capture_output=True, text=True)
+    for attempt in range(1, NB_TOOL.KERNEL_START_ATTEMPTS + 1):
+        out = subprocess.run(cmd, capture_output=True, text=True)
+        # two papermill processes at a time can race for a kernel port (see tools/nb.py): start it again
+        failed_to_start = out.returncode and NB_TOOL.KERNEL_START_FAILED in out.stderr
+        if not failed_to_start or attempt == NB_TOOL.KERNEL_START_ATTEMPTS:
+            break
     if out.returncode:
         raise RuntimeError(f"papermill {stem} {parameters} failed:\n{out.stderr[-4000:]}")
 

@@ -110,3 +110,40 @@ def test_nbval_markers_stand_alone():
     for twin in sorted((ROOT / "notebooks" / "src").glob("*.py")):
         bad = re.findall(r"^#\s*NBVAL_[A-Z_]+[ \t]+\S.*$", twin.read_text(encoding="utf-8"), flags=re.M)
         assert not bad, f"{twin.name}: {bad}"
+
+
+def test_a_kernel_that_did_not_start_is_started_again(nb, tmp_path, monkeypatch):
+    """Two notebooks at a time can race for a kernel port (the CI failure of stop 15): the run starts the
+    kernel again; any other error, and the third failed start, still stop it."""
+    import papermill as pm
+
+    calls = []
+
+    def flaky(src, dst, **kw):
+        calls.append(kw["parameters"])
+        if len(calls) < 3:
+            raise RuntimeError(nb.KERNEL_START_FAILED)
+
+    monkeypatch.setattr(pm, "execute_notebook", flaky)
+    nb.execute(tmp_path / "a.ipynb", tmp_path / "b.ipynb", progress=False, parameters={"rpm": 1})
+    assert calls == [{"rpm": 1}] * 3
+
+    def dead(src, dst, **kw):
+        calls.append(1)
+        raise RuntimeError(nb.KERNEL_START_FAILED)
+
+    calls.clear()
+    monkeypatch.setattr(pm, "execute_notebook", dead)
+    with pytest.raises(RuntimeError, match="kernel_info"):
+        nb.execute(tmp_path / "a.ipynb", tmp_path / "b.ipynb", progress=False)
+    assert len(calls) == 3 == nb.KERNEL_START_ATTEMPTS
+
+    def broken(src, dst, **kw):
+        calls.append(1)
+        raise RuntimeError("something else")
+
+    calls.clear()
+    monkeypatch.setattr(pm, "execute_notebook", broken)
+    with pytest.raises(RuntimeError, match="something else"):
+        nb.execute(tmp_path / "a.ipynb", tmp_path / "b.ipynb")
+    assert calls == [1]

@@ -117,18 +117,34 @@ def strip_metadata(path: Path):
     nbformat.write(nb, path)
 
 
-def execute(src: Path, dst: Path, progress: bool = True) -> float:
+#: jupyter_client picks a new kernel's ports by binding and releasing them, so a kernel started at the same
+#: moment (two notebooks at a time) can take one first: the kernel then dies before it runs any cell
+#: (papermill#511, jupyter_client#154). Nothing has run, so starting it again is safe.
+KERNEL_START_FAILED = "Kernel died before replying to kernel_info"
+KERNEL_START_ATTEMPTS = 3
+
+
+def execute(src: Path, dst: Path, progress: bool = True, parameters: dict | None = None) -> float:
+    """Execute notebook ``src`` with papermill (at ``parameters``, if given) into ``dst``; returns seconds."""
     import papermill as pm
 
     t0 = time.perf_counter()
-    pm.execute_notebook(
-        str(src),
-        str(dst),
-        kernel_name="python3",
-        cwd=str(NB_DIR),
-        progress_bar=progress,
-        request_save_on_cell_execute=False,
-    )
+    for attempt in range(1, KERNEL_START_ATTEMPTS + 1):
+        try:
+            pm.execute_notebook(
+                str(src),
+                str(dst),
+                parameters=parameters,
+                kernel_name="python3",
+                cwd=str(NB_DIR),
+                progress_bar=progress,
+                request_save_on_cell_execute=False,
+            )
+            break
+        except RuntimeError as e:
+            if KERNEL_START_FAILED not in str(e) or attempt == KERNEL_START_ATTEMPTS:
+                raise
+            print(f"{src.stem}: the kernel did not start ({e}); starting it again", file=sys.stderr, flush=True)
     return time.perf_counter() - t0
 
 
