@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 import math
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -19,7 +20,7 @@ import numpy as np
 from . import runs, thesis
 from .runs import project_root  # noqa: F401  (re-exported: tools and tests use report.project_root)
 
-__all__ = ["figures_dir", "results_dir", "rel_err", "fmt", "Record", "load", "versions"]
+__all__ = ["figures_dir", "results_dir", "rel_err", "fmt", "Claim", "Record", "load", "versions"]
 
 
 def figures_dir() -> Path:
@@ -65,6 +66,35 @@ def rel_err(ours: float, ref: float) -> float:
 def fmt(value: float, digits: int = 5) -> str:
     """Fixed-precision scientific format used for every printed number (nbval compares it)."""
     return f"{value:.{digits}e}"
+
+
+@dataclass(frozen=True)
+class Claim:
+    """One statement of the thesis's text, tested on our computation.
+
+    ``key`` is its stable name in the results record (``"4.6.4-lobes-grow-with-force"``), ``section``
+    the thesis section that makes it, ``text`` the statement as the thesis makes it, ``evidence`` what
+    we computed (numbers at fixed precision), ``holds`` the verdict."""
+
+    key: str
+    section: str
+    text: str
+    evidence: str
+    holds: bool
+
+    def __post_init__(self):
+        object.__setattr__(self, "holds", bool(self.holds))
+
+    @property
+    def verdict(self) -> str:
+        return "agrees" if self.holds else "DISAGREES"
+
+    def line(self) -> str:
+        """``agrees     4.6.4 <text>: <evidence>``, the line a notebook prints."""
+        return f"{self.verdict:>9s}  {self.section} {self.text}: {self.evidence}"
+
+    def to_record(self) -> dict:
+        return {"section": self.section, "text": self.text, "evidence": self.evidence, "holds": self.holds}
 
 
 class Record:
@@ -142,6 +172,18 @@ class Record:
             f"rel err {err:+.2e} {'ok' if ok else 'DIFFERS'} ({tol})"
         )
         return ok
+
+    def claims(self, claims) -> None:
+        """Print each :class:`Claim`'s line and store them under ``claims`` in the record (by key).
+
+        At parameters other than the thesis's (``run.compare`` false) the claims, which speak of the
+        thesis's cases, are not evaluated: one line says so and nothing is stored."""
+        if self.run is not None and not self.run.compare:
+            print(f"claim verdicts: evaluated only at the thesis's parameters ({self.run.differs_text()})")
+            return
+        for c in claims:
+            print(c.line())
+        self.data.setdefault("claims", {}).update({c.key: c.to_record() for c in claims})
 
     def summary(self) -> None:
         """Print one line: how many thesis comparisons were made and which differ (or that all were skipped)."""
