@@ -1,0 +1,463 @@
+"""The papermill parameters of every notebook, checked once, by name, in the units you typed.
+
+:data:`SPECS` holds each notebook's parameters with the thesis's values as defaults;
+:func:`check_parameters` checks a run's values against them *before any computation* (a string for a
+number is ``ValueError: length_mm must be a number, got 'abc'``, a value out of range
+``length_mm must be > 0, got -80``, an unknown name is reported with the names the notebook takes).
+The parameters of one drill (:data:`DRILL_PARAMETERS`) have one meaning in every chapter, so one set
+of ``-p`` flags describes one drill everywhere. :mod:`drillcore.runs` starts a run from them.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import re
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = [
+    "Param",
+    "number",
+    "integer",
+    "flag",
+    "choice",
+    "text",
+    "table",
+    "as_typed",
+    "SPECS",
+    "DRILL_PARAMETERS",
+    "check_parameters",
+]
+
+# --- the parameter specification ------------------------------------------------------------------
+
+_KINDS = ("number", "integer", "flag", "choice", "text", "table")
+
+
+@dataclass(frozen=True)
+class Param:
+    """One papermill parameter: its name (with its unit), thesis default and what values are allowed.
+
+    ``kind`` is one of number, integer, flag, choice, text, table (a list of rows of numbers).
+    A number is bounded by ``gt``/``ge``/``lt``/``le``; ``inf`` admits +-inf, ``none`` admits None
+    (with ``none_means`` saying what None stands for), ``nonzero`` excludes 0. ``neutral`` marks a
+    parameter that changes no output file or number (display only): it does not make a run "yours".
+    """
+
+    name: str
+    default: object
+    kind: str = "number"
+    gt: float | None = None
+    ge: float | None = None
+    lt: float | None = None
+    le: float | None = None
+    inf: bool = False
+    none: bool = False
+    nonzero: bool = False
+    choices: tuple = ()
+    neutral: bool = False
+    doc: str = ""
+    columns: tuple = ()  #: a table's columns: one Param per entry of a row (names like "rpm")
+    rows: int | None = None  #: a table's number of rows, when fixed
+
+    def __post_init__(self):
+        if self.kind not in _KINDS:
+            raise ValueError(f"kind must be one of {_KINDS}, got {self.kind!r}")
+
+    # -- checking one value -------------------------------------------------------------------
+    def allowed(self) -> str:
+        """What this parameter accepts, in words (used in the error messages)."""
+        if self.kind == "flag":
+            return "True or False"
+        if self.kind == "choice":
+            return "one of " + ", ".join(repr(c) for c in self.choices)
+        if self.kind == "text":
+            return "a text"
+        if self.kind == "table":
+            return "a list of rows of numbers"
+        parts = [
+            f"> {as_typed(self.gt)}" if self.gt is not None else None,
+            f">= {as_typed(self.ge)}" if self.ge is not None else None,
+            f"< {as_typed(self.lt)}" if self.lt is not None else None,
+            f"<= {as_typed(self.le)}" if self.le is not None else None,
+            "not 0" if self.nonzero else None,
+        ]
+        what = "an integer" if self.kind == "integer" else "a number"
+        bounds = " and ".join(p for p in parts if p)
+        extra = [e for e in ("inf" if self.inf else None, "None" if self.none else None) if e]
+        return what + (f" {bounds}" if bounds else "") + (f" (or {' or '.join(extra)})" if extra else "")
+
+    def check(self, value):
+        """``value`` as the checked Python value, or ValueError naming the parameter and what is allowed."""
+        n = self.name
+        if value is None:
+            if self.none:
+                return None
+            raise ValueError(f"{n} must be {self.allowed()}, got None")
+        if self.kind == "flag":
+            if isinstance(value, (bool, np.bool_)):
+                return bool(value)
+            raise ValueError(f"{n} must be True or False, got {value!r}")
+        if self.kind == "choice":
+            if isinstance(value, str) and value in self.choices:
+                return value
+            raise ValueError(f"{n} must be {self.allowed()}, got {value!r}")
+        if self.kind == "text":
+            if isinstance(value, str):
+                return value
+            raise ValueError(f"{n} must be a text, got {value!r}")
+        if self.kind == "table":
+            return self._check_table(value)
+        if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating)):
+            raise ValueError(f"{n} must be {'an integer' if self.kind == 'integer' else 'a number'}, got {value!r}")
+        v = float(value)
+        if math.isnan(v):
+            raise ValueError(f"{n} must be {self.allowed()}, got {value!r}")
+        if math.isinf(v) and not self.inf:
+            raise ValueError(f"{n} must be finite, got {value!r}")
+        if self.kind == "integer":
+            if not v.is_integer():
+                raise ValueError(f"{n} must be an integer, got {value!r}")
+        for bound, ok, op in (
+            (self.gt, lambda b: v > b, ">"),
+            (self.ge, lambda b: v >= b, ">="),
+            (self.lt, lambda b: v < b, "<"),
+            (self.le, lambda b: v <= b, "<="),
+        ):
+            if bound is not None and not ok(bound):
+                raise ValueError(f"{n} must be {op} {as_typed(bound)}, got {as_typed(value)}")
+        if self.nonzero and v == 0.0:
+            raise ValueError(f"{n} must be non-zero, got {as_typed(value)}")
+        return int(v) if self.kind == "integer" else v
+
+    def _check_table(self, value):
+        shape = f"{self.rows} " if self.rows else ""
+        cols = ", ".join(c.name for c in self.columns) if self.columns else "numbers"
+        what = f"a list of {shape}[{cols}] rows"
+        if not isinstance(value, (list, tuple)) or not value or (self.rows and len(value) != self.rows):
+            raise ValueError(f"{self.name} must be {what}, got {value!r}")
+        rows = []
+        for row in value:
+            if not isinstance(row, (list, tuple)) or (self.columns and len(row) != len(self.columns)):
+                raise ValueError(f"{self.name} must be {what}, got the row {row!r}")
+            if not self.columns and not all(
+                isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in row
+            ):
+                raise ValueError(f"{self.name} must be a list of rows of finite numbers, got the row {row!r}")
+            out = []
+            for col, x in zip(self.columns, row) if self.columns else ():
+                try:
+                    out.append(col.check(x))
+                except ValueError as e:
+                    raise ValueError(f"{self.name} {e} in the row {row!r}") from None
+            rows.append(out if self.columns else [float(x) for x in row])
+        return rows
+
+
+def as_typed(x) -> str:
+    """A number as the user typed it: 80 not 80.0, 0.04 not 4e-02."""
+    if isinstance(x, (int, np.integer)) and not isinstance(x, bool):
+        return str(int(x))
+    try:
+        v = float(x)
+    except (TypeError, ValueError):
+        return repr(x)
+    if math.isinf(v):
+        return "inf" if v > 0 else "-inf"
+    return f"{v:g}" if v.is_integer() or abs(v) >= 1e-3 else f"{v:.6g}"
+
+
+def number(name, default, **kw) -> Param:
+    """A real parameter (``gt``, ``ge``, ``lt``, ``le``, ``inf``, ``none``, ``nonzero``)."""
+    return Param(name, default, "number", **kw)
+
+
+def integer(name, default, **kw) -> Param:
+    """An integer parameter (a float with an integer value is accepted)."""
+    return Param(name, default, "integer", **kw)
+
+
+def flag(name, default, **kw) -> Param:
+    return Param(name, default, "flag", **kw)
+
+
+def choice(name, default, choices, **kw) -> Param:
+    return Param(name, default, "choice", choices=tuple(choices), **kw)
+
+
+def text(name, default, **kw) -> Param:
+    return Param(name, default, "text", **kw)
+
+
+def table(name, default, **kw) -> Param:
+    return Param(name, default, "table", **kw)
+
+
+RUN_NAME = text("run_name", "", doc="name of your run: outputs go to build/runs/<run_name>/ (empty: automatic)")
+
+# The one drill, the same names and meanings in every chapter (thesis section 2.3).
+DRILL_PARAMETERS = {
+    "length_mm": number("length_mm", 96.0, gt=0, doc="fluted length L [mm]"),
+    "pitch_mm": number(
+        "pitch_mm",
+        56.0,
+        inf=True,
+        nonzero=True,
+        doc="flute pitch P [mm]; inf: untwisted strip, negative: left-hand twist",
+    ),
+    "diameter_mm": number("diameter_mm", 13.0, gt=0, doc="drill diameter D [mm] (strip width, lip radius D/2)"),
+    "web_mm": number("web_mm", 2.0, gt=0, doc="web thickness b [mm] (strip thickness); < diameter_mm"),
+    "E_GPa": number("E_GPa", 210.0, gt=0, doc="Young's modulus [GPa]"),
+    "Izz_m4": number(
+        "Izz_m4",
+        None,
+        gt=0,
+        none=True,
+        doc="weak principal second moment [m^4]; None: the thesis's 8.0e-12 for its 13 x 2 mm "
+        "section, else the D x b strip's D b^3/12",
+    ),
+    "Iyy_m4": number(
+        "Iyy_m4",
+        None,
+        gt=0,
+        none=True,
+        doc="strong principal second moment [m^4]; None: the thesis's 357e-12 for its 13 x 2 mm "
+        "section, else the D x b strip's b D^3/12",
+    ),
+    "density_kg_m3": number("density_kg_m3", 7850.0, gt=0, doc="steel density [kg/m^3] (mass per length: density D b)"),
+    "kt_Nm_per_rad": number(
+        "kt_Nm_per_rad",
+        None,
+        gt=0,
+        none=True,
+        doc="torsional stiffness K_t [N m/rad]; None: measured (chapter 5) at a tested "
+        "diameter, the chapter-5 fit K_t = c D^n at any other",
+    ),
+}
+
+
+def _drill(*names, **changed) -> tuple[Param, ...]:
+    """The drill parameters ``names`` (with thesis defaults changed where a chapter's differ)."""
+    out = []
+    for n in names:
+        p = DRILL_PARAMETERS[n]
+        out.append(dataclasses.replace(p, default=changed[n]) if n in changed else p)
+    return tuple(out)
+
+
+_ALL_DRILL = ("length_mm", "pitch_mm", "diameter_mm", "web_mm", "E_GPa", "Izz_m4", "Iyy_m4")
+
+#: every chapter notebook's parameters, with the thesis's values as defaults (tests check that each
+#: notebook's parameters cell states the same defaults)
+SPECS: dict[str, tuple[Param, ...]] = {
+    "ch01_introduction": (
+        RUN_NAME,
+        *_drill("length_mm", "pitch_mm", "diameter_mm", "web_mm"),
+        number("phase_deg", 30.0, doc="phase angle drawn [deg]"),
+        number("elev_deg", 28.0, doc="3-D view elevation [deg]"),
+        number("azim_deg", -64.0, doc="3-D view azimuth [deg]"),
+        integer("n_stations", 241, ge=2, doc="stations along the length for the 3-D surface"),
+    ),
+    "ch02_static_bending": (
+        RUN_NAME,
+        *_drill(*_ALL_DRILL),
+        number("phase_deg", 0.0, doc="phase angle Phi at the fixed end [deg]"),
+        number("force_N", 1.0, gt=0, doc="tip load [N], downward"),
+    ),
+    "ch03_modal": (
+        RUN_NAME,
+        *_drill(*_ALL_DRILL, "density_kg_m3", length_mm=100.0),
+        number("phase_deg", 0.0, doc="phase angle Phi at the fixed end [deg]"),
+        number("mass_per_length_kg_m", 0.0, ge=0, doc="mass per length [kg/m]; 0: the D x b strip at density_kg_m3"),
+        number("force_N", 1.0, gt=0, doc="tip force amplitude [N]"),
+        number("sweep_max_Hz", 3000.0, ge=0, doc="upper end of the fig 3.1 sweep [Hz]; 0: automatic"),
+        integer(
+            "sweep_points", 1201, ge=11, doc="forcing frequencies in the sweep (>= 11: the grid brackets the peaks)"
+        ),
+    ),
+    "ch04_orbit": (
+        RUN_NAME,
+        choice(
+            "cases",
+            "figures",
+            ("figures", "single"),
+            doc="figures: the thesis's 102 figure cases; single: one orbit at rpm, force_N, lam",
+        ),
+        flag("show_inline", True, neutral=True, doc="show every figure inline too (display only)"),
+        number("xi", 0.07, ge=0, lt=1, doc="damping ratio (Table 4.1)"),
+        number(
+            "alpha",
+            None,
+            gt=0,
+            none=True,
+            doc="stiffness ratio K_w/K_d; None: Table 4.1's 200 at the thesis drill, derived from the drill otherwise",
+        ),
+        number(
+            "k_N_mm",
+            None,
+            gt=0,
+            none=True,
+            doc="equivalent stiffness k [N/mm]; None: Table 4.1's 129.9 at the thesis drill, derived otherwise",
+        ),
+        number(
+            "omega_n_rad_s",
+            None,
+            gt=0,
+            none=True,
+            doc="time scale omega_n [rad/s]; None: Table 4.1's 2000 at the thesis drill, derived otherwise",
+        ),
+        number("delta_mm", 0.04, gt=0, doc="radial clearance [mm]"),
+        number("mu", 0.25, ge=0, doc="friction coefficient at the wall"),
+        number("phi_rad", 0.0, doc="phase of the rotating force [rad]"),
+        flag(
+            "use_derived", False, doc="True: alpha, k, omega_n derived from chapters 2, 3, 5 even at the thesis drill"
+        ),
+        number(
+            "rpm",
+            100.0,
+            gt=0,
+            doc="spindle speed [rev/min] of the force, lambda and combined sweeps and the single case",
+        ),
+        number("force_N", 1.0, gt=0, doc="imbalance force [N] of the speed sweep and the single case"),
+        number("lam", 1.0, ge=0, doc="force modulation lambda of the force and speed sweeps and the single case"),
+        number("tau_end", 2400.0, gt=0, doc="simulated span in tau = omega_n t"),
+        number("tol", 1e-11, ge=1e-14, lt=1, doc="local error tolerance of the contact steps"),
+        flag("check_convergence", True, doc="re-run every case at tol/10 and report the change"),
+        number("lip_angle_deg", 90.0, doc="lips relative to the imbalance direction [deg]"),
+        flag("true_scale", False, doc="lip loci at true scale instead of magnified deviation"),
+        *_drill(*_ALL_DRILL, "density_kg_m3", "kt_Nm_per_rad"),
+    ),
+    "ch05_torsion_tests": (
+        RUN_NAME,
+        number("torque_max_Nm", 10.0, gt=0, doc="torque range drawn [N m]"),
+        choice("difference_base", "cutting", ("cutting", "opposite", "mean"), doc="base of the direction difference"),
+        *_drill("length_mm", "pitch_mm", "diameter_mm", "web_mm", "E_GPa", "kt_Nm_per_rad"),
+        number("nu", 0.3, gt=0, lt=0.5, doc="Poisson's ratio (G = E / 2(1 + nu))"),
+        number("confidence", 0.95, gt=0, lt=1, doc="confidence level of the K_t ~ D^n exponent"),
+    ),
+    "ch06_torsional_vibration": (
+        RUN_NAME,
+        number("rpm", 100.0, gt=0, doc="spindle speed N [rev/min] of figs 6.2-6.14"),
+        number("revolutions", 3.0, gt=0, doc="time span of every time plot [spindle revolutions]"),
+        choice("stiffness_model", "half-sine", ("half-sine", "bilinear"), doc="nonlinear stiffness model"),
+        *_drill("kt_Nm_per_rad"),
+        number("Kc_Nm_rad", 100.0, ge=0, doc="stiffness added by the work in the cutting direction [N m/rad] (eq 6.1)"),
+        number("J_kg_m2", None, gt=0, none=True, doc="tip inertia [kg m^2]; None: the drill lumped at its tip"),
+        choice("inertia_section", "strip", ("strip", "cylinder"), doc="section for J"),
+        number("zeta", 0.07, ge=0, lt=1, doc="torsional damping ratio"),
+        number(
+            "torque_Nm", None, gt=0, none=True, doc="mean cutting torque [N m]; None: specific-cutting-force estimate"
+        ),
+        number("feed_mm_rev", 0.2, gt=0, doc="feed per revolution [mm]"),
+        number("kc1_N_mm2", 1350.0, gt=0, doc="specific cutting force at h = 1 mm [N/mm^2]"),
+        number("mc", 0.21, ge=0, lt=1, doc="chip-thickness exponent"),
+        number("point_angle_deg", 118.0, gt=0, lt=180, doc="drill point angle [deg]"),
+        number("rake_deg", 0.0, gt=-90, lt=90, doc="effective rake angle [deg]"),
+        number("catalogue_K", 2.22, gt=0, doc="material constant of the catalogue torque formula"),
+        number("lam_A", 0.5, ge=0, le=1, doc="torque type A fluctuation: T (1 - lam_A sin wt)"),
+        number("lam_B", 0.2, ge=0, le=1, doc="torque type B fluctuation"),
+        *_drill("diameter_mm", "web_mm", "length_mm", "pitch_mm", "E_GPa", "Izz_m4", "Iyy_m4", "density_kg_m3"),
+        number("force_N", 0.2, gt=0, doc="orbit imbalance force [N] of figs 6.10-6.14"),
+        number("lam_orbit", 1.0, ge=0, doc="orbit force modulation of figs 6.10-6.14"),
+        table(
+            "coupled_cases",
+            [[200.0, 0.3, 1.5], [200.0, 0.2, 2.0], [200.0, 0.2, 3.0]],
+            rows=3,
+            columns=(number("rpm", None, gt=0), number("F_N", None, gt=0), number("lambda", None, ge=0)),
+            doc="[rpm, F_N, lambda] rows of figs 6.15-6.17, 6.18-6.20, 6.21",
+        ),
+        integer("n_out", 4001, ge=2, doc="output samples per time plot"),
+    ),
+    "ch07_conclusions": (
+        RUN_NAME,
+        text("results_path", "", doc="folder of the results records (empty: the thesis run's, or your run's)"),
+        text("figures_path", "", doc="folder of the figures (empty: the thesis run's, or your run's)"),
+    ),
+    "explore": (  # writes nothing: runs.parameters checks it, no run folder
+        *_drill(*_ALL_DRILL),
+        number("phase_deg", 0.0, doc="root phase Phi of the static view [deg]"),
+        number("force_N", 1.0, gt=0, doc="tip load of the static view [N]"),
+        number("rpm", 100.0, gt=0, doc="spindle speed of the orbit view [rev/min]"),
+        number("orbit_force_N", 1.0, gt=0, doc="imbalance force of the orbit view [N]"),
+        number("lam", 1.0, ge=0, doc="force modulation lambda of the orbit view"),
+        number("delta_mm", 0.04, gt=0, doc="radial clearance of the orbit view [mm]"),
+    ),
+    "ch08_two_plane": (
+        RUN_NAME,
+        *_drill(*_ALL_DRILL, "density_kg_m3", "kt_Nm_per_rad"),
+        number("force_N", 1.0, gt=0, doc="tip load for the stiffness K_d = F / delta [N]"),
+        number("phase_deg", 0.0, doc="root phase for K_d and the single-plane omega_n [deg]"),
+        integer("n_modes", 4, ge=1, le=12, doc="two-plane modes shown"),
+        choice("model", "two-plane", ("two-plane", "single-plane"), doc="whose K_d, omega_n feed the chapter-4 rerun"),
+        number("orbit_rpm", 100.0, gt=0, doc="spindle speed [rev/min] of the orbit rerun"),
+        number("orbit_force_N", 0.2, gt=0, doc="imbalance force [N] of the orbit rerun"),
+        number("orbit_lambda", 1.0, ge=0, doc="force modulation of the orbit rerun"),
+        number("orbit_revs", 6.0, gt=0, doc="revolutions simulated"),
+    ),
+    "ch10_fluted_section": (
+        RUN_NAME,
+        *_drill("diameter_mm", "web_mm", "length_mm", "pitch_mm", "E_GPa"),
+        number("nu", 0.3, gt=0, lt=0.5, doc="Poisson's ratio (G = E / 2(1 + nu))"),
+        choice("flute", "both", ("both", "circular", "straight-lip"), doc="flute forms computed downstream"),
+        number("point_angle_deg", 118.0, gt=0, lt=180, doc="point angle of the straight-lip flute [deg]"),
+        number(
+            "test_length_mm",
+            None,
+            gt=0,
+            none=True,
+            doc="twisted length of the torsion tests [mm]; None: the DIN 338 flute length of each diameter",
+        ),
+        *_drill("density_kg_m3", "kt_Nm_per_rad"),
+        number("phase_deg", 0.0, doc="root phase of K_d and the single-plane omega_n [deg] (eq 4.43: 0)"),
+        number("orbit_rpm", 100.0, gt=0, doc="spindle speed [rev/min] of the orbit (fig 4.6: 100)"),
+        number("orbit_force_N", 0.2, gt=0, doc="imbalance force [N] of the orbit (fig 4.6: 0.2)"),
+        number("orbit_lambda", 1.0, ge=0, doc="force modulation of the orbit (fig 4.6: 1)"),
+        number("orbit_revs", 2.0, gt=0, doc="revolutions simulated (the hole is the last full one)"),
+    ),
+    "ch09_regime_maps": (
+        RUN_NAME,
+        integer("n_rpm", 20, ge=3, doc="speeds 100-25000 rpm (geometric) of the notebook's own maps"),
+        integer("n_other", 4, ge=2, doc="values of each map's second axis (plus the thesis's value)"),
+        integer("boundary_steps", 2, ge=1, le=10, doc="bisections per boundary: located to spacing / 2**steps"),
+        flag("use_maps", True, doc="use the full-resolution maps of `make maps` (build/maps/) when complete"),
+        integer(
+            "workers", 1, ge=0, neutral=True, doc="process-pool workers; 1: in-process, 0: every core (same results)"
+        ),
+    ),
+}
+
+
+def check_parameters(stem: str, values: dict) -> dict:
+    """Check ``values`` (name -> value, as papermill gives them) against ``SPECS[stem]``.
+
+    Returns name -> checked value for every parameter of the notebook (missing ones at their
+    defaults). Raises ValueError naming the first bad parameter, or listing the unknown names.
+    """
+    if stem not in SPECS:
+        raise ValueError(f"no parameter specification for notebook {stem!r}; known: {', '.join(sorted(SPECS))}")
+    spec = {p.name: p for p in SPECS[stem]}
+    unknown = sorted(set(values) - set(spec))
+    if unknown:
+        raise ValueError(
+            f"unknown parameter{'s' if len(unknown) > 1 else ''} {', '.join(unknown)} for {stem}; "
+            f"it takes: {', '.join(spec)}"
+        )
+    out = {name: p.check(values.get(name, p.default)) for name, p in spec.items()}
+    if "web_mm" in out and "diameter_mm" in out and not out["web_mm"] < out["diameter_mm"]:
+        raise ValueError(
+            f"web_mm must be < diameter_mm ({as_typed(values.get('diameter_mm', 13.0))}), got {as_typed(values.get('web_mm'))}"
+        )
+    if "lam_A" in out and "lam_B" in out and not out["lam_A"] > out["lam_B"]:
+        raise ValueError(
+            f"lam_A must be > lam_B ({as_typed(values.get('lam_B', 0.2))}): type A fluctuates more than "
+            f"type B, got {as_typed(values.get('lam_A'))}"
+        )
+    if out.get("run_name"):
+        if not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9._-]{0,99}", out["run_name"]):
+            raise ValueError(
+                f"run_name must be letters, digits, '.', '_' or '-' (a folder name, at most 100 "
+                f"characters, not starting with '.' or '-'), got {out['run_name']!r}"
+            )
+    return out
