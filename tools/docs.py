@@ -102,15 +102,20 @@ def reproduction_page(text: str) -> str:
 
 
 def public_modules() -> list[str]:
-    """Every public module of drillcore (no leading underscore) that git tracks, sorted."""
+    """Every public module and subpackage of drillcore (no name component with a leading underscore)
+    that git tracks, sorted: ``drillcore.orbit``, ``drillcore.orbit.hole``, ``drillcore.repro.runs``, ..."""
     import drillcore
 
     known = tracked("drillcore/*.py")
+
+    def committed(name: str) -> bool:
+        path = name.replace(".", "/")
+        return known is None or f"{path}.py" in known or f"{path}/__init__.py" in known
+
     return sorted(
-        f"drillcore.{m.name}"
-        for m in pkgutil.iter_modules(drillcore.__path__)
-        if not m.name.startswith("_")
-        and (known is None or f"drillcore/{m.name}.py" in known or f"drillcore/{m.name}/__init__.py" in known)
+        m.name
+        for m in pkgutil.walk_packages(drillcore.__path__, "drillcore.")
+        if not any(part.startswith("_") for part in m.name.split(".")) and committed(m.name)
     )
 
 
