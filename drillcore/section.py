@@ -13,6 +13,8 @@ which is R^T I R with R = [[cos, sin], [-sin, cos]] (eq 2.4).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from .params import Drill, require_int, require_positive
@@ -31,6 +33,8 @@ __all__ = [
     "dIzz_dx",
     "singularity_distance",
     "strip_section_outline",
+    "polygon_moments",
+    "weak_axis_stations",
 ]
 
 
@@ -158,3 +162,26 @@ def strip_section_outline(diameter: float, web: float, theta=0.0):
     z = pts[:, 0] * c - pts[:, 1] * s
     y = pts[:, 0] * s + pts[:, 1] * c
     return y, z
+
+
+def polygon_moments(y, z):
+    """(int y^2 dA, int z^2 dA, int y z dA) of a closed polygon (vertices in order, first repeated last),
+    by Green's theorem; independent of the vertex orientation. Checks drawn outlines against eq 2.3."""
+    y, z = np.asarray(y, dtype=float), np.asarray(z, dtype=float)
+    y0, z0, y1, z1 = y[:-1], z[:-1], y[1:], z[1:]
+    cross = z0 * y1 - z1 * y0
+    Iz = np.sum(cross * (y0**2 + y0 * y1 + y1**2)) / 12.0  # about the z axis: int y^2
+    Iy = np.sum(cross * (z0**2 + z0 * z1 + z1**2)) / 12.0  # about the y axis: int z^2
+    Iyz = np.sum(cross * (z0 * y1 + 2 * z0 * y0 + 2 * z1 * y1 + z1 * y0)) / 24.0
+    s = np.sign(np.sum(cross))  # orientation of the vertex order
+    return s * Iz, s * Iy, s * Iyz
+
+
+def weak_axis_stations(drill: Drill, phase=0.0) -> np.ndarray:
+    """Stations x [m] in [0, L] where beta x + Phi = k pi: the weak axis faces the load, I_zz(x) = Izz is
+    smallest and the modes of chapter 3 kink. Empty for an untwisted drill."""
+    if not drill.twisted:
+        return np.array([])
+    n = int(math.ceil((abs(drill.beta) * drill.length + abs(phase)) / math.pi)) + 1
+    xk = (np.arange(-n, n + 1) * math.pi - phase) / drill.beta
+    return np.sort(xk[(xk >= 0.0) & (xk <= drill.length)])

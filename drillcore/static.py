@@ -20,8 +20,11 @@ is solved two independent ways:
   thesis writes the last one as d^3y/dx^3 = F, which is not dimensionally a
   shear condition; the shear (E I y'')' = F is what a tip load imposes.)
 
-Sign convention: a positive ``force`` pushes the tip down, so deflections of a
-unit load are negative, as the thesis prints them.
+Sign convention: every deflection here is y, measured along the fixed upward axis Y, and a
+positive ``force`` pushes the tip down (along -Y), so the deflection of a downward load is negative,
+as the thesis prints it. (:func:`drillcore.twisted.tip_displacement` instead measures the tip's
+displacement along the load and across it, positive along the load: the same tip of a unit downward
+load is ``-tip_deflection`` there.)
 """
 
 from __future__ import annotations
@@ -35,7 +38,7 @@ from scipy.integrate import solve_bvp
 from scipy.optimize import minimize_scalar
 
 from .numerics import GL_ORDER, gauss_legendre
-from .params import Drill, require_choice, require_finite, require_int, require_positive
+from .params import MM, Drill, require_choice, require_finite, require_int, require_positive, to_deg
 from .section import Izz_along, singularity_distance
 
 __all__ = [
@@ -53,6 +56,8 @@ __all__ = [
     "tip_deflection_vs_phase",
     "DeflectionCurve",
     "deflection_curve",
+    "CURVE_QUANTITIES",
+    "PhaseExtremes",
     "phase_extremes",
     "CHARACTERISTIC_DEFINITIONS",
     "characteristic_phase",
@@ -60,6 +65,7 @@ __all__ = [
     "eq217_G",
     "eq217_tip_deflection",
     "local_extrema",
+    "CriticalLengths",
     "critical_lengths",
 ]
 
@@ -108,7 +114,11 @@ def curvature(drill: Drill, x, phase=0.0, force=1.0):
 
 
 def tip_deflection(drill: Drill, phase=0.0, force=1.0, method="quad") -> float:
-    """Tip deflection y(L) [m] of the twisted cantilever (eqs 2.14-2.16).
+    """Tip deflection y(L) [m] of the twisted cantilever (eqs 2.14-2.16), signed along the fixed +Y axis.
+
+    A downward (positive) ``force`` gives a negative value, as the thesis prints it; its magnitude is
+    the single-plane model's displacement along the load (``twisted.tip_displacement`` reports the
+    two-plane model's, positive along the load).
 
     Parameters
     ----------
@@ -189,6 +199,14 @@ def tip_deflection_vs_phase(drill: Drill, phases, force=1.0) -> np.ndarray:
     return out.reshape(phases.shape)
 
 
+#: the quantities a :class:`DeflectionCurve` draws, with their axis labels (SI)
+CURVE_QUANTITIES = {
+    "deflection": "deflection y [mm]",
+    "slope": "slope dy/dx [-]",
+    "curvature": "curvature d²y/dx² [1/m]",
+}
+
+
 @dataclass(frozen=True)
 class DeflectionCurve:
     """Deflection y, slope dy/dx and curvature d2y/dx2 along the drill (SI)."""
@@ -205,6 +223,24 @@ class DeflectionCurve:
     def __iter__(self):
         """Unpack as ``x, y, slope, curvature = deflection_curve(...)``."""
         return iter((self.x, self.deflection, self.slope, self.curvature))
+
+    def scale(self, quantity: str = "deflection") -> tuple[float, str]:
+        """(factor, axis label) to plot ``quantity``: mm for deflections (µm when below 0.01 mm), SI otherwise."""
+        require_choice("quantity", quantity, CURVE_QUANTITIES)
+        if quantity != "deflection":
+            return 1.0, CURVE_QUANTITIES[quantity]
+        if np.abs(self.deflection).max() / MM < 0.01:  # µm-size: no "1e-3" offset above mm
+            return 1e6, "deflection y [µm]"
+        return 1 / MM, CURVE_QUANTITIES[quantity]
+
+    def plot(self, ax, quantity: str = "deflection", scale: float = 1.0, fmt: str | None = None, **style):
+        """Draw ``quantity`` ("deflection", "slope" or "curvature") times ``scale`` against x [mm]."""
+        require_choice("quantity", quantity, CURVE_QUANTITIES)
+        return ax.plot(self.x / MM, getattr(self, quantity) * scale, *([fmt] if fmt else []), **style)
+
+    def to_record(self) -> dict:
+        """Plain data for ``Record.set``: the tip deflection [m] and the curve's stations."""
+        return {"tip_m": self.tip, "n": int(self.x.size)}
 
 
 def deflection_curve(drill: Drill, phase=0.0, force=1.0, n=401, method="quad") -> DeflectionCurve:
@@ -261,13 +297,52 @@ def _solve_bvp(drill: Drill, phase: float, force: float, tol: float = 1e-8, gues
 
 
 # --- the phase study of sections 2.5 and 2.6 -----------------------------------
+@dataclass(frozen=True)
+class PhaseExtremes:
+    """The phases [rad, in 0..pi) of the largest and smallest |tip deflection| and those deflections
+    (signed as :func:`tip_deflection` gives them) [m], section 2.5.
+
+    Unpacks (and indexes) as the tuple ``(phase_of_largest, phase_of_smallest, largest, smallest)``.
+    """
+
+    phase_of_largest: float
+    phase_of_smallest: float
+    largest: float
+    smallest: float
+
+    def __iter__(self):
+        return iter((self.phase_of_largest, self.phase_of_smallest, self.largest, self.smallest))
+
+    def __getitem__(self, i):
+        return tuple(self)[i]
+
+    @property
+    def phases_deg(self) -> tuple[float, float]:
+        """(phase of the largest, of the smallest |deflection|) [deg]."""
+        return to_deg(self.phase_of_largest), to_deg(self.phase_of_smallest)
+
+    @property
+    def ratio(self) -> float:
+        """largest / smallest deflection, the range of the deflection over the phase."""
+        return self.largest / self.smallest
+
+    def to_record(self) -> dict:
+        return {"phases_deg": list(self.phases_deg), "deflections_m": [self.largest, self.smallest]}
+
+    def plot_markers(self, ax):
+        """The two extremes as markers on a deflection [mm] against phase [deg] plot (figs 2.18-2.24)."""
+        a, b = self.phases_deg
+        ax.plot(a, self.largest / MM, "v", color="tab:red", ms=8, label=f"largest |δ| at Φ = {a:.1f}°")
+        ax.plot(b, self.smallest / MM, "^", color="tab:green", ms=8, label=f"smallest |δ| at Φ = {b:.1f}°")
+
+
 def phase_extremes(drill: Drill, force=1.0, n_grid=721):
     """Phases [rad, in 0..pi) of the largest and smallest |tip deflection|.
 
     A grid over one period (the deflection has period pi in Phi) brackets each
     extreme, which is then polished with a bounded scalar minimisation.
-    Returns (phase_of_largest, phase_of_smallest, largest, smallest) with
-    deflections signed as :func:`tip_deflection` gives them.
+    Returns :class:`PhaseExtremes` (which unpacks as (phase_of_largest,
+    phase_of_smallest, largest, smallest)).
     """
     if drill.Izz == drill.Iyy:
         raise ValueError(
@@ -286,7 +361,7 @@ def phase_extremes(drill: Drill, force=1.0, n_grid=721):
             options={"xatol": 1e-10},
         )
         out.append(float(res.x % np.pi))
-    return out[0], out[1], tip_deflection(drill, out[0], force), tip_deflection(drill, out[1], force)
+    return PhaseExtremes(out[0], out[1], tip_deflection(drill, out[0], force), tip_deflection(drill, out[1], force))
 
 
 CHARACTERISTIC_DEFINITIONS = ("thesis", "acute", "physical")
@@ -376,13 +451,69 @@ def local_extrema(x, y):
     return x[i[is_max]], y[i[is_max]], x[i[is_min]], y[i[is_min]]
 
 
+@dataclass(frozen=True)
+class CriticalLengths:
+    """The "critical drill lengths" of section 2.6 [m] and their |tip deflection| [m]: local maxima
+    (locally least stiff, unfavourable) and minima (favourable).
+
+    Unpacks as the tuple ``(L_max, |d|_max, L_min, |d|_min)`` of arrays.
+    """
+
+    lengths_max: np.ndarray
+    deflection_max: np.ndarray
+    lengths_min: np.ndarray
+    deflection_min: np.ndarray
+
+    def __iter__(self):
+        return iter((self.lengths_max, self.deflection_max, self.lengths_min, self.deflection_min))
+
+    def __getitem__(self, i):
+        return tuple(self)[i]
+
+    @classmethod
+    def none(cls) -> "CriticalLengths":
+        """No critical length (an untwisted drill)."""
+        e = np.array([])
+        return cls(e, e, e, e)
+
+    def to_record(self) -> dict:
+        """The lengths [mm] under the record's keys."""
+        return {"unfavourable": (self.lengths_max / MM).tolist(), "favourable": (self.lengths_min / MM).tolist()}
+
+    def table(self, pitch: float) -> str:
+        """One line per (unfavourable, favourable) pair, with the zone in units of P/2 (``pitch`` [m])."""
+        rows = ["critical lengths under the thesis reading (local extrema of |tip deflection| vs L, polished):"]
+        for xa, ya, xb, yb in zip(*self):
+            rows.append(
+                f"  unfavourable L = {xa / MM:7.3f} mm (|d| = {ya / MM:.6f} mm), favourable L = {xb / MM:7.3f} mm "
+                f"(|d| = {yb / MM:.6f} mm); zone in units of P/2: {xa / (pitch / 2):.3f}-{xb / (pitch / 2):.3f}"
+            )
+        return "\n".join(rows)
+
+    def plot_markers(self, ax, unit: float = 1e-6):
+        """Markers at the critical lengths [mm] on a plot of |deflection| in ``unit`` [m] (fig 2.27: µm)."""
+        ax.plot(
+            self.lengths_max / MM,
+            self.deflection_max / unit,
+            "v",
+            color="tab:red",
+            label="critical length: local max |δ| (unfavourable)",
+        )
+        ax.plot(
+            self.lengths_min / MM,
+            self.deflection_min / unit,
+            "^",
+            color="tab:green",
+            label="critical length: local min |δ| (favourable)",
+        )
+
+
 def critical_lengths(drill: Drill, lengths, definition="thesis", force=1.0):
     """The "critical drill lengths" of section 2.6: local extrema of |tip deflection| at Phi_c(L).
 
     Extrema are bracketed on the grid ``lengths`` [m] (evenly spaced) and polished by a
     bounded scalar search, so the result does not depend on the grid spacing.
-    Returns (L_max, |d|_max, L_min, |d|_min): the lengths of local maxima of the
-    deflection (locally least stiff, unfavourable) and of local minima (favourable).
+    Returns :class:`CriticalLengths` (which unpacks as (L_max, |d|_max, L_min, |d|_min)).
     """
     lengths = np.asarray(lengths, dtype=float)
     mag = np.abs(characteristic_tip_deflection(drill, lengths, definition, force))
@@ -402,4 +533,4 @@ def critical_lengths(drill: Drill, lengths, definition="thesis", force=1.0):
             for x in xs
         ]
         out += [np.array(pol), np.array([f(L) for L in pol])]
-    return tuple(out)
+    return CriticalLengths(*out)

@@ -309,3 +309,83 @@ def test_recorded_frequencies_are_the_model(results):
     for L in (96.0, 100.0):
         assert rows[("f1=333Hz", L)]["f1_Hz"] == pytest.approx(333.0, rel=1e-9, abs=0)
         assert rows[("f1=333Hz", L)]["f2_over_f1"] == pytest.approx(rows[("strip", L)]["f2_over_f1"], rel=1e-9, abs=0)
+
+
+# --- result objects and the chapter-3 studies ----------------------------------------------------
+def test_mode_shapes_is_a_modes_result_that_unpacks_as_before():
+    md = modal.mode_shapes(D100, M_STEEL, 2, n=51)
+    x, shapes = md
+    assert isinstance(md, modal.Modes) and x is md.x and shapes is md.shapes
+    assert md.n_modes == 2 and md.to_record()["f_Hz"] == pytest.approx(modal.natural_frequencies(D100, M_STEEL, 2))
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots()
+    md.plot_shapes(ax)
+    (line,) = md.plot_shape(ax, 1, x_offset=1 * MM, fmt=":")
+    assert len(ax.get_lines()) == 3 and line.get_xdata()[0] == pytest.approx(1.0)
+    assert ax.get_lines()[0].get_label().startswith("mode 1: f = ")
+    modal.plot_weak_axis_lines(ax, D100, 0.0)
+    assert len(ax.get_lines()) == 3 + 4  # the weak axis faces the load at x = 0, P/2, P, 3P/2
+    plt.close(fig)
+
+
+def test_strip_mass_and_lengths():
+    m, src = modal.strip_mass(D100, 7850.0)
+    assert m == D100.mass_per_length(7850.0) and src.startswith("strip: 7850 kg/m^3 x 13.00 mm x 2.00 mm")
+    assert modal.strip_mass(D100, 7850.0, 0.3) == (0.3, "given (mass_per_length_kg_m)")
+    assert modal.thesis_lengths_mm(D100) == [96.0, 100.0]
+    assert modal.thesis_lengths_mm(D100.replace(length=80 * MM)) == [80.0, 96.0, 100.0]
+
+
+def test_rel_err_text_is_fixed_width():
+    assert modal.rel_err_text(2.5e-3) == "+2.5e-03"[-9:].rjust(9)
+    assert modal.rel_err_text(1e-12) == "   <1e-10"
+    assert modal.rel_err_text(3e-8, 1e-7) == "    <1e-07"[-9:]
+
+
+def test_uniform_node_of_mode_two():
+    assert modal.uniform_cantilever_node(2) == pytest.approx(0.7834, abs=1e-4)  # Blevins: x/L = 0.783
+
+
+def test_uniform_and_square_checks_pass():
+    u = modal.uniform_check(D100, M_STEEL)
+    assert u.passed and set(u.to_record()) == {"Izz", "Iyy"}
+    assert u.to_record()["Izz"]["max_rel_err"] < 1e-5 and "textbook" in u.table()
+    sq = modal.square_section_check(D100, M_STEEL, pitches_mm=(56.0, math.inf))
+    assert sq.max_rel_err < 1e-6 and len(sq.f_Hz) == 2
+
+
+def test_mesh_convergence_marks_the_default_mesh():
+    c = modal.mesh_convergence(D100, M_STEEL, meshes=(10, 40), reference=160)
+    assert c.default_elements in c.n_elements and c.default_converged
+    assert [r["n_elements"] for r in c.to_record()] == sorted({10, 40, c.default_elements})
+    assert "*" in c.table()
+
+
+def test_resonance_study_agrees_with_the_eigen_route():
+    r = modal.resonance_study(D100, M_STEEL, 3000.0, 301, 0.0, 1.0, 333.0)
+    assert r.peak_errors.max() < 1e-4 and r.bvp_diff < 1e-6
+    assert r.target_Hz[0] == pytest.approx(333.0, rel=1e-9)
+    assert r.to_record()["sweep_peaks_Hz"] is r.sweep.peaks_Hz
+    with pytest.raises(ValueError, match="^sweep_max_Hz must exceed f1 = 406.4 Hz"):
+        modal.resonance_study(D100, M_STEEL, 300.0, 101, 0.0, 1.0, 333.0)
+
+
+def test_mode_comparison_and_mass_table():
+    f = modal.natural_frequencies(D100, M_STEEL, 2)
+    mc = modal.mode_comparison(D100, M_STEEL, 0.0, f)
+    assert max(mc.shape_diffs) < 1e-4 and 0.0 < mc.static_diff < 0.1
+    assert 0.6 * 100 < mc.node_mm < 0.85 * 100
+    rows = modal.mass_table(D100, 7850.0, 0.0, 333.0)
+    assert [(r.mass, r.length_mm) for r in rows] == [
+        ("strip", 96.0),
+        ("f1=333Hz", 96.0),
+        ("strip", 100.0),
+        ("f1=333Hz", 100.0),
+    ]
+    assert rows[1].f1_Hz == pytest.approx(333.0, rel=1e-9)
+    assert set(rows[0].to_record()) == {"mass", "length_mm", "m_kg_m", "f1_Hz", "f2_Hz", "f2_over_f1"}
+    assert "uniform cantilever" in modal.mass_table_text(rows, 7850.0)

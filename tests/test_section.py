@@ -78,3 +78,28 @@ def test_singularity_distance():
 def test_nonfinite_phase_is_an_error():
     with pytest.raises(ValueError, match="phase"):
         section.Izz_along(Drill(), 0.01, math.nan)
+
+
+def test_polygon_moments_of_a_rectangle_and_its_rotation():
+    y, z = section.strip_section_outline(13.0, 2.0, 0.0)  # long along z (u), thin along y
+    Iz, Iy, Iyz = section.polygon_moments(y, z)
+    assert Iz == pytest.approx(13.0 * 2.0**3 / 12, rel=1e-13)  # int y^2 dA
+    assert Iy == pytest.approx(2.0 * 13.0**3 / 12, rel=1e-13)
+    assert Iyz == pytest.approx(0.0, abs=1e-12)
+    # the reversed vertex order gives the same moments
+    assert section.polygon_moments(y[::-1], z[::-1]) == pytest.approx((Iz, Iy, Iyz), rel=1e-13, abs=1e-12)
+    th = 0.4
+    Iuu, Ivv, Iuv = section.rotate_inertia(Iz, Iy, 0.0, th)
+    y2, z2 = section.strip_section_outline(13.0, 2.0, th)
+    assert section.polygon_moments(y2, z2)[:2] == pytest.approx((Iuu, Ivv), rel=1e-12)
+
+
+def test_weak_axis_stations_are_where_the_section_turns_by_k_pi():
+    d = Drill()
+    xs = section.weak_axis_stations(d, 0.3)
+    assert np.all(np.diff(xs) > 0) and xs.min() >= 0 and xs.max() <= d.length
+    turns = (d.beta * xs + 0.3) / math.pi
+    assert turns == pytest.approx(np.round(turns), abs=1e-12)
+    assert len(xs) == int(np.floor((d.beta * d.length + 0.3) / math.pi))  # every k pi between root and tip
+    assert section.Izz_along(d, xs, 0.3) == pytest.approx(d.Izz, rel=1e-9)
+    assert section.weak_axis_stations(d.replace(pitch=math.inf)).size == 0

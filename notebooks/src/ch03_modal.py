@@ -64,46 +64,23 @@ import math
 
 import numpy as np
 
-from drillcore import modal, plotting, report, static, thesis, twisted
-from drillcore.params import MM, section_inertias, to_deg
+from drillcore import modal, plotting, report, thesis, twisted
+from drillcore.params import MM, section_inertias
 
 plotting.use_style()
 np.set_printoptions(precision=5)
-
 drill = run.drill()
 phase = np.radians(phase_deg)
 F = float(force_N)
 density = float(density_kg_m3)
-if mass_per_length_kg_m == 0.0:
-    m = drill.mass_per_length(density)
-    mass_source = f"strip: {density:.0f} kg/m^3 x {diameter_mm:.2f} mm x {web_mm:.2f} mm"
-else:
-    m = float(mass_per_length_kg_m)
-    mass_source = "given (mass_per_length_kg_m)"
-n_sweep = run["sweep_points"]  # as checked (an integer)
+m, mass_source = modal.strip_mass(drill, density, mass_per_length_kg_m)
 at_thesis = run.compare  # thesis comparisons apply only at the thesis's parameters
 thesis_label = "thesis" if at_thesis else "thesis drill"  # thesis numbers beside another drill are the thesis drill's
+thesis_Hz = (thesis.value("3.3a"), thesis.value("3.3b"))
 rec = report.Record(run.stem, run=run)
-inertia_source = section_inertias(diameter_mm, web_mm, Izz_m4, Iyy_m4)[2]
-
-
-def err(e, floor=1e-10):
-    """A relative error at fixed precision; values below ``floor`` print as a bound (stable under nbval)."""
-    return f"{e:+9.1e}" if abs(e) >= floor else f"{'<' + format(floor, '.0e'):>9s}"
-
-
-def weak_axis_lines(ax, d, phi):
-    """Thin vertical lines at the weak-axis stations beta x + Phi = k pi (where the modes kink)."""
-    if d.twisted:
-        n = int(math.ceil((abs(d.beta) * d.length + abs(phi)) / math.pi)) + 1
-        xk = (np.arange(-n, n + 1) * math.pi - phi) / d.beta
-        for x in np.sort(xk[(xk >= 0.0) & (xk <= d.length)]):
-            ax.axvline(x / MM, color="0.85", lw=0.8, zorder=0)
-
-
 print(drill.describe())
 print(f"beta = 2 pi / P = {drill.beta:.4f} rad/m;  Phi = {phase_deg:.1f} deg;  m = {m:.6f} kg/m ({mass_source})")
-print(f"Izz, Iyy: {inertia_source}")
+print(f"Izz, Iyy: {section_inertias(diameter_mm, web_mm, Izz_m4, Iyy_m4)[2]}")
 
 # %% [markdown]
 # ### Parameters and where they come from
@@ -127,41 +104,20 @@ print(f"Izz, Iyy: {inertia_source}")
 # 4.69409113, 7.85475744). Required: 1e-5 for the first three modes.
 
 # %%
-strip = drill.replace(pitch=math.inf)
-BETA_L_TEXTBOOK = (1.87510407, 4.69409113, 7.85475744)
-bl = modal.cantilever_beta_L(3)
-uniform = {}
-print(
-    f"{'mode':>4s} {'beta_n L (root)':>16s} {'textbook':>11s} {'I':>5s} {'f exact [Hz]':>13s} {'f FE [Hz]':>13s} {'rel err':>9s}"
-)
-for Iname, ph, I in (("Izz", 0.0, drill.Izz), ("Iyy", np.pi / 2, drill.Iyy)):
-    exact = modal.uniform_cantilever_frequencies(drill.length, drill.E * I, m, 3)
-    fe = modal.natural_frequencies(strip, m, 3, phase=ph)
-    for k in range(3):
-        e = fe[k] / exact[k] - 1
-        assert abs(e) < 1e-5 and abs(bl[k] / BETA_L_TEXTBOOK[k] - 1) < 1e-8
-        print(
-            f"{k + 1:4d} {bl[k]:16.8f} {BETA_L_TEXTBOOK[k]:11.8f} {Iname:>5s} {exact[k]:13.4f} {fe[k]:13.4f} {err(e)}"
-        )
-    uniform[Iname] = {"exact_Hz": exact, "fe_Hz": fe, "max_rel_err": float(np.max(np.abs(fe / exact - 1)))}
-_ = rec.set("uniform_cantilever", uniform)
+uniform = modal.uniform_check(drill, m)
+assert uniform.passed
+print(uniform.table())
+_ = rec.set("uniform_cantilever", uniform.to_record())
 
 # %% [markdown]
 # **Square section.** With Izz = Iyy the section has no preferred axis, so twist cannot matter: the frequencies
 # must be the uniform cantilever's for every pitch (and every phase).
 
 # %%
-I_sq = 0.5 * (drill.Izz + drill.Iyy)
-exact_sq = modal.uniform_cantilever_frequencies(drill.length, drill.E * I_sq, m, 3)
-print(f"square section I = {I_sq:.4e} m^4: exact f = {exact_sq.round(4)} Hz")
-sq_err = 0.0
-for p_mm in (20.0, 56.0, 112.0, math.inf):
-    f_sq = modal.natural_frequencies(drill.replace(Izz=I_sq, Iyy=I_sq, pitch=p_mm * MM), m, 3, phase=0.3)
-    sq_err = max(sq_err, float(np.max(np.abs(f_sq / exact_sq - 1))))
-    print(f"  P = {p_mm:6.1f} mm: f = {f_sq.round(4)} Hz")
-assert sq_err < 1e-6
-print(f"largest relative difference from the uniform cantilever: {err(sq_err)}")
-_ = rec.set("square_section_max_rel_err", sq_err)
+square = modal.square_section_check(drill, m)
+assert square.max_rel_err < 1e-6
+print(square.table())
+_ = rec.set("square_section_max_rel_err", square.max_rel_err)
 
 # %% [markdown]
 # **Mesh convergence for the twisted drill.** Relative difference of f1, f2, f3 from a 320-element solution, for
@@ -174,21 +130,10 @@ _ = rec.set("square_section_max_rel_err", sq_err)
 # `ELEMENTS_PER_HALF_PITCH` per half pitch) is marked *.
 
 # %%
-ref = modal.natural_frequencies(drill, m, 3, phase, n_elements=320)
-default_ne = modal.modes(drill, m, 2, phase, n=2).n_elements
-conv = []
-print(f"reference (320 flexibility elements): f1 = {ref[0]:.4f} Hz, f2 = {ref[1]:.4f} Hz, f3 = {ref[2]:.4f} Hz")
-print(f"{'elements':>9s} | {'flexibility element: f1, f2, f3 rel diff':^32s} | {'textbook cubic element':^32s}")
-for ne in sorted({10, 20, 40, 80, 160, default_ne}):
-    fx = modal.natural_frequencies(drill, m, 3, phase, n_elements=ne)
-    fc = modal.natural_frequencies(drill, m, 3, phase, n_elements=ne, stiffness="cubic")
-    ex, ec = fx / ref - 1, fc / ref - 1
-    conv.append({"n_elements": ne, "flexibility_Hz": fx, "cubic_Hz": fc})
-    mark = "*" if ne == default_ne else " "
-    print(f"{ne:8d}{mark} | {err(ex[0])} {err(ex[1])} {err(ex[2])}  | {err(ec[0])} {err(ec[1])} {err(ec[2])}")
-rec.set("convergence", conv)
-f_def = modal.natural_frequencies(drill, m, 2, phase)
-assert np.all(np.abs(f_def / ref[:2] - 1) < 1e-6)
+conv = modal.mesh_convergence(drill, m, phase)
+print(conv.table())
+rec.set("convergence", conv.to_record())
+assert conv.default_converged
 
 # %% [markdown]
 # ## Figure 3.1 — Displacement Amplitude v/s Forcing Frequency
@@ -201,79 +146,18 @@ assert np.all(np.abs(f_def / ref[:2] - 1) < 1e-6)
 # E I_zz(L) and move no peak.
 
 # %%
-eig = modal.natural_frequencies(drill, m, 2, phase)  # f1, f2 as the public API gives them
-f_top = sweep_max_Hz if sweep_max_Hz > 0 else 1.25 * eig[1]
-sw = modal.harmonic_sweep(drill, m, f_top, n=n_sweep, phase=phase, force=F)
-if sw.peaks_Hz.size == 0:
-    raise ValueError(
-        f"sweep_max_Hz must exceed f1 = {eig[0]:.1f} Hz (the sweep to {f_top:.1f} Hz has no peak), "
-        f"or be 0 for the automatic range"
-    )
-m333 = modal.mass_for_frequency(drill, thesis.value("3.3a"), phase)
-f333 = modal.natural_frequencies(drill, m333, 2, phase)
-sw333 = modal.harmonic_sweep(drill, m333, f_top, n=n_sweep, phase=phase, force=F)
-f_bvp = (np.arange(1, 5) + 0.37) * f_top / 5  # four frequencies, none on a grid point
-y_bvp = modal.harmonic_tip_response(drill, m, f_bvp, phase, F, method="bvp")
-y_sh = modal.harmonic_tip_response(drill, m, f_bvp, phase, F)
-bvp_diff = float(np.max(np.abs(y_bvp / y_sh - 1)))
-assert bvp_diff < 1e-6
-y_static = static.tip_deflection(drill, phase, F)
-assert abs(sw.tip[0] / y_static - 1) < 1e-8  # the sweep starts at 0 Hz: chapter 2's static deflection
-
-fig, ax = plotting.figure(
-    "3.1",
-    note=f"L = {drill.length / MM:.0f} mm, P = {drill.pitch / MM:.0f} mm, "
-    f"Φ = {phase_deg:.0f}°, F = {F:.0f} N; m = {m:.4f} kg/m (ours)",
-)
-ax.semilogy(sw.freq_Hz, sw.amplitude / MM, color="tab:blue", label=f"m = {m:.4f} kg/m (D × b strip)")
-ax.semilogy(
-    sw333.freq_Hz, sw333.amplitude / MM, "--", color="tab:orange", lw=1.1, label=f"m = {m333:.4f} kg/m (f1 = 333 Hz)"
-)
-ax.semilogy(f_bvp, np.abs(y_bvp) / MM, "o", mfc="none", color="k", ms=6, label="solve_bvp on eq 3.9")
-for k, fk in enumerate(eig[:2]):
-    ax.axvline(fk, color="tab:blue", lw=0.9, alpha=0.6)
-    ax.text(fk, 1.02, f" f{k + 1} = {fk:.1f} Hz", transform=ax.get_xaxis_transform(), fontsize=7.5, color="tab:blue")
-for fk, y_txt, txt, ha in (
-    (thesis.value("3.3a"), 0.86, f" {thesis_label} {{:.0f}} Hz", "left"),
-    (thesis.value("3.3b"), 0.93, f"{thesis_label} {{:.0f}} Hz ", "right"),
-):
-    ax.axvline(fk, color="0.4", ls=":", lw=1.2)
-    ax.text(fk, y_txt, txt.format(fk), transform=ax.get_xaxis_transform(), fontsize=7.5, color="0.3", ha=ha)
-ax.axvline(f333[1], color="tab:orange", ls="--", lw=0.8, alpha=0.7)
-ax.text(
-    f333[1],
-    0.93,
-    f" f2 = {f333[1]:.1f} Hz (dashed)",
-    transform=ax.get_xaxis_transform(),
-    fontsize=7.5,
-    color="tab:orange",
-)
-ax.plot([], [], ":", color="0.4", label=f"{thesis_label}: 333, 1950 Hz")
-ax.set_xlim(0, f_top)
-ax.set_ylim(bottom=1e-3 * abs(y_static) / MM)  # the antiresonance dips are as deep as the grid lets them be
-ax.set_xlabel("forcing frequency [Hz]")
-ax.set_ylabel(f"tip displacement amplitude |Y(L)| [mm] for F = {F:.0f} N")
-ax.legend(loc="lower left", fontsize=7.5)
+res = modal.resonance_study(drill, m, sweep_max_Hz, run["sweep_points"], phase, F, thesis_Hz[0])
+assert res.bvp_diff < 1e-6
+assert abs(res.sweep.tip[0] / res.static_tip - 1) < 1e-8  # the sweep starts at 0 Hz: chapter 2's static deflection
+note = f"L = {drill.length / MM:.0f} mm, P = {drill.pitch / MM:.0f} mm, Φ = {phase_deg:.0f}°, F = {F:.0f} N; m = {m:.4f} kg/m (ours)"
+fig, ax = plotting.figure("3.1", note=note)
+res.plot(ax, thesis_Hz, thesis_label)
 plotting.save(fig)
-
-print(f"static limit: |Y(L)| at 0 Hz = {report.fmt(abs(sw.tip[0]))} m (chapter 2: {report.fmt(abs(y_static))} m)")
-print(f"solve_bvp on eq 3.9 vs shooting at {f_bvp.size} frequencies: largest relative difference {err(bvp_diff, 1e-6)}")
-print(f"sweep: {n_sweep} frequencies, step {sw.freq_Hz[1] - sw.freq_Hz[0]:.3f} Hz")
-print(f"{'peak':>4s} {'grid max [Hz]':>14s} {'refined [Hz]':>14s} {'eigen [Hz]':>14s} {'refined/eigen - 1':>18s}")
-agree = []
-eig_all = modal.natural_frequencies(drill, m, max(3, sw.peaks_Hz.size), phase)
-for k, (fg, fr) in enumerate(zip(sw.peaks_grid_Hz, sw.peaks_Hz)):
-    e = fr / eig_all[k] - 1
-    agree.append(abs(e))
-    print(f"{k + 1:4d} {fg:14.3f} {fr:14.6f} {eig_all[k]:14.6f} {err(e, 1e-7):>18s}")
-assert len(agree) >= 2 or sweep_max_Hz > 0, "the automatic sweep must reach f2"
-if len(agree) < 2:
-    print(f"NOTE: the sweep (to {f_top:.0f} Hz) does not reach f2 = {eig[1]:.1f} Hz; raise sweep_max_Hz")
-assert max(agree) < 1e-4
-rec.set("sweep_peaks_Hz", sw.peaks_Hz)
-rec.set("sweep_peaks_grid_Hz", sw.peaks_grid_Hz)
-rec.set("sweep_vs_eigen_max_rel_diff", max(agree))
-_ = rec.set("sweep_bvp_vs_shooting_max_rel_diff", bvp_diff)
+print(res.table())
+assert res.sweep.peaks_Hz.size >= 2 or sweep_max_Hz > 0, "the automatic sweep must reach f2"
+assert max(res.peak_errors) < 1e-4
+for key, value in res.to_record().items():
+    rec.set(key, value)
 
 # %% [markdown]
 # ### The single-plane model and the coupled one
@@ -286,19 +170,10 @@ _ = rec.set("sweep_bvp_vs_shooting_max_rel_diff", bvp_diff)
 # the restrained strip. We reproduce the thesis's model here; the coupled numbers below are computed, not typed.
 
 # %%
-two_plane = {}
-print(f"{'L [mm]':>7s} {'single-plane f1, f2 [Hz]':>26s} {'coupled f1..f4 [Hz]':>40s} {'coupled f1 / single f1':>23s}")
-for L_mm in sorted({96.0, 100.0, round(drill.length / MM, 6)}):
-    dL = drill.replace(length=L_mm * MM)
-    f_sp = modal.natural_frequencies(dL, m, 2, phase)
-    f_tp = twisted.natural_frequencies(dL, m, n_modes=4, phase=phase)
-    two_plane[str(L_mm)] = {"single_plane_Hz": f_sp, "two_plane_Hz": f_tp}
-    print(
-        f"{L_mm:7.1f} {f_sp[0]:12.2f} {f_sp[1]:12.2f}   {'  '.join(f'{v:8.2f}' for v in f_tp)}   {f_tp[0] / f_sp[0]:21.4f}"
-    )
-f_two_plane = twisted.natural_frequencies(drill, m, n_modes=4, phase=phase)
-rec.set("f_two_plane_Hz", f_two_plane)
-_ = rec.set("two_plane_by_length", two_plane)
+two_plane = modal.two_plane_comparison(drill, m, phase)
+print(two_plane.table())
+rec.set("f_two_plane_Hz", twisted.natural_frequencies(drill, m, n_modes=4, phase=phase))
+_ = rec.set("two_plane_by_length", two_plane.to_record())
 
 # %% [markdown]
 # ### The natural frequencies against the thesis's
@@ -306,25 +181,19 @@ _ = rec.set("two_plane_by_length", two_plane)
 # puts f1 at 333 Hz.
 
 # %%
-f1, f2, f3 = eig[0], eig[1], eig_all[2]
-rec.set("f1_Hz", f1)
-rec.set("f2_Hz", f2)
-rec.set("f3_Hz", f3)
-rec.set("f2_over_f1", f2 / f1)
-rec.set("mass_per_length_kg_m", m)
-rec.set("mass_source", mass_source)
-rec.set("length_mm", drill.length / MM)
-rec.set("omega_n_rad_s", 2 * math.pi * f1)
+f1, f2, f3 = res.eigen_Hz[0], res.eigen_Hz[1], res.eigen_all_Hz[2]
+results = {"f1_Hz": f1, "f2_Hz": f2, "f3_Hz": f3, "f2_over_f1": f2 / f1, "mass_per_length_kg_m": m}
+results.update(mass_source=mass_source, length_mm=drill.length / MM, omega_n_rad_s=2 * math.pi * f1)
+for key, value in results.items():
+    rec.set(key, value)
 print(
-    f"f1 = {f1:.4f} Hz, f2 = {f2:.4f} Hz, f3 = {f3:.4f} Hz; f2/f1 = {f2 / f1:.5f}; "
-    f"omega_n = 2 pi f1 = {2 * math.pi * f1:.4f} rad/s"
+    f"f1 = {f1:.4f} Hz, f2 = {f2:.4f} Hz, f3 = {f3:.4f} Hz; f2/f1 = {f2 / f1:.5f}; omega_n = 2 pi f1 = {2 * math.pi * f1:.4f} rad/s"
 )
-ratio_thesis = thesis.value("3.3b") / thesis.value("3.3a")
 rec.check("3.3a", f1, 0.01, label="3.3a first natural frequency", unit="Hz")  # skipped at other parameters
 rec.check("3.3b", f2, 0.01, label="3.3b second natural frequency", unit="Hz")
-rec.check("f2_over_f1", f2 / f1, 0.01, ref=ratio_thesis, number_id="3.3b", label="f2/f1 (mass-free)")
+rec.check("f2_over_f1", f2 / f1, 0.01, ref=thesis_Hz[1] / thesis_Hz[0], number_id="3.3b", label="f2/f1 (mass-free)")
 # f2 with m set for f1 = 333 Hz is (f2/f1) x 333 Hz: the same comparison as f2/f1, recorded but not checked twice
-_ = rec.set("f2_Hz_m333", f333[1])
+_ = rec.set("f2_Hz_m333", res.target_Hz[1])
 
 # %% [markdown]
 # ## The missing mass
@@ -334,34 +203,8 @@ _ = rec.set("f2_Hz_m333", f333[1])
 # E). m/ρ is the section area that m implies.
 
 # %%
-rows = []
-print(
-    f"{'mass':>9s} {'L [mm]':>7s} {'m [kg/m]':>9s} {'m/rho [mm^2]':>13s} {'f1 [Hz]':>9s} {'f2 [Hz]':>9s} {'f2/f1':>7s}"
-)
-for L_mm in sorted({96.0, 100.0, round(drill.length / MM, 6)}):
-    dL = drill.replace(length=L_mm * MM)
-    for label, mL in (
-        ("strip", dL.mass_per_length(density)),
-        ("f1=333Hz", modal.mass_for_frequency(dL, thesis.value("3.3a"), phase)),
-    ):
-        fL = modal.natural_frequencies(dL, mL, 2, phase)
-        rows.append(
-            {
-                "mass": label,
-                "length_mm": L_mm,
-                "m_kg_m": mL,
-                "f1_Hz": fL[0],
-                "f2_Hz": fL[1],
-                "f2_over_f1": fL[1] / fL[0],
-            }
-        )
-        print(
-            f"{label:>9s} {L_mm:7.1f} {mL:9.5f} {mL / density / MM**2:13.3f} {fL[0]:9.2f} {fL[1]:9.2f} {fL[1] / fL[0]:7.4f}"
-        )
-print(
-    f"{thesis_label:>9s} {'':7s} {'(not stated)':>23s} {thesis.value('3.3a'):9.2f} {thesis.value('3.3b'):9.2f} {ratio_thesis:7.4f}"
-)
-rec.set("mass_table", rows)
+rows = modal.mass_table(drill, density, phase, thesis_Hz[0])
+rec.set("mass_table", [r.to_record() for r in rows])
 print(f"the notebook uses m = {m:.5f} kg/m ({mass_source})")
 
 # %% [markdown]
@@ -369,24 +212,7 @@ print(f"the notebook uses m = {m:.5f} kg/m ({mass_source})")
 # shows how the frequencies and f2/f1 move with the root phase Φ.
 
 # %%
-f2_333 = [r["f2_Hz"] for r in rows if r["mass"] == "f1=333Hz"]
-ratios = [r["f2_over_f1"] for r in rows if r["mass"] == "strip"]
-if at_thesis:  # the thesis's own drill: set beside its numbers
-    print(
-        f"with f1 at 333 Hz, f2 = {min(f2_333):.1f}-{max(f2_333):.1f} Hz at L = 96-100 mm, "
-        f"{100 * (min(f2_333) / thesis.value('3.3b') - 1):+.1f} to {100 * (max(f2_333) / thesis.value('3.3b') - 1):+.1f} % "
-        f"from the thesis's {thesis.value('3.3b'):.0f} Hz"
-    )
-    print(
-        f"f2/f1 = {min(ratios):.4f}-{max(ratios):.4f} against the thesis's {ratio_thesis:.4f} "
-        f"(uniform cantilever: {(bl[1] / bl[0]) ** 2:.4f})"
-    )
-else:
-    print(
-        f"f2/f1 = {min(ratios):.4f}-{max(ratios):.4f} for this section at L = "
-        f"{', '.join(format(r['length_mm'], 'g') for r in rows if r['mass'] == 'strip')} mm "
-        f"(uniform cantilever: {(bl[1] / bl[0]) ** 2:.4f}; the thesis drill's 1950/333 = {ratio_thesis:.4f})"
-    )
+print(modal.mass_table_text(rows, density, thesis_Hz, thesis_label, at_thesis))
 
 # %% [markdown]
 # ## Figure 3.2 — First Mode Shape for fluted drill (D = 13.0 mm, L = 100.0 mm)
@@ -397,71 +223,31 @@ else:
 # smallest and the modes kink.
 
 # %%
-md = modal.modes(drill, m, 2, phase, n=201)
-shape_diff = []
-
-
-def mode_figure(number, k, extra=None):
-    fig, ax = plotting.figure(
-        number,
-        note=f"ours: L = {drill.length / MM:.0f} mm, P = {drill.pitch / MM:.0f} mm, "
-        f"Φ = {phase_deg:.0f}°, f{k + 1} = {md.frequencies_Hz[k]:.1f} Hz",
-    )
-    xs, ys = modal.resonance_mode_shape(
-        drill, m, sw.peaks_Hz[k] if k < sw.peaks_Hz.size else md.frequencies_Hz[k], phase, n=201
-    )
-    shape_diff.append(float(np.max(np.abs(ys - md.shapes[k]))))
-    ax.plot(md.x / MM, md.shapes[k], color="tab:blue", label=f"mode {k + 1}: eigen route (FE)")
-    ax.plot(xs[::8] / MM, ys[::8], "o", mfc="none", color="tab:orange", ms=5, label="eq 3.9 at the refined peak")
-    ax.plot(
-        md.x / MM,
-        modal.uniform_cantilever_shape(bl[k], md.x / drill.length),
-        ":",
-        color="0.4",
-        lw=1.1,
-        label=f"untwisted strip, mode {k + 1}",
-    )
-    if extra is not None:
-        extra(ax)
-    weak_axis_lines(ax, drill, phase)
-    ax.axhline(0, color="0.6", lw=0.7)
-    ax.set_xlabel("distance from the fixed end x [mm]")
-    ax.set_ylabel("normalised deflection (max |y| = 1)")
-    ax.legend(loc="upper left", fontsize=7.5)
-    plotting.save(fig)
-
-
-c = static.deflection_curve(drill, phase, F, n=201)
-static_shape = c.deflection / c.deflection[-1]
-mode_figure(
-    "3.2",
-    0,
-    lambda ax: ax.plot(c.x / MM, static_shape, "--", color="tab:green", lw=1.1, label="static deflection (tip load)"),
-)
-static_diff = float(np.max(np.abs(md.shapes[0] - static_shape)))
+modes = modal.mode_comparison(drill, m, phase, res.sweep.peaks_Hz, F)
+note = f"ours: L = {drill.length / MM:.0f} mm, P = {drill.pitch / MM:.0f} mm, Φ = {phase_deg:.0f}°"
+fig, ax = plotting.figure("3.2", note=f"{note}, f1 = {modes.modes.frequencies_Hz[0]:.1f} Hz")
+modes.plot_mode(ax, 0)
+plotting.save(fig)
 print(
-    f"mode 1: eigen route vs eq 3.9 at the peak, largest difference {shape_diff[0]:.1e}; "
-    f"vs the static deflection shape {static_diff:.4f}"
+    f"mode 1: eigen route vs eq 3.9 at the peak, largest difference {modes.shape_diffs[0]:.1e}; vs the static deflection shape {modes.static_diff:.4f}"
 )
-_ = rec.set("mode1_vs_static_max_diff", static_diff)
+_ = rec.set("mode1_vs_static_max_diff", modes.static_diff)
 
 # %% [markdown]
 # ## Figure 3.3 — Second Mode Shape for fluted drill (D = 13.0 mm, L = 100.0 mm)
 
 # %%
-mode_figure("3.3", 1)
-node = md.x[np.nonzero(np.diff(np.sign(md.shapes[1][1:])))[0][0] + 1]
-xi_u = np.linspace(0.0, 1.0, 100001)
-s_u = modal.uniform_cantilever_shape(bl[1], xi_u)
-i_u = np.nonzero(np.diff(np.sign(s_u[1:])))[0][0] + 1  # sign change between xi_u[i_u] and xi_u[i_u + 1]
-node_u = xi_u[i_u] - s_u[i_u] * (xi_u[i_u + 1] - xi_u[i_u]) / (s_u[i_u + 1] - s_u[i_u])
+fig, ax = plotting.figure("3.3", note=f"{note}, f2 = {modes.modes.frequencies_Hz[1]:.1f} Hz")
+modes.plot_mode(ax, 1)
+plotting.save(fig)
+node = modes.node_mm
 print(
-    f"mode 2: eigen route vs eq 3.9 at the peak, largest difference {shape_diff[1]:.1e}; "
-    f"node at x = {node / MM:.1f} mm = {node / drill.length:.3f} L (uniform cantilever: {node_u:.3f} L)"
+    f"mode 2: eigen route vs eq 3.9 at the peak, largest difference {modes.shape_diffs[1]:.1e}; "
+    f"node at x = {node:.1f} mm = {node * MM / drill.length:.3f} L (uniform cantilever: {modal.uniform_cantilever_node(2):.3f} L)"
 )
-assert max(shape_diff) < 1e-4
-rec.set("mode_shape_routes_max_diff", max(shape_diff))
-_ = rec.set("mode2_node_mm", node / MM)
+assert max(modes.shape_diffs) < 1e-4
+rec.set("mode_shape_routes_max_diff", max(modes.shape_diffs))
+_ = rec.set("mode2_node_mm", node)
 
 # %% [markdown]
 # ## Figures 3.4, 3.5 — other authors' mode shapes (external) and ours for their drills
@@ -483,69 +269,22 @@ _ = rec.set("mode2_node_mm", node / MM)
 # (the two routes agree on it).
 
 # %%
-proto = drill  # the parameters' section; scaled_drill scales it with D and sets the length
-micro = modal.scaled_drill(proto, 0.3 * MM, 5.5 * MM)
-Ds, Ls = 1.0 * MM, 3.0 * MM
-shank = modal.Segment(Ls, density * math.pi * Ds**2 / 4, EI=micro.E * math.pi * Ds**4 / 64)
-flutes = modal.Segment(micro.length, micro.mass_per_length(density), drill=micro, phase=phase)
-mm_ = modal.cantilever_modes([shank, flutes], 2, n=301)
-mm_check = modal.cantilever_modes([shank, flutes], 2, n_elements=2 * mm_.n_elements, n=2).frequencies_Hz
-assert np.all(np.abs(mm_.frequencies_Hz / mm_check - 1) < 1e-5)
-rigid = modal.modes(micro, micro.mass_per_length(density), 2, phase, n=301)
-
-fig, axes = plotting.figure(
-    "B3.1",
-    note=f"ours, not Huang's: P = {micro.pitch / MM:.2f} mm, scaled strip section, round steel shank",
-    ncols=2,
-    figsize=(8.6, 4.0),
-)
-for k, ax in enumerate(axes):
-    ax.axvspan(0, Ls / MM, color="0.9", zorder=0)
-    ax.text(Ls / 2 / MM, 0.93, "shank", ha="center", fontsize=7.5, transform=ax.get_xaxis_transform())
-    ax.plot(
-        mm_.x / MM,
-        mm_.shapes[k],
-        color="tab:blue",
-        label=f"on its shank: f{k + 1} = {mm_.frequencies_Hz[k] / 1e3:.2f} kHz",
-    )
-    ax.plot(
-        (Ls + rigid.x) / MM,
-        rigid.shapes[k],
-        "--",
-        color="tab:orange",
-        lw=1.1,
-        label=f"flutes clamped at the shank end: {rigid.frequencies_Hz[k] / 1e3:.2f} kHz",
-    )
-    ax.axhline(0, color="0.6", lw=0.7)
-    ax.set_title(f"({'ab'[k]}) mode {k + 1}", fontsize=9)
-    ax.set_xlabel("distance from the clamp x [mm]")
-    ax.legend(loc="upper left", fontsize=7)
-axes[0].set_ylabel("normalised deflection")
+micro = modal.micro_drill(drill, density, phase)  # the parameters' section, scaled with D
+assert micro.converged
+note = f"ours, not Huang's: P = {micro.drill.pitch / MM:.2f} mm, scaled strip section, round steel shank"
+fig, axes = plotting.figure("B3.1", note=note, ncols=2, figsize=(8.6, 4.0))
+micro.plot(axes)
 plotting.save(fig)
-j = np.searchsorted(mm_.x, Ls)
-print(
-    f"micro-drill on its shank: f1 = {mm_.frequencies_Hz[0]:.1f} Hz, f2 = {mm_.frequencies_Hz[1]:.1f} Hz "
-    f"(steel); deflection at the shank end {abs(mm_.shapes[0][j]):.1e} of the tip: the bending is in the flutes"
-)
-_ = rec.set(
-    "micro_drill",
-    {
-        "f_Hz": mm_.frequencies_Hz,
-        "f_rigid_shank_Hz": rigid.frequencies_Hz,
-        "pitch_mm": micro.pitch / MM,
-        "shank_end_over_tip_mode1": float(abs(mm_.shapes[0][j])),
-    },
-)
+print(micro)
+_ = rec.set("micro_drill", micro.to_record())
 
 # %%
-kohring = modal.scaled_drill(proto, 19.05 * MM, 305.0 * MM)
+kohring = modal.scaled_drill(drill, 19.05 * MM, 305.0 * MM)
 mk = modal.modes(kohring, kohring.mass_per_length(density), 3, phase, n=301)
-fig, ax = plotting.figure(
-    "B3.2", note=f"ours, not Kohring's: P = {kohring.pitch / MM:.1f} mm, scaled strip section, clamped at the shank"
-)
-for k, style in enumerate(("-", "--", ":")):
-    ax.plot(mk.x / MM, mk.shapes[k], style, label=f"mode {k + 1}: f = {mk.frequencies_Hz[k]:.1f} Hz")
-weak_axis_lines(ax, kohring, phase)
+note = f"ours, not Kohring's: P = {kohring.pitch / MM:.1f} mm, scaled strip section, clamped at the shank"
+fig, ax = plotting.figure("B3.2", note=note)
+mk.plot_shapes(ax)
+modal.plot_weak_axis_lines(ax, kohring, phase)
 ax.axhline(0, color="0.6", lw=0.7)
 ax.set_xlabel("distance from the fixed end x [mm]")
 ax.set_ylabel("normalised deflection")
@@ -561,34 +300,14 @@ _ = rec.set("kohring_drill", {"f_Hz": mk.frequencies_Hz, "pitch_mm": kohring.pit
 # f2/f1 just above Φ = 0 (equivalently just above 180°) is drawn whole. The thesis's ratio 5.86 is drawn dotted.
 
 # %%
-phis = np.radians(np.arange(-90.0, 90.1, 1.0))  # one period, 1-deg grid (resolves the dip near Phi = 0)
+scan = modal.phase_scan(drill, m)
 fig, (axf, axr) = plotting.figure(
     "B3.3", note=f"P = {drill.pitch / MM:.0f} mm, m = {m:.4f} kg/m", ncols=2, figsize=(8.6, 4.0)
 )
-phase_scan = {}
-scan_colours = {96.0: "tab:red", 100.0: "tab:blue"}
-for L_mm in sorted({96.0, 100.0, round(drill.length / MM, 6)}):  # the thesis's lengths and the parameters' L
-    col = scan_colours.get(L_mm, "tab:green")
-    dL = drill.replace(length=L_mm * MM)
-    fp = np.array([modal.natural_frequencies(dL, m, 2, p) for p in phis])
-    phase_scan[str(L_mm)] = {"phase_deg": to_deg(phis), "f1_Hz": fp[:, 0], "f2_Hz": fp[:, 1]}
-    axf.plot(to_deg(phis), fp[:, 0], color=col, label=f"f1, L = {L_mm:.0f} mm")
-    axf.plot(to_deg(phis), fp[:, 1] / 6, "--", color=col, label=f"f2 / 6, L = {L_mm:.0f} mm")
-    axr.plot(to_deg(phis), fp[:, 1] / fp[:, 0], color=col, label=f"L = {L_mm:.0f} mm")
-    rat = fp[:, 1] / fp[:, 0]
-    print(
-        f"L = {L_mm:5.1f} mm: f1 from {fp[:, 0].min():.1f} to {fp[:, 0].max():.1f} Hz; f2/f1 from {rat.min():.4f} "
-        f"(at Phi = {to_deg(phis[np.argmin(rat)]):.0f} deg, 1-deg grid) to {rat.max():.4f}"
-    )
-axr.axhline(ratio_thesis, color="0.4", ls=":", label=f"{thesis_label} 1950/333")
-for ax in (axf, axr):
-    ax.set_xlabel("root phase angle Φ [deg]")
-    ax.set_xticks(range(-90, 91, 30))
-    ax.legend(fontsize=7)
-axf.set_ylabel("frequency [Hz]")
-axr.set_ylabel("f2 / f1")
+scan.plot(axf, axr, thesis_Hz[1] / thesis_Hz[0], thesis_label)
 plotting.save(fig)
-_ = rec.set("phase_scan", phase_scan)
+print(scan.table())
+_ = rec.set("phase_scan", scan.to_record())
 
 # %% [markdown]
 # ## For chapter 4: the natural frequency ω_n
@@ -605,16 +324,8 @@ L4_mm = 96.0 if run["length_mm"] == 100.0 else drill.length / MM
 d96 = drill.replace(length=L4_mm * MM)
 m96 = d96.mass_per_length(density) if mass_per_length_kg_m == 0.0 else m
 w96 = modal.first_natural_frequency_rad_s(d96, m96, phase)
-rec.set(
-    "chapter4",
-    {
-        "length_mm": L4_mm,
-        "mass_per_length_kg_m": m96,
-        "phase_deg": phase_deg,
-        "f1_Hz": w96 / (2 * math.pi),
-        "omega_n_rad_s": w96,
-    },
-)
+ch4 = {"length_mm": L4_mm, "mass_per_length_kg_m": m96, "phase_deg": phase_deg, "f1_Hz": w96 / (2 * math.pi)}
+rec.set("chapter4", {**ch4, "omega_n_rad_s": w96})
 print(
     f"L = {L4_mm:g} mm, m = {m96:.5f} kg/m: f1 = {w96 / (2 * math.pi):.4f} Hz, omega_n = {w96:.4f} rad/s "
     f"({thesis_label}, section 4.5.4: {thesis.value('4.45'):.4f} rad/s)"
