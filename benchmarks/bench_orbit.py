@@ -22,7 +22,7 @@ LADDER = [10.0 ** (-k / 2) for k in range(10, 27)]  # 1e-5 ... 1e-13 in half dec
 
 
 def err_of(x, y, ref):
-    return max(np.max(np.abs(x - ref["x"])), np.max(np.abs(y - ref["y"])))
+    return max(np.max(np.abs(x - ref.x)), np.max(np.abs(y - ref.y)))
 
 
 def ours(p, tau_end, t_out, tol, compiled=False):

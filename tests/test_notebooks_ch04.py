@@ -8,6 +8,7 @@ from conftest import OWN_DRILL, chapter_ids
 from drillcore import orbit, runs, torsion
 from drillcore.orbit import OrbitParams
 from drillcore.params import Drill
+from drillcore.report import Claim
 
 STEM = "ch04_orbit"
 # Thesis numbers our computation does not reproduce, each explained in discrepancies/ch04.md
@@ -70,17 +71,26 @@ def test_hole_metrics_of_every_case_recorded(results):
 
 
 def test_claims_verdicts(results):
-    """The verdicts the discrepancy log states (lips perpendicular to the force, Table 4.1 values)."""
-    claims = results(STEM)["values"]["claims"]
-    assert claims["4.6.4 three lobes more prominent as F grows"]
-    assert claims["4.6.4 three lobes more prominent as lambda grows"]
-    assert claims["4.6.4 unevenness grows with F at lambda = 3"]
-    assert claims["4.6.6.1 three-lobed holes at 100-1000 rpm"]
-    assert not claims["4.6.6.2 polygonal (sharper) at 3000-6000 rpm than at <= 1000 rpm"]
-    assert claims["4.6.6.3 shape changes with depth at 10000-14000 rpm (second half of the span)"]
-    assert not claims["4.6.6.3 shape changes with depth at 18000-25000 rpm (second half of the span)"]
-    assert not claims["4.6.6.3 centre wanders at 18000-25000 rpm (offset > 0.1 um, second half of the span)"]
-    assert claims["4.6.6.3 centre wanders at 18000-25000 rpm (offset > 0.1 um, start-up included)"]
+    """The verdicts the discrepancy log states (lips perpendicular to the force, Table 4.1 values), recorded as
+    Claim objects (drillcore.report.Claim.to_record) under their keys."""
+    claims = results(STEM)["claims"]
+    expected = {
+        "4.6.4-lobes-grow-with-force": True,
+        "4.6.4-lobes-grow-with-lambda": True,
+        "4.6.4-unevenness-grows-with-force": True,
+        "4.6.6.1-three-lobes-low-speed": True,
+        "4.6.6.2-polygonal-mid-speed": False,
+        "4.6.6.3-shape-changes-10000-14000": True,
+        "4.6.6.3-shape-changes-18000-25000": False,
+        "4.6.6.3-centre-wanders-steady": False,
+        "4.6.6.3-centre-wanders-start-up": True,
+    }
+    assert {k: c["holds"] for k, c in claims.items()} == expected
+    for key, c in claims.items():
+        claim = Claim(key, **c)  # each entry is a Claim as recorded
+        assert key.startswith(claim.section) and claim.text and claim.evidence, key
+    assert claims["4.6.4-lobes-grow-with-force"]["text"] == "three lobes more prominent as F grows"
+    assert "claims" not in results(STEM)["values"]
 
 
 def test_window_shapes_recorded(results):
@@ -144,7 +154,7 @@ def test_single_case_with_derived_parameters_at_the_thesis_drill(run_notebook):
     a = (1 + math.sqrt(d.alpha)) ** 2 / (4 * d.alpha)
     assert rec["values"]["model_frequencies"]["free_rad_s"] == pytest.approx(math.sqrt(a) * d.omega_n, rel=1e-12)
     assert single["rpm"] == 3000.0 and single["lip_radius_mm"] == 6.5 and single["revolutions"] >= 1
-    assert "claims" not in rec["values"] and "cases" not in rec["values"]
+    assert "claims" not in rec and "claims" not in rec["values"] and "cases" not in rec["values"]
     assert all(c["skipped"] for c in rec["checks"].values())
     assert not list(run_notebook.figures_dir.glob("*.png"))
 
@@ -170,7 +180,7 @@ def test_single_case_at_your_drill(own_drill_runs):
     assert single["lip_radius_mm"] == pytest.approx(5.0, rel=1e-12)
     assert (single["rpm"], single["force_N"], single["lam"]) == (100.0, 1.0, 1.0)
     assert rec["checks"] and all(c["skipped"] for c in rec["checks"].values())
-    assert "claims" not in rec["values"]
+    assert "claims" not in rec and "claims" not in rec["values"]
 
 
 @pytest.mark.notebook
@@ -185,5 +195,5 @@ def test_force_2N_runs_every_figure_case(own_drill_runs):
     assert by_rpm[14000.0]["bounded"] is False and 0 < by_rpm[14000.0]["tau_stop"] < 50.0
     w = v["windows"]
     assert w["4.85.6"]["shape"] is None and w["4.85.6"]["tau_stop"] == by_rpm[14000.0]["tau_stop"]
-    assert "claims" not in v
+    assert "claims" not in v and "claims" not in rec
     assert all(c["skipped"] for c in rec["checks"].values())

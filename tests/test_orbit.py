@@ -10,6 +10,8 @@ from drillcore import orbit
 from drillcore.orbit import OrbitParams, UnboundedOrbitWarning, simulate, simulate_reference
 from drillcore.params import Drill
 
+R13 = orbit.THESIS_LIP_RADIUS  # the lip radius D/2 of the thesis's 13 mm drill [m]
+
 
 # --- parameters -----------------------------------------------------------------------------
 def test_defaults_are_table_4_1():
@@ -23,7 +25,7 @@ def test_defaults_are_table_4_1():
         0.25,
         2000.0,
         100.0,
-        0.2,
+        1.0,
         0.0,
     )
     # eqs 4.37/4.38 are K_d/k and K_w/k written with alpha
@@ -91,7 +93,7 @@ def test_derived_parameters_follow_section_4_5():
     assert d.Kt == pytest.approx(5.6992 * 180 / math.pi, rel=1e-15)
     # Kd from chapter 2's tip deflection at Phi = 0 (thesis: 1 / 0.026921 mm = 37.1457 N/mm)
     assert d.Kd == pytest.approx(37.1457e3, rel=2e-4)
-    assert d.Kw == pytest.approx(d.Kt / 6.5e-3**2 - d.Kd, rel=1e-14)
+    assert d.Kw == pytest.approx(d.Kt / R13**2 - d.Kd, rel=1e-14)
     assert d.Kw == pytest.approx(7691.3513e3, rel=5e-4)
     assert d.alpha == pytest.approx(207.059, rel=5e-4)
     assert d.k == pytest.approx(129.9006e3, rel=5e-4)
@@ -131,7 +133,7 @@ def test_lip_radius_is_required_and_follows_the_drill():
         with pytest.raises(ValueError, match="radius=D/2"):
             f()
     with pytest.raises(ValueError, match="contradicts"):
-        orbit.lip_locus(res, radius=6.5e-3, drill=small)
+        orbit.lip_locus(res, radius=R13, drill=small)
 
 
 def test_unbounded_orbit_errors_name_the_window():
@@ -147,14 +149,14 @@ def test_unbounded_orbit_errors_name_the_window():
         orbit.orbit_shape(res, 0.0, 2400.0)
     with pytest.raises(ValueError, match=r"tau must lie in \[0, tau_stop = .*unbounded"):
         res.evaluate([0.0, 2400.0])
-    assert orbit.orbit_shape(res, 0.0, 0.5 * res.tau_stop)["mean_radius"] > 0
+    assert orbit.orbit_shape(res, 0.0, 0.5 * res.tau_stop).mean_radius > 0
 
 
 def test_model_frequency_is_not_omega_n():
     """Eq 4.36 scales by k, not M omega_n^2: the free drill oscillates at sqrt(K_d/k), not 1."""
     p = OrbitParams()
     mf = orbit.model_frequencies(p)
-    assert mf["free_tau"] == pytest.approx((1 + math.sqrt(200)) / (2 * math.sqrt(200)), rel=1e-14)
+    assert mf.free_tau == pytest.approx((1 + math.sqrt(200)) / (2 * math.sqrt(200)), rel=1e-14)
     # start at rest at the centre with zero force stays there
     res = simulate(p.replace(force=0.0), 200.0, n_out=20001)
     assert np.max(np.abs(res.x)) == 0.0
@@ -191,8 +193,8 @@ def test_no_contact_modulated_force_matches_reference_integrator():
     res = simulate(p, 600.0, n_out=601)
     ref = simulate_reference(p, 600.0, res.tau, rtol=1e-12, atol=1e-13)
     assert res.events.size == 0
-    assert np.max(np.abs(res.x - ref["x"])) < 1e-9
-    assert np.max(np.abs(res.y - ref["y"])) < 1e-9
+    assert np.max(np.abs(res.x - ref.x)) < 1e-9
+    assert np.max(np.abs(res.y - ref.y)) < 1e-9
 
 
 # --- contact: two routes and convergence -----------------------------------------------------------
@@ -204,8 +206,8 @@ def test_contact_matches_event_located_solve_ivp(rpm, force, lam, tau_end):
     res = simulate(p, tau_end, n_out=2001)
     ref = simulate_reference(p, tau_end, res.tau, rtol=1e-12, atol=1e-13)
     assert res.events.size > 2  # it does hit the wall
-    assert np.max(np.abs(res.x - ref["x"])) < 1e-6
-    assert np.max(np.abs(res.y - ref["y"])) < 1e-6
+    assert np.max(np.abs(res.x - ref.x)) < 1e-6
+    assert np.max(np.abs(res.y - ref.y)) < 1e-6
 
 
 def test_switches_are_on_the_wall_and_alternate():
@@ -253,7 +255,7 @@ def test_friction_whirl_is_reported_not_crashed():
     ang = np.unwrap(np.arctan2(res.y, res.x))
     assert ang[-1] < ang[-20]
     # the analytic growth rate of the contact whirl (deep-contact limit, r >> 1) is positive
-    assert orbit.model_frequencies(p)["whirl_growth_tau"] > 0
+    assert orbit.model_frequencies(p).whirl_growth_tau > 0
     assert orbit.unbounded_cause(res) == "friction-driven whirl"
 
 
@@ -287,32 +289,32 @@ def test_friction_sign_of_eq_4_41():
 def test_hole_metrics_of_a_synthetic_profile():
     th = (np.arange(720) + 0.5) * 2 * np.pi / 720
     d = 2e-6 + 1e-6 * np.cos(3 * th + 0.3) + 0.2e-6 * np.cos(7 * th) + 5e-6 * np.cos(th) - 3e-6 * np.sin(th)
-    m = orbit.hole_metrics(orbit.HoleProfile(th, d, 0.0, 1.0, 6.5e-3))
-    assert m["lobes"] == 3
-    assert m["lobe_amplitude"] == pytest.approx(1e-6, rel=1e-9)
-    assert m["harmonics"][7] == pytest.approx(0.2e-6, rel=1e-9)
-    assert m["centre"] == pytest.approx([5e-6, -3e-6], rel=1e-9)
-    assert m["mean_deviation"] == pytest.approx(2e-6, rel=1e-9)
+    m = orbit.hole_metrics(orbit.HoleProfile(th, d, 0.0, 1.0, R13))
+    assert m.lobes == 3
+    assert m.lobe_amplitude == pytest.approx(1e-6, rel=1e-9)
+    assert m.harmonics[7] == pytest.approx(0.2e-6, rel=1e-9)
+    assert m.centre == pytest.approx((5e-6, -3e-6), rel=1e-9)
+    assert m.mean_deviation == pytest.approx(2e-6, rel=1e-9)
     resid = 1e-6 * np.cos(3 * th + 0.3) + 0.2e-6 * np.cos(7 * th)
-    assert m["ron_lsc"] == pytest.approx(np.ptp(resid), rel=1e-9)
-    assert m["ron_mz"] <= m["ron_lsc"] + 1e-15
+    assert m.ron_lsc == pytest.approx(np.ptp(resid), rel=1e-9)
+    assert m.ron_mz <= m.ron_lsc + 1e-15
     # minimum zone against a brute-force search over the centre (limacon model)
     cx, cy = np.meshgrid(np.linspace(4.5e-6, 5.5e-6, 201), np.linspace(-3.5e-6, -2.5e-6, 201))
     spread = np.ptp(d[None, None, :] - cx[..., None] * np.cos(th) - cy[..., None] * np.sin(th), axis=-1)
-    assert m["ron_mz"] <= spread.min() * (1 + 1e-9)
-    assert m["ron_mz"] == pytest.approx(spread.min(), rel=5e-3)  # grid step 5e-9: ptp within 7e-9
-    assert m["polygonality"] == pytest.approx(0.04 / 1.04, rel=1e-6)
+    assert m.ron_mz <= spread.min() * (1 + 1e-9)
+    assert m.ron_mz == pytest.approx(spread.min(), rel=5e-3)  # grid step 5e-9: ptp within 7e-9
+    assert m.polygonality == pytest.approx(0.04 / 1.04, rel=1e-6)
 
 
 def test_lip_locus_geometry():
     p = OrbitParams(force=0.0)
     res = simulate(p, 100.0, n_out=11)
-    loc = orbit.lip_locus(res, radius=6.5e-3)
+    loc = orbit.lip_locus(res, radius=R13)
     assert np.all(loc.deviation == 0.0)
-    assert np.allclose(np.hypot(loc.x, loc.y), 6.5e-3, rtol=1e-15, atol=0)
+    assert np.allclose(np.hypot(loc.x, loc.y), R13, rtol=1e-15, atol=0)
     # lips opposite each other, at 90 degrees from the force direction rho tau + phi
-    assert np.allclose(loc.x[0], -loc.x[1], rtol=0, atol=1e-15 * 6.5e-3)
-    assert np.allclose(loc.y[0], -loc.y[1], rtol=0, atol=1e-15 * 6.5e-3)
+    assert np.allclose(loc.x[0], -loc.x[1], rtol=0, atol=1e-15 * R13)
+    assert np.allclose(loc.y[0], -loc.y[1], rtol=0, atol=1e-15 * R13)
     ang = np.angle((loc.x[0] + 1j * loc.y[0]) * np.exp(-1j * (p.rho * res.tau + p.phi)))
     assert np.allclose(ang, np.pi / 2, rtol=0, atol=1e-12)
 
@@ -326,31 +328,31 @@ def test_circular_orbit_cuts_a_round_hole_of_the_expected_size():
     m = orbit.hole_metrics(prof)
     A = p.f0 / math.hypot(p.a - p.rho**2, 2 * p.xi * p.rho) * p.delta
     psi = math.atan2(2 * p.xi * p.rho, p.a - p.rho**2)
-    R = 6.5e-3
+    R = R13
     expected = math.hypot(R + A * math.sin(psi), A * math.cos(psi)) - R
-    assert m["mean_deviation"] == pytest.approx(expected, rel=1e-6)
-    assert m["ron_lsc"] < 1e-6 * expected and m["offset"] < 1e-6 * expected
+    assert m.mean_deviation == pytest.approx(expected, rel=1e-6)
+    assert m.ron_lsc < 1e-6 * expected and m.offset < 1e-6 * expected
     # lips along the force (lip_angle = 0): R + A cos(psi)-ish
     m0 = orbit.hole_metrics(orbit.hole_profile(res, 600.0 - p.tau_per_rev, 600.0, radius=R, lip_angle=0.0))
-    assert m0["mean_deviation"] == pytest.approx(math.hypot(R + A * math.cos(psi), A * math.sin(psi)) - R, rel=1e-6)
+    assert m0.mean_deviation == pytest.approx(math.hypot(R + A * math.cos(psi), A * math.sin(psi)) - R, rel=1e-6)
 
 
 def test_modulated_force_cuts_three_lobes_and_history_per_revolution():
     p = OrbitParams(rpm=100.0, force=1.0, lam=1.0)
     res = simulate(p, 2400.0, n_out=2)
-    h = orbit.hole_history(res, radius=6.5e-3)
-    assert h["lobes"].size == 2 and np.all(h["lobes"] == 3)
-    assert h["last"]["ron_mz"] <= h["last"]["ron_lsc"] + 1e-15
+    h = orbit.hole_history(res, radius=R13)
+    assert h.lobes.size == 2 and np.all(h.lobes == 3)
+    assert h.last.ron_mz <= h.last.ron_lsc + 1e-15
     # a 3-fold symmetric hole is centred on the spindle axis
-    assert h["last"]["offset"] < 1e-3 * h["last"]["ron_lsc"]
+    assert h.last.offset < 1e-3 * h.last.ron_lsc
     with pytest.raises(ValueError, match="tau0"):
-        orbit.hole_profile(res, 2000.0, 3000.0, radius=6.5e-3)
+        orbit.hole_profile(res, 2000.0, 3000.0, radius=R13)
 
 
 def test_window_shape_classifier():
     p = OrbitParams(force=0.2, lam=0.0, rpm=6000.0)
     res = simulate(p, 600.0, n_out=2)
-    assert orbit.orbit_shape(res, 500.0, 500.0 + p.tau_per_rev)["shape"] == "circular"
+    assert orbit.orbit_shape(res, 500.0, 500.0 + p.tau_per_rev).shape == "circular"
 
 
 # --- the optional compiled kernel -----------------------------------------------------------------

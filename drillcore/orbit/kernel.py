@@ -1,9 +1,9 @@
-"""Compiled contact-phase kernel for :mod:`drillcore.orbit` (numba; the default contact integrator).
+"""Compiled contact-phase kernel for :mod:`drillcore.orbit.integrate` (numba; the default contact integrator).
 
-The same algorithm as ``orbit._contact_phase`` — DOP853 steps of the smooth contact law with the
+The same algorithm as the Python contact loop of :mod:`drillcore.orbit.integrate` — DOP853 steps of the smooth contact law with the
 exit r = 1 located on the 7th-order continuous extension — written for ``numba.njit``. numba is a
 declared dependency of drillcore (pyproject.toml, environment.md: the contact loop is ~77x RK45 at 1e-6
-compiled, ~7x in pure Python). The Python loop in orbit.py is the fallback, used when numba cannot be
+compiled, ~7x in pure Python). The Python loop in integrate.py is the fallback, used when numba cannot be
 imported (then :func:`available` is False), and the reference this kernel is tested against:
 tests/test_orbit.py requires the two to agree to rounding.
 """
@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .numerics import dop853 as _dop
+from ..numerics import dop853 as _dop
 
 try:  # pragma: no cover - the except branch runs only where numba cannot be imported
     import numba
@@ -26,6 +26,8 @@ E3 = np.ascontiguousarray(_dop.E3, dtype=np.float64)
 E5 = np.ascontiguousarray(_dop.E5, dtype=np.float64)
 D = np.ascontiguousarray(_dop.D, dtype=np.float64)
 NS = _dop.N_STAGES
+
+__all__ = ["A", "C", "B", "E3", "E5", "D", "NS", "available", "contact"]
 
 
 def available() -> bool:

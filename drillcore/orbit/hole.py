@@ -1,0 +1,190 @@
+"""The lip locus and the hole it cuts (section 4.6).
+
+The outer corner of each cutting lip is at the drill centre delta z(tau) plus the lip radius R = D/2 turned
+with the drill to rho tau + phi + lip angle (+ pi for the second lip; section 4.2 puts the imbalance direction R
+perpendicular to the lips). The hole is the envelope of both lips: at each polar angle the largest radius any
+lip reaches, per revolution (:func:`hole_profile`); :func:`minimum_zone` its minimum-zone out-of-roundness.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import linprog
+
+from ..params import Drill, require_finite, require_int, require_positive
+from .params import LIP_ANGLE, THESIS_LIP_RADIUS
+from .results import OrbitResult, check_window
+
+__all__ = ["LipLocus", "lip_radius", "lip_locus", "HoleProfile", "hole_profile", "revolutions", "minimum_zone"]
+
+
+@dataclass(frozen=True)
+class LipLocus:
+    """Outer corners of the two cutting lips (section 4.6, "locus of outermost point of cutting lip").
+
+    ``x``, ``y`` [m], shape (2, n): lip k at the drill centre delta * z(tau) plus the lip radius R
+    turned to rho tau + phi + lip_angle + k pi. ``deviation`` [m] = |lip position| - R, the radial
+    departure from the nominal circle (computed without cancellation); ``angle`` its polar angle.
+    """
+
+    tau: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    deviation: np.ndarray
+    angle: np.ndarray
+    radius: float
+    lip_angle: float
+
+
+def lip_radius(radius: float | None = None, drill: Drill | None = None) -> float:
+    """The lip radius R [m]: ``radius`` when given, else D/2 of ``drill``; one of them is required (there is
+    no default drill here: a 10 mm drill must not be cut with the 13 mm drill's 6.5 mm lips)."""
+    if radius is not None:
+        if drill is not None and not math.isclose(radius, drill.diameter / 2.0, rel_tol=1e-12):
+            raise ValueError(
+                f"radius = {radius!r} m contradicts drill.diameter / 2 = {drill.diameter / 2.0!r} m: give one of them"
+            )
+        return require_positive("radius", radius)
+    if drill is not None:
+        return require_positive("drill.diameter", drill.diameter) / 2.0
+    raise ValueError(
+        f"give the lip radius: radius=D/2 [m] or drill=<the Drill> (e.g. radius={THESIS_LIP_RADIUS!r} for the thesis's 13 mm drill)"
+    )
+
+
+def lip_locus(
+    result: OrbitResult,
+    tau=None,
+    *,
+    radius: float | None = None,
+    drill: Drill | None = None,
+    lip_angle: float = LIP_ANGLE,
+) -> LipLocus:
+    """Lip-corner positions over ``tau`` (default: the result's output points).
+
+    radius : lip radius R = D/2 [m]; or ``drill``, whose D/2 it is (one of the two is required).
+    lip_angle : angle of the lips from the imbalance direction R [rad] (default pi/2, section 4.2).
+    """
+    radius = lip_radius(radius, drill)
+    lip_angle = require_finite("lip_angle", lip_angle)
+    p = result.params
+    if tau is None:
+        tau = result.tau
+        z = result.x + 1j * result.y
+    else:
+        tau = np.asarray(tau, dtype=float)
+        z, _ = result.evaluate(tau)
+    c = p.delta * z
+    ang0 = p.rho * tau + p.phi + lip_angle
+    xs, ys, dev, angs = [], [], [], []
+    for k in (0, 1):
+        u = np.exp(1j * (ang0 + k * math.pi))
+        q = c + radius * u
+        s = (c * np.conj(u)).real
+        d = (2.0 * radius * s + np.abs(c) ** 2) / (np.abs(q) + radius)
+        xs.append(q.real)
+        ys.append(q.imag)
+        dev.append(d)
+        angs.append(np.angle(q))
+    return LipLocus(tau, np.array(xs), np.array(ys), np.array(dev), np.array(angs), radius, lip_angle)
+
+
+@dataclass(frozen=True)
+class HoleProfile:
+    """Radius of the hole cut over [tau0, tau1] (one revolution): at each polar angle the largest
+    radius either lip reached. ``deviation`` [m] from the nominal radius R on the ``theta`` grid."""
+
+    theta: np.ndarray
+    deviation: np.ndarray
+    tau0: float
+    tau1: float
+    radius: float
+
+    def to_record(self) -> dict:
+        return {
+            "theta": self.theta,
+            "deviation": self.deviation,
+            "tau0": self.tau0,
+            "tau1": self.tau1,
+            "radius": self.radius,
+        }
+
+    def plot(self, ax, title: str | None = None) -> None:
+        """The profile's radius - D/2 [um] against the polar angle [deg] on ``ax``."""
+        ax.plot(np.degrees(self.theta), self.deviation / 1e-6)
+        if title is not None:
+            ax.set_title(title)
+        ax.set_xlabel("polar angle [deg]")
+        ax.set_ylabel("radius - D/2 [um]")
+
+    plot_hole_profile = plot
+
+
+def hole_profile(
+    result: OrbitResult,
+    tau0: float,
+    tau1: float | None = None,
+    *,
+    n_theta: int = 720,
+    samples_per_bin: int = 6,
+    radius: float | None = None,
+    drill: Drill | None = None,
+    lip_angle: float = LIP_ANGLE,
+) -> HoleProfile:
+    """Hole profile cut by both lips between ``tau0`` and ``tau1`` (default: one revolution later).
+
+    radius : lip radius R = D/2 [m]; or ``drill``, whose D/2 it is (one of the two is required).
+    """
+    p = result.params
+    radius = lip_radius(radius, drill)
+    tau1 = tau0 + p.tau_per_rev if tau1 is None else tau1
+    n_theta = require_int("n_theta", n_theta, minimum=8)
+    spb = require_int("samples_per_bin", samples_per_bin, minimum=1)
+    check_window(result, tau0, tau1)
+    n = int(math.ceil(n_theta * spb * (tau1 - tau0) / p.tau_per_rev)) + 1
+    loc = lip_locus(result, np.linspace(tau0, tau1, n), radius=radius, lip_angle=lip_angle)
+    bins = (np.floor((loc.angle.ravel() % (2 * math.pi)) / (2 * math.pi) * n_theta).astype(int)) % n_theta
+    dev = np.full(n_theta, -np.inf)
+    np.maximum.at(dev, bins, loc.deviation.ravel())
+    theta = (np.arange(n_theta) + 0.5) * 2 * math.pi / n_theta
+    empty = ~np.isfinite(dev)
+    if empty.any():
+        if empty.mean() > 0.05:
+            raise ValueError(
+                f"{int(empty.sum())} of {n_theta} angle bins not reached by a lip between "
+                f"tau = {tau0} and {tau1}: give at least one revolution"
+            )
+        dev[empty] = np.interp(theta[empty], theta[~empty], dev[~empty], period=2 * math.pi)
+    return HoleProfile(theta, dev, float(tau0), float(tau1), radius)
+
+
+def revolutions(result: OrbitResult, skip: int = 0):
+    """(tau0, tau1) of each complete revolution within [0, tau_stop], from revolution ``skip``."""
+    T = result.params.tau_per_rev
+    n = int(math.floor(result.tau_stop / T * (1 + 1e-12)))
+    return [(k * T, (k + 1) * T) for k in range(skip, n)]
+
+
+def minimum_zone(theta, deviation):
+    """Minimum-zone out-of-roundness (two concentric circles, centre free) of a near-circular
+    profile: linear programme on the limacon r ~ r0 + cx cos t + cy sin t. Returns (width, cx, cy)."""
+    c, s = np.cos(theta), np.sin(theta)
+    n = theta.size
+    # variables cx, cy, lo, w; minimise w subject to lo <= d - cx cos - cy sin <= lo + w
+    mean = float(np.mean(deviation))
+    scale = float(np.max(np.abs(deviation - mean)))
+    if scale == 0.0:
+        return 0.0, 0.0, 0.0
+    d = (deviation - mean) / scale  # O(1) data for the solver
+    A_ub = np.vstack(
+        [np.column_stack([c, s, np.ones(n), np.zeros(n)]), np.column_stack([-c, -s, -np.ones(n), -np.ones(n)])]
+    )
+    b_ub = np.concatenate([d, -d])
+    res = linprog([0, 0, 0, 1], A_ub=A_ub, b_ub=b_ub, bounds=[(None, None)] * 3 + [(0, None)], method="highs")
+    if not res.success:
+        raise RuntimeError(f"minimum-zone fit failed: {res.message}")
+    cx, cy, _, w = res.x
+    return w * scale, cx * scale, cy * scale

@@ -1,0 +1,351 @@
+"""Parameters of the chapter-4 orbit model and the section-4.5 quantities derived from chapters 2, 3 and 5.
+
+:class:`OrbitParams` (Table 4.1, SI) with its non-dimensional groups (eqs 4.20, 4.26-4.28, 4.37/4.38);
+the stiffnesses K_t (eq 4.42), K_d (eq 4.43), K_w (eq 4.6), alpha (eq 4.26), k (eq 4.27) and omega_n
+(section 4.5.4, :func:`drillcore.modal.first_natural_frequency_rad_s`); :func:`model_frequencies`, the
+natural frequencies the non-dimensional model of eq 4.36 actually has.
+"""
+
+from __future__ import annotations
+
+import cmath
+import dataclasses
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..modal import first_natural_frequency_rad_s
+from ..params import (
+    MM,
+    STEEL_DENSITY,
+    Drill,
+    require_finite,
+    require_nonnegative,
+    require_positive,
+    rpm_to_rad_s,
+)
+
+__all__ = [
+    "KT_SLOPE_NM_PER_DEG",
+    "LIP_ANGLE",
+    "THESIS_LIP_RADIUS",
+    "UnboundedOrbitWarning",
+    "OrbitParams",
+    "self_a",
+    "torsional_stiffness",
+    "lateral_stiffness",
+    "work_stiffness",
+    "stiffness_ratio",
+    "equivalent_stiffness",
+    "DerivedParameters",
+    "derived_parameters",
+    "FORCING_COMPONENTS",
+    "ModelFrequencies",
+    "model_frequencies",
+]
+
+# --- measured input (not a thesis result to reproduce) ---------------------------------------
+#: Slope of the torsion test curve of the 13 mm drill, cutting direction [N m / degree]:
+#: chapter 5, figure 5.9, quoted in section 4.5.1 (eq 4.42). Measured data, so an input.
+KT_SLOPE_NM_PER_DEG = 5.6992
+
+
+#: Lip radius R = D/2 [m] of the thesis's 13 mm drill (the default :class:`~drillcore.params.Drill`), whose
+#: Table 4.1 parameters :class:`OrbitParams` defaults to.
+THESIS_LIP_RADIUS = Drill().diameter / 2.0
+#: Lip orientation relative to the imbalance direction R [rad] used by :func:`lip_locus`
+#: by default. Section 4.2: "Direction 'R' is always perpendicular to cutting lips";
+#: 0 would put the lips along the force (see the notebook and discrepancies/ch04.md).
+LIP_ANGLE = 0.5 * math.pi
+
+
+class UnboundedOrbitWarning(RuntimeWarning):
+    """The orbit grew past ``r_limit`` clearances (a result, not a crash); the message names the cause
+    (:func:`unbounded_cause`: friction-driven whirl, or unbounded)."""
+
+
+# --- parameters -------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class OrbitParams:
+    """Parameters of the lumped orbit model, SI (Table 4.1 defaults; the force 1 N, lambda 1 and 100 rpm of the
+    chapter-4 notebook's base case, the speed sweep of section 4.6.6).
+
+    Parameters
+    ----------
+    xi : damping ratio C_d / (2 M omega_n) (eq 4.27), > 0.
+    alpha : stiffness ratio K_w / K_d (eq 4.26), > 0.
+    k : equivalent stiffness 4 K_d K_w / (sqrt K_d + sqrt K_w)^2 [N/m] (eq 4.27).
+    delta : radial clearance [m].
+    lam : amplitude modulation factor lambda (eqs 4.18/4.19), >= 0.
+    mu : wall friction coefficient, >= 0.
+    omega_n : natural frequency used to scale time, tau = omega_n t [rad/s] (eq 4.28).
+    rpm : spindle speed N [rev/min]; omega = 2 pi N / 60, rho = omega / omega_n.
+    force : imbalance force amplitude F_imbx = F_imby [N], >= 0 (Table 4.1's range 0.2-3 N; default 1 N).
+    phi : phase of the rotating force [rad] (Table 4.1: 0).
+    """
+
+    xi: float = 0.07
+    alpha: float = 200.0
+    k: float = 129.9e3
+    delta: float = 40e-6
+    lam: float = 1.0
+    mu: float = 0.25
+    omega_n: float = 2000.0
+    rpm: float = 100.0
+    force: float = 1.0
+    phi: float = 0.0
+
+    def __post_init__(self):
+        for f in dataclasses.fields(self):
+            v = getattr(self, f.name)
+            if isinstance(v, (bool, np.bool_)):
+                raise ValueError(f"{f.name} must be a real number, not a bool, got {v!r}")
+        vals = {
+            "xi": require_positive("xi", self.xi),
+            "alpha": require_positive("alpha", self.alpha),
+            "k": require_positive("k", self.k),
+            "delta": require_positive("delta", self.delta),
+            "lam": require_nonnegative("lam", self.lam),
+            "mu": require_nonnegative("mu", self.mu),
+            "omega_n": require_positive("omega_n", self.omega_n),
+            "rpm": require_positive("rpm", self.rpm),
+            "force": require_nonnegative("force", self.force),
+            "phi": require_finite("phi", self.phi),
+        }
+        if vals["xi"] ** 2 >= self_a(vals["alpha"]) * (1 - 1e-9):
+            raise ValueError(
+                f"xi must be below sqrt(K_d/k) = {math.sqrt(self_a(vals['alpha'])):.4f} "
+                f"(an under-damped free drill), got {self.xi!r}"
+            )
+        for name, v in vals.items():
+            object.__setattr__(self, name, v)
+
+    # derived, non-dimensional
+    @property
+    def omega(self) -> float:
+        """Forcing (spindle) angular speed omega = 2 pi N / 60 [rad/s] (section 4.5.5)."""
+        return float(rpm_to_rad_s(self.rpm))
+
+    @property
+    def rho(self) -> float:
+        """Frequency ratio rho = omega / omega_n (eq 4.26)."""
+        return self.omega / self.omega_n
+
+    @property
+    def f0(self) -> float:
+        """Non-dimensional force amplitude F / (k delta) (eq 4.20)."""
+        return self.force / (self.k * self.delta)
+
+    @property
+    def a(self) -> float:
+        """K_d / k = (1 + sqrt alpha)^2 / (4 alpha) (eq 4.37): the free drill's tau-stiffness."""
+        return self_a(self.alpha)
+
+    @property
+    def b(self) -> float:
+        """K_w / k = (1 + sqrt alpha)^2 / 4 (eq 4.38): the wall's tau-stiffness."""
+        return (1.0 + math.sqrt(self.alpha)) ** 2 / 4.0
+
+    @property
+    def tau_per_rev(self) -> float:
+        """Non-dimensional time of one spindle revolution, 2 pi / rho."""
+        return 2.0 * math.pi / self.rho
+
+    def harmonics(self):
+        """(amplitudes F_k, frequencies w_k) with f(tau) = sum F_k exp(i w_k tau) (eqs 4.18/4.19)."""
+        c = self.f0 * cmath.exp(1j * self.phi)
+        h = 0.5j * self.lam
+        return (np.array([c, c * h, -c * h]), np.array([1.0, 4.0, -2.0]) * self.rho)
+
+    def replace(self, **changes) -> "OrbitParams":
+        return dataclasses.replace(self, **changes)
+
+    @classmethod
+    def from_thesis_units(
+        cls,
+        rpm=100.0,
+        force_N=1.0,
+        lam=1.0,
+        delta_mm=0.04,
+        mu=0.25,
+        xi=0.07,
+        alpha=200.0,
+        k_N_mm=129.9,
+        omega_n=2000.0,
+        phi=0.0,
+    ) -> "OrbitParams":
+        """Build from the units of Table 4.1 (k in N/mm, delta in mm, omega_n in rad/s)."""
+        return cls(
+            xi=xi,
+            alpha=alpha,
+            k=require_positive("k_N_mm", k_N_mm) / MM,
+            delta=require_positive("delta_mm", delta_mm) * MM,
+            lam=lam,
+            mu=mu,
+            omega_n=omega_n,
+            rpm=rpm,
+            force=force_N,
+            phi=phi,
+        )
+
+    def label(self) -> str:
+        """Short description of the case (used in warnings and notes)."""
+        return f"N = {self.rpm:g} rpm, F = {self.force:g} N, lambda = {self.lam:g}"
+
+
+def self_a(alpha: float) -> float:
+    return (1.0 + math.sqrt(alpha)) ** 2 / (4.0 * alpha)
+
+
+# --- derived parameters (section 4.5) ---------------------------------------------------------
+def torsional_stiffness(slope_Nm_per_deg: float = KT_SLOPE_NM_PER_DEG) -> float:
+    """K_t [N m/rad] from the torsion-test slope in N m/degree (eq 4.42): slope * 180 / pi."""
+    return require_positive("slope_Nm_per_deg", slope_Nm_per_deg) * 180.0 / math.pi
+
+
+def lateral_stiffness(drill: Drill | None = None, phase: float = 0.0) -> float:
+    """K_d = 1 N / |tip deflection| [N/m] of the twisted cantilever of chapter 2 (eq 4.43)."""
+    from ..static import tip_deflection
+
+    return 1.0 / abs(tip_deflection(drill or Drill(), phase, 1.0))
+
+
+def work_stiffness(Kt: float, Kd: float, radius: float) -> float:
+    """K_w = K_t / r^2 - K_d [N/m] (eq 4.6), r the drill radius [m]."""
+    return require_positive("Kt", Kt) / require_positive("radius", radius) ** 2 - require_positive("Kd", Kd)
+
+
+def stiffness_ratio(Kw: float, Kd: float) -> float:
+    """alpha = K_w / K_d (eq 4.26)."""
+    return require_positive("Kw", Kw) / require_positive("Kd", Kd)
+
+
+def equivalent_stiffness(Kd: float, Kw: float) -> float:
+    """k = 4 K_d K_w / (sqrt K_d + sqrt K_w)^2 [N/m] (eq 4.27)."""
+    Kd, Kw = require_positive("Kd", Kd), require_positive("Kw", Kw)
+    return 4.0 * Kd * Kw / (math.sqrt(Kd) + math.sqrt(Kw)) ** 2
+
+
+@dataclass(frozen=True)
+class DerivedParameters:
+    """Section 4.5 parameters derived from chapters 2, 3 and 5 (SI)."""
+
+    Kt: float
+    Kd: float
+    Kw: float
+    alpha: float
+    k: float
+    omega_n: float  #: 2 pi f_1 of chapter 3 [rad/s] (section 4.5.4)
+    omega_n_note: str = ""  #: where omega_n comes from
+
+    def as_dict(self) -> dict:
+        return dataclasses.asdict(self)
+
+    def to_record(self) -> dict:
+        return self.as_dict()
+
+
+def derived_parameters(
+    drill: Drill | None = None,
+    kt_slope_Nm_per_deg: float | None = None,
+    density: float = STEEL_DENSITY,
+    phase: float = 0.0,
+    *,
+    kt: float | None = None,
+) -> DerivedParameters:
+    """K_t (eq 4.42), K_d (eq 4.43), K_w (eq 4.6), alpha (eq 4.26), k (eq 4.27) and omega_n (ch. 3).
+
+    K_t comes from ``kt`` [N m/rad] when given, else from the torsion-test slope ``kt_slope_Nm_per_deg``
+    [N m/degree] (eq 4.42) when given, else from the drill's diameter by
+    :func:`drillcore.torsion.drill_torsional_stiffness` (measured at a tested diameter - the 13 mm drill's
+    is eq 4.42's 5.6992 N m/deg - the chapter-5 fit K_t = c D^n at any other). Give at most one of the two.
+    omega_n is :func:`drillcore.modal.first_natural_frequency_rad_s` for the drill with the mass per length
+    of its D x b strip at ``density`` (section 4.5.4).
+    """
+    drill = drill or Drill()
+    if kt is not None and kt_slope_Nm_per_deg is not None:
+        raise ValueError(
+            "give kt [N m/rad] or kt_slope_Nm_per_deg [N m/degree], not both "
+            f"(got kt = {kt!r}, kt_slope_Nm_per_deg = {kt_slope_Nm_per_deg!r})"
+        )
+    if kt is not None:
+        Kt = require_positive("kt", kt)
+    elif kt_slope_Nm_per_deg is not None:
+        Kt = torsional_stiffness(kt_slope_Nm_per_deg)
+    else:
+        from ..torsion import drill_torsional_stiffness
+
+        Kt = drill_torsional_stiffness(drill.diameter / MM).kt
+    Kd = lateral_stiffness(drill, phase)
+    Kw = work_stiffness(Kt, Kd, drill.diameter / 2.0)
+    if not Kw > 0.0:
+        raise ValueError(
+            f"K_w = K_t/r^2 - K_d = {Kw:.4g} N/m is not positive for this drill (K_t = {Kt:.4g} N m/rad, "
+            f"r = D/2 = {drill.diameter / 2 / MM:.4g} mm, K_d = {Kd:.4g} N/m): eq 4.6 gives no work "
+            "stiffness; give alpha, k_N_mm and omega_n_rad_s instead of deriving them"
+        )
+    wn = first_natural_frequency_rad_s(drill, drill.mass_per_length(density), phase)
+    return DerivedParameters(
+        Kt, Kd, Kw, stiffness_ratio(Kw, Kd), equivalent_stiffness(Kd, Kw), wn, "drillcore.modal, first mode"
+    )
+
+
+#: the forcing components of (1 - lambda sin 3 theta) e^{i theta}: rho, 4 rho and -2 rho (eqs 4.18/4.19)
+FORCING_COMPONENTS = ("rho", "4rho", "2rho")
+
+
+@dataclass(frozen=True)
+class ModelFrequencies:
+    """Natural frequencies the non-dimensional model actually has (eq 4.36 divides by k, not M omega_n^2).
+
+    ``free_tau`` = sqrt(a) = sqrt(K_d/k) and ``contact_tau`` = sqrt(a + b) in tau units, and in rad/s
+    (and Hz); ``resonance_rpm`` the spindle speeds at which the forcing components (rho, 4 rho, -2 rho)
+    meet the free-drill frequency, ``intended_resonance_rpm`` where they would if M omega_n^2 = K_d;
+    ``whirl_growth_tau`` = mu b / (2 sqrt(a + b)) - xi, the deep-contact backward-whirl growth rate.
+    """
+
+    free_tau: float
+    free_rad_s: float
+    free_hz: float
+    contact_tau: float
+    contact_rad_s: float
+    resonance_rpm: tuple[float, float, float]  #: (rho, 4 rho, 2 rho)
+    intended_resonance_rpm: tuple[float, float, float]
+    whirl_growth_tau: float
+
+    def to_record(self) -> dict:
+        """Plain data for ``Record.set`` (the keys of the results record)."""
+        return {
+            "free_tau": self.free_tau,
+            "free_rad_s": self.free_rad_s,
+            "free_Hz": self.free_hz,
+            "contact_tau": self.contact_tau,
+            "contact_rad_s": self.contact_rad_s,
+            "resonance_rpm": dict(zip(FORCING_COMPONENTS, self.resonance_rpm)),
+            "intended_resonance_rpm": dict(zip(FORCING_COMPONENTS, self.intended_resonance_rpm)),
+            "whirl_growth_tau": self.whirl_growth_tau,
+        }
+
+    def table(self) -> str:
+        """The resonance table: each forcing component, as simulated and if M omega_n^2 = K_d [rpm]."""
+        lines = [f"{'component':>10s} {'resonance as simulated [rpm]':>30s} {'if M omega_n^2 = K_d [rpm]':>28s}"]
+        for c, n, m in zip(FORCING_COMPONENTS, self.resonance_rpm, self.intended_resonance_rpm):
+            lines.append(f"{c:>10s} {n:30.0f} {m:28.0f}")
+        return "\n".join(lines)
+
+
+def model_frequencies(params: OrbitParams) -> ModelFrequencies:
+    """The free and in-contact undamped frequencies of eqs 4.40/4.41 (eqs 4.36-4.38) and the resonant speeds."""
+    wf, wc = math.sqrt(params.a), math.sqrt(params.a + params.b)
+    per_rpm = params.omega_n * 60.0 / (2.0 * math.pi)
+    return ModelFrequencies(
+        free_tau=wf,
+        free_rad_s=wf * params.omega_n,
+        free_hz=wf * params.omega_n / (2 * math.pi),
+        contact_tau=wc,
+        contact_rad_s=wc * params.omega_n,
+        resonance_rpm=(wf * per_rpm, wf * per_rpm / 4.0, wf * per_rpm / 2.0),
+        intended_resonance_rpm=(per_rpm, per_rpm / 4.0, per_rpm / 2.0),
+        whirl_growth_tau=params.mu * params.b / (2.0 * wc) - params.xi,
+    )
