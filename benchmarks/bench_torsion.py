@@ -15,22 +15,23 @@ from drillcore.params import rpm_to_rad_s
 W = float(rpm_to_rad_s(100.0))
 KT, KC, T = torsion.measured_kt(), 100.0, 9.55
 J = torsion.tip_inertia()
-C = torsion.damping_coefficient(0.07, KT, J)
+T_END = 3 * 2 * math.pi / W
 GOAL = 1e-7
 
 
-def timed(args, **kw):
-    best, r = fastest_of(lambda: torsion.simulate(*args, **kw), 3)
+def timed(p, **kw):
+    solver = torsion.Solver(**kw)
+    best, r = fastest_of(lambda: torsion.simulate(p, T_END, solver=solver), 3)
     return r, best
 
 
 print(f"{'model':<10s} {'method':<7s} {'settings':<28s} {'steps':>7s} {'time [s]':>9s} {'max err':>8s}")
 for model in ("half-sine", "bilinear"):
-    args = (3 * 2 * math.pi / W, T, 0.5, W, KT, KC, J, C, model)
+    p = torsion.TorsionParams(KT, KC, J, 0.07, T, 0.5, W, model)
     ref = (
-        torsion.simulate(*args, method="radau", rtol=1e-11, steps_per_rev=2000)
+        torsion.simulate(p, T_END, solver=torsion.Solver("radau", rtol=1e-11, steps_per_rev=2000))
         if model == "half-sine"
-        else torsion.simulate_exact(*args)
+        else torsion.simulate_exact(p, T_END)
     )
     scale = np.max(np.abs(ref.theta))
     rows = []
@@ -39,7 +40,7 @@ for model in ("half-sine", "bilinear"):
         ("radau", [dict(method="radau", rtol=r, steps_per_rev=s) for r in (1e-5, 1e-6, 1e-7, 1e-8) for s in (50, 400)]),
     ):
         for kw in settings:
-            r, dt = timed(args, **kw)
+            r, dt = timed(p, **kw)
             err = float(np.max(np.abs(r.theta - ref.theta)) / scale)
             if err <= GOAL:
                 rows.append((label, kw, r.nsteps, dt, err))

@@ -7,7 +7,7 @@ import pytest
 from conftest import OWN_DRILL as DRILL10  # the 10 mm drill of issue 10
 from conftest import chapter_ids
 
-from drillcore import Drill, orbit, runs, torsion
+from drillcore import THESIS_DRILL, Drill, orbit, runs, torsion
 
 CH5 = "ch05_torsion_tests"
 CH6 = "ch06_torsional_vibration"
@@ -53,7 +53,9 @@ def test_ch06_peak_suppression_matches_the_quasi_static_formula(results):
         c = rec["values"]["section_6_4"][f"{typ}_{p['stiffness_model']}"]
         lin = rec["values"]["section_6_4"][f"{typ}_linear"]
         # the peak falls by 1 - max_s (1 + lam s) K_t / ((1 + lam)(K_t + K_c s)); troughs unchanged
-        expected = torsion.quasi_static_peak_suppression(lam, kt, kc, p["stiffness_model"])
+        expected = torsion.quasi_static_peak_suppression(
+            torsion.TorsionParams(kt=kt, kc=kc, lam=lam, model=p["stiffness_model"])
+        )
         assert c["peak_suppression_quasi_static"] == pytest.approx(expected, rel=1e-12, abs=0)
         assert c["peak_suppression"] == pytest.approx(expected, rel=0, abs=1e-4)
         assert c["min_mrad"] == pytest.approx(lin["min_mrad"], rel=1e-4, abs=0)
@@ -85,7 +87,7 @@ def test_ch06_coupled_displacement_is_smaller_by_theta_c(results):
 def test_ch05_papermill_at_other_parameters(run_notebook):
     rec = run_notebook(CH5, torque_max_Nm=20.0, web_mm=2.5, difference_base="mean")
     assert rec["values"]["strip_stiffness_Nm_rad"]["strip, Saint-Venant G J/L"] == pytest.approx(
-        torsion.strip_torsional_stiffness(torsion.THESIS_DRILL.replace(web=2.5e-3)), rel=1e-12, abs=0
+        torsion.strip_torsional_stiffness(THESIS_DRILL.replace(web=2.5e-3)), rel=1e-12, abs=0
     )
     assert all(c["skipped"] for c in rec["checks"].values())
     # a 13 mm drill: the reference K_t is still the measured one (eq 5.4)

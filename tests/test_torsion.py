@@ -1,5 +1,6 @@
 """drillcore.torsion: chapter-5 data and fits, the strip's torsion constant, chapter-6 models and integrators."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -7,6 +8,7 @@ import pytest
 
 from drillcore import Drill, thesis, torsion
 from drillcore.params import MM, STEEL_DENSITY, rpm_to_rad_s
+from drillcore.torsion.integrators import hermite_extreme
 
 # --- chapter 5 -------------------------------------------------------------------------------
 
@@ -278,20 +280,57 @@ J = torsion.tip_inertia()
 C = torsion.damping_coefficient(0.07, KT, J)
 T = 9.5
 T_END = 3 * 2 * np.pi / W
+RADAU = torsion.Solver("radau", rtol=1e-11, steps_per_rev=2000)
+
+
+def P(lam=0.5, model="half-sine", **kw):
+    """Eq 6.6 at 100 rpm, T = 9.5 N m, zeta = 0.07 (C_d = C)."""
+    return torsion.TorsionParams(KT, KC, J, 0.07, T, lam, W, model).replace(**kw)
+
+
+def test_parameters_hold_eq_6_6_and_validate():
+    p = P()
+    assert p.C == pytest.approx(C, rel=1e-15, abs=0) and p.natural_frequency == math.sqrt(KT / J)
+    assert p.decay_time == pytest.approx(1 / (0.07 * math.sqrt(KT / J)), rel=1e-15, abs=0)
+    assert p.static_twist == T / KT
+    t = np.linspace(0, T_END, 7)
+    assert np.array_equal(p.stiffness(t), torsion.system_stiffness(t, W, KT, KC, "half-sine"))
+    assert np.array_equal(p.torque(t), torsion.torque(t, T, 0.5, W))
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        p.kt = 1.0
+    # the defaults are the thesis case of chapter 6: eq 5.4, eq 6.1, the strip's J, zeta 0.07, type A, 100 rpm
+    d = torsion.TorsionParams()
+    assert (d.kt, d.kc, d.zeta, d.lam, d.model) == (torsion.measured_kt(13.0), 100.0, 0.07, 0.5, "half-sine")
+    assert d.J == torsion.tip_inertia() and d.omega == W
+    assert d.mean_torque == torsion.CuttingConditions().torque(13e-3)
+    assert d.to_record()["C"] == d.C
+    for change, msg in (
+        ({"model": "cubic"}, "model must be one of"),
+        ({"kt": 0.0}, "kt"),
+        ({"J": -1.0}, "J"),
+        ({"lam": -0.1}, "lam"),
+        ({"zeta": -0.1}, "zeta"),
+        ({"omega": 0.0}, "omega"),
+        ({"mean_torque": float("nan")}, "mean_torque"),
+    ):
+        with pytest.raises(ValueError, match=msg):
+            P(**change)
 
 
 @pytest.mark.parametrize("model", ["linear", "bilinear"])
 @pytest.mark.parametrize("theta0", ["static", "rest"])
 def test_magnus_matches_the_closed_form(model, theta0):
-    ex = torsion.simulate_exact(T_END, T, 0.5, W, KT, KC, J, C, model, theta0=theta0)
-    mg = torsion.simulate(T_END, T, 0.5, W, KT, KC, J, C, model, theta0=theta0)
+    ex = torsion.simulate_exact(P(0.5, model), T_END, theta0=theta0)
+    mg = torsion.simulate(P(0.5, model), T_END, theta0=theta0)
     assert np.max(np.abs(mg.theta - ex.theta)) < 1e-9 * np.max(np.abs(ex.theta))
     assert np.max(np.abs(mg.dtheta - ex.dtheta)) < 1e-7 * np.max(np.abs(ex.dtheta))
+    assert mg.segments == ex.segments and mg.theta0 == ex.theta0 == ex.theta[0]
+    assert ex.method == "exact" and ex.solver is None and mg.solver == torsion.Solver()
 
 
 def test_closed_form_is_the_harmonic_steady_state():
     """The linear model after the transient is T/K - T lambda |H| sin(wt - phi) exactly."""
-    ex = torsion.simulate_exact(T_END, T, 0.5, W, KT, KC, J, C, "linear", theta0="rest")
+    ex = torsion.simulate_exact(P(0.5, "linear"), T_END, theta0="rest")
     H = 1.0 / (KT - J * W**2 + 1j * C * W)
     steady = T / KT + np.imag(-T * 0.5 * H * np.exp(1j * W * ex.t))
     late = ex.t > 0.01
@@ -299,11 +338,10 @@ def test_closed_form_is_the_harmonic_steady_state():
 
 
 def test_half_sine_magnus_radau_and_convergence():
-    args = (T_END, T, 0.5, W, KT, KC, J, C, "half-sine")
-    ref = torsion.simulate(*args, method="radau", rtol=1e-11, steps_per_rev=2000)
+    ref = torsion.simulate(P(), T_END, solver=RADAU)
     errs = []
     for sf in (2.0, 1.0, 0.5):
-        r = torsion.simulate(*args, step_factor=sf)
+        r = torsion.simulate(P(), T_END, solver=torsion.Solver(step_factor=sf))
         errs.append(np.max(np.abs(r.theta - ref.theta)) / np.max(np.abs(ref.theta)))
     assert errs[1] < 1e-7
     assert errs[0] / errs[1] > 12 and errs[1] / errs[2] > 12  # fourth order in the step (16 ideal; 16-18 observed)
@@ -312,20 +350,18 @@ def test_half_sine_magnus_radau_and_convergence():
 def test_magnus_steps_are_capped_per_revolution():
     """omega_t = omega / 2: the step must not be set by the torsional frequency alone (else it spans half a
     revolution and the result depends on the output spacing)."""
-    Jb = KT / (0.5 * W) ** 2
-    Cb = torsion.damping_coefficient(0.07, KT, Jb)
-    args = (1.7, T, 0.5, W, KT, 300.0, Jb, Cb, "half-sine")
+    p = P(kc=300.0, J=KT / (0.5 * W) ** 2)
     for n in (2, 7, 13):
-        mg = torsion.simulate(*args, n_out=n)
-        ref = torsion.simulate(*args, n_out=n, method="radau", rtol=1e-11)
+        mg = torsion.simulate(p, 1.7, n_out=n)
+        ref = torsion.simulate(p, 1.7, n_out=n, solver=torsion.Solver("radau", rtol=1e-11))
         assert np.max(np.abs(mg.theta - ref.theta)) < 1e-6 * np.max(np.abs(ref.theta)), n
         assert mg.nsteps >= 1.7 * W / (2 * np.pi) * torsion.MIN_STEPS_PER_REV
 
 
 def test_closed_form_covers_the_last_sample_when_a_switch_rounds_onto_t_end():
     """t_end = 1.8 s is 6 pi / omega up to rounding: the last segment must still end at t_end."""
-    ex = torsion.simulate_exact(1.8, T, 0.5, W, KT, KC, J, C, "bilinear", n_out=1_800_001)
-    coarse = torsion.simulate_exact(1.8, T, 0.5, W, KT, KC, J, C, "bilinear", n_out=4001)
+    ex = torsion.simulate_exact(P(0.5, "bilinear"), 1.8, n_out=1_800_001)
+    coarse = torsion.simulate_exact(P(0.5, "bilinear"), 1.8, n_out=4001)
     assert np.all(np.isfinite(ex.theta))
     assert np.max(np.abs(ex.theta[::450] - coarse.theta)) < 1e-12 * np.max(coarse.theta)
 
@@ -334,22 +370,23 @@ def test_closed_form_covers_the_last_sample_when_a_switch_rounds_onto_t_end():
 def test_extremes_resolve_the_ringing_against_the_closed_form(lam):
     """Sampled extremes of the bilinear response alias the ~0.1 ms ringing; response_extremes must not."""
     te = 1.1 * 2 * np.pi / W  # both switches of a revolution and the start of the next
-    e = torsion.response_extremes(te, T, lam, W, KT, KC, J, C, "bilinear")
-    ex = torsion.simulate_exact(te, T, lam, W, KT, KC, J, C, "bilinear", n_out=2_000_001)  # 0.35 us spacing
+    e = torsion.response_extremes(P(lam, "bilinear"), te)
+    ex = torsion.simulate_exact(P(lam, "bilinear"), te, n_out=2_000_001)  # 0.35 us spacing
     kmax, kmin = int(np.argmax(ex.theta)), int(np.argmin(ex.theta))
-    ref_max = torsion._hermite_extreme(ex.t, ex.theta, ex.dtheta, kmax, +1)[1]
-    ref_min = torsion._hermite_extreme(ex.t, ex.theta, ex.dtheta, kmin, -1)[1]
+    ref_max = hermite_extreme(ex.t, ex.theta, ex.dtheta, kmax, +1)[1]
+    ref_min = hermite_extreme(ex.t, ex.theta, ex.dtheta, kmin, -1)[1]
     assert abs(e.max - ref_max) < 5e-9 and abs(e.min - ref_min) < 5e-9
-    coarse = torsion.simulate(te, T, lam, W, KT, KC, J, C, "bilinear")
+    coarse = torsion.simulate(P(lam, "bilinear"), te)
     assert e.max - coarse.theta.max() > 1e-4  # the output grid alone misses the overshoot
     # the overshoot after the switch back to K_t at 2 pi: about the jump above the quasi-static T/K_t
     assert T / KT < e.max < T / KT + T * (1 / KT - 1 / (KT + KC))
     # smooth responses: the dense refinement changes the sampled extremes by at most the kink's small ringing
-    hs = torsion.response_extremes(te, T, lam, W, KT, KC, J, C, "half-sine")
-    hs0 = torsion.simulate(te, T, lam, W, KT, KC, J, C, "half-sine")
+    hs = torsion.response_extremes(P(lam), te)
+    hs0 = torsion.simulate(P(lam), te)
     assert 0 <= hs.max - hs0.theta.max() < 2e-6 and 0 <= hs0.theta.min() - hs.min < 2e-6
+    assert e.to_record()["max_rad"] == e.max
     with pytest.raises(ValueError, match="t_from"):
-        torsion.response_extremes(te, T, lam, W, KT, KC, J, C, "bilinear", t_from=2 * te)
+        torsion.response_extremes(P(lam, "bilinear"), te, t_from=2 * te)
 
 
 def test_quasi_static_peak_suppression_readings():
@@ -358,16 +395,16 @@ def test_quasi_static_peak_suppression_readings():
         s = np.linspace(0, 1, 200001)
         brute = 1 - np.max((1 + lam * s) * KT / ((1 + lam) * (KT + KC * s)))
         for model in ("bilinear", "half-sine"):
-            assert torsion.quasi_static_peak_suppression(lam, KT, KC, model) == pytest.approx(brute, rel=0, abs=1e-9)
-    assert torsion.quasi_static_peak_suppression(0.5, KT, KC) == pytest.approx(1 - KT / (KT + KC), rel=1e-12, abs=0)
-    assert torsion.quasi_static_peak_suppression(0.2, KT, KC) == pytest.approx(1 - 1 / 1.2, rel=1e-12, abs=0)
-    assert torsion.quasi_static_peak_suppression(0.5, KT, KC, "linear") == 0.0
+            assert torsion.quasi_static_peak_suppression(P(lam, model)) == pytest.approx(brute, rel=0, abs=1e-9)
+    assert torsion.quasi_static_peak_suppression(P(0.5)) == pytest.approx(1 - KT / (KT + KC), rel=1e-12, abs=0)
+    assert torsion.quasi_static_peak_suppression(P(0.2)) == pytest.approx(1 - 1 / 1.2, rel=1e-12, abs=0)
+    assert torsion.quasi_static_peak_suppression(P(0.5, "linear")) == 0.0
     # the theta-dot reading engages K_c on pi/2 < wt < 3 pi/2: the peak at 3 pi/2 is not suppressed at all
     for model in ("bilinear", "half-sine"):
         for lam in (0.2, 0.5):
-            assert abs(torsion.quasi_static_peak_suppression(lam, KT, KC, model, engage="rate")) < 1e-9
+            assert abs(torsion.quasi_static_peak_suppression(P(lam, model), engage="rate")) < 1e-9
     with pytest.raises(ValueError, match="engage"):
-        torsion.quasi_static_peak_suppression(0.5, KT, KC, engage="velocity")
+        torsion.quasi_static_peak_suppression(P(0.5), engage="velocity")
 
 
 @pytest.mark.parametrize("model", torsion.MODELS)
@@ -379,51 +416,51 @@ def test_quasi_static_limit_after_the_transient(model):
     vibration of amplitude T/K_t - T/(K_t + K_c) decaying as exp(-zeta omega_t t)); the check there
     excludes 5 ms after each switch.
     """
-    r = torsion.simulate(T_END, T, 0.5, W, KT, KC, J, C, model, theta0="rest", n_out=20001)
+    r = torsion.simulate(P(0.5, model), T_END, theta0="rest", n_out=20001)
     decay = 1.0 / (0.07 * r.natural_frequency)  # e-folding time of the ringing, 0.24 ms
     keep = r.t > 20 * decay
     away = keep & (np.mod(r.t, np.pi / W) > 20 * decay)  # and 5 ms clear of every switch or kink of K_s
     scale = np.max(np.abs(r.quasi_static))
     dev = np.max(np.abs(r.theta - r.quasi_static)[away if model == "bilinear" else keep]) / scale
     assert dev < 1e-4
+    assert r.quasi_static_deviation(20 * decay, 20 * decay if model == "bilinear" else None) == dev
     dev_away = np.max(np.abs(r.theta - r.quasi_static)[away]) / scale
     assert 1e-6 < dev_away < 3e-5  # the damping lag is there, and is small
     if model != "bilinear":
         # the first-order correction -(J qs'' + C qs')/K_s accounts for it
-        q1 = torsion.quasi_static(r.t, T, 0.5, W, KT, KC, model, J=J, C=C)
+        q1 = torsion.quasi_static(P(0.5, model), r.t, first_order=True)
         assert np.max(np.abs(r.theta - q1)[away]) / scale < 1e-3 * dev_away
     # at the very start, from rest, it is not quasi-static: the drill overshoots to about twice the static twist
-    start = torsion.simulate(2e-3, T, 0.5, W, KT, KC, J, C, model, theta0="rest", n_out=2001)
+    start = torsion.simulate(P(0.5, model), 2e-3, theta0="rest", n_out=2001)
     assert np.max(start.theta) > 1.5 * T / KT
 
 
 def test_quasi_static_fails_when_the_drill_is_slow():
     """The check can fail: with J so large that omega_t is near the spindle speed, theta is far from T/K."""
-    Jbig = KT / (3 * W) ** 2
-    r = torsion.simulate(T_END, T, 0.5, W, KT, KC, Jbig, torsion.damping_coefficient(0.07, KT, Jbig), "linear")
+    r = torsion.simulate(P(0.5, "linear", J=KT / (3 * W) ** 2), T_END)
     late = r.t > T_END / 3
     assert np.max(np.abs(r.theta - r.quasi_static)[late]) > 0.05 * T / KT
 
 
 def test_nonlinear_stiffness_suppresses_the_peaks_by_the_stiffness_ratio():
-    lin = torsion.simulate(T_END, T, 0.5, W, KT, KC, J, C, "linear")
-    hs = torsion.simulate(T_END, T, 0.5, W, KT, KC, J, C, "half-sine")
+    lin = torsion.simulate(P(0.5, "linear"), T_END)
+    hs = torsion.simulate(P(0.5), T_END)
     # lambda K_t > K_c: the peak stays at 3 pi / 2, divided by (K_t + K_c)/K_t
     assert np.max(hs.theta) / np.max(lin.theta) == pytest.approx(KT / (KT + KC), rel=1e-4, abs=0)
     assert 1 - np.max(hs.theta) / np.max(lin.theta) == pytest.approx(
-        torsion.quasi_static_peak_suppression(0.5, KT, KC), rel=1e-3, abs=0
+        torsion.quasi_static_peak_suppression(P(0.5)), rel=1e-3, abs=0
     )
     # the first half cycle (K_s = K_t) is untouched: same minima
     assert np.min(hs.theta) == pytest.approx(np.min(lin.theta), rel=1e-4, abs=0)
     # lambda K_t < K_c: T (1 + lambda s)/(K_t + K_c s) falls with s, the peak is the mean twist T/K_t
-    hs_b = torsion.simulate(T_END, T, 0.2, W, KT, KC, J, C, "half-sine")
+    hs_b = torsion.simulate(P(0.2), T_END)
     assert np.max(hs_b.theta) == pytest.approx(T / KT, rel=1e-4, abs=0)
 
 
 def test_coupling_with_a_slow_theta_c_shifts_theta_down_by_theta_c():
     thc = lambda t: 2e-3 * (1.0 + 0.5 * np.sin(3 * W * t)) ** 2  # noqa: E731  slow, positive
-    unc = torsion.simulate(T_END, T, 0.5, W, KT, KC, J, C, "half-sine")
-    cpl = torsion.simulate(T_END, T, 0.5, W, KT, KC, J, C, "half-sine", coupling=thc)
+    unc = torsion.simulate(P(), T_END)
+    cpl = torsion.simulate(P(), T_END, coupling=thc)
     late = cpl.t > 0.01
     diff = cpl.theta - unc.theta
     assert np.all(diff[late] < 0)
@@ -431,29 +468,28 @@ def test_coupling_with_a_slow_theta_c_shifts_theta_down_by_theta_c():
     assert np.max(np.abs(cpl.theta - cpl.quasi_static)[late]) < 1e-4 * np.max(np.abs(cpl.quasi_static))
     # arrays are interpolated the same way
     ts = np.linspace(0, T_END, 20001)
-    cpl2 = torsion.simulate(T_END, T, 0.5, W, KT, KC, J, C, "half-sine", coupling=(ts, thc(ts)))
+    cpl2 = torsion.simulate(P(), T_END, coupling=(ts, thc(ts)))
     assert np.max(np.abs(cpl2.theta - cpl.theta)) < 1e-9
 
 
 def test_simulate_rejects_bad_input():
-    base = dict(t_end=T_END, mean_torque=T, lam=0.5, omega=W, kt=KT, kc=KC, J=J, C=C)
     cases = [
-        ({"model": "cubic"}, "model must be one of"),
-        ({"kt": 0.0}, "kt"),
-        ({"J": -1.0}, "J"),
-        ({"lam": -0.1}, "lam"),
         ({"n_out": 1}, "n_out"),
         ({"theta0": "moving"}, "theta0"),
-        ({"method": "euler"}, "method must be one of"),
-        ({"step_factor": 20.0}, "step_factor"),
         ({"coupling": ([0, 1], [0, 1])}, "coupling"),
         ({"t_end": 0.0}, "t_end"),
     ]
     for change, msg in cases:
         with pytest.raises(ValueError, match=msg):
-            torsion.simulate(**{**base, **change})
+            torsion.simulate(P(), **{"t_end": T_END, **change})
+    with pytest.raises(ValueError, match="method must be one of"):
+        torsion.Solver("euler")
+    with pytest.raises(ValueError, match="step_factor"):
+        torsion.Solver(step_factor=20.0)
+    with pytest.raises(ValueError, match="steps_per_rev"):
+        torsion.Solver("radau", steps_per_rev=2)
     with pytest.raises(ValueError, match="piecewise-constant"):
-        torsion.simulate_exact(**base, model="half-sine")
+        torsion.simulate_exact(P(), T_END)
 
 
 # --- chapter 6: the coupled model with the chapter-4 orbit ----------------------------------------
@@ -463,8 +499,10 @@ def test_coupled_model_with_the_orbit():
     orbit = pytest.importorskip("drillcore.orbit")
     p = orbit.OrbitParams(rpm=100.0, force=0.2, lam=1.0)
     t_end = 0.6
-    cr = torsion.simulate_coupled(p, t_end, T, 0.5, KT, KC, J, C)
+    cr = torsion.simulate_coupled(P(), p, t_end)
     assert cr.bounded
+    assert cr.inputs.params == P() and cr.inputs.t_end == t_end and cr.inputs.radius == 6.5e-3
+    assert cr.inputs.orbit_params is p and cr.inputs.to_record()["rpm"] == 100.0
     # theta_c = S / R from the dimensional orbit
     t_c, th_c = torsion.coupling_twist(cr.orbit, p, Drill().diameter / 2)
     assert np.allclose(t_c, cr.orbit.tau / p.omega_n, rtol=1e-14, atol=0)
@@ -484,37 +522,34 @@ def test_coupled_model_with_the_orbit():
     assert cd.theta_c_at_excursion < 2e-8 and cd.n_positive > 5
     assert cd.bound >= np.max(np.abs(diff + cr.coupled.theta_c)[late])  # the dense bound covers the samples
     # the directly integrated difference (T = 0, by linearity) is coupled - uncoupled
-    a = cr.inputs
     d = torsion.simulate(
+        cr.inputs.params.replace(mean_torque=0.0, lam=0.0),
         t_end,
-        0.0,
-        0.0,
-        a["omega"],
-        KT,
-        KC,
-        J,
-        C,
-        "half-sine",
         coupling=torsion.coupling_callable(cr.orbit, p),
         n_out=cr.coupled.t.size,
     )
     assert np.max(np.abs(d.theta - diff)) < 1e-12 * np.max(cr.uncoupled.theta)
     # no wall contact at F = 0.2 N: the orbit stays inside the clearance
-    assert np.max(np.hypot(cr.orbit.x, cr.orbit.y)) < 1.0
+    assert cr.max_r < 1.0
+    # the summary of sections 6.6-6.7 carries the same dense measurement
+    s = cr.summary(t_from=0.02)
+    assert s.difference == cd and not s.always_smaller and "not strictly" in s.verdict
+    assert s.to_record()["bound_rad"] == cd.bound and s.to_record()["max_r"] == cr.max_r
 
 
 def test_unbounded_orbit_gives_no_coupled_response_and_one_warning():
     orbit = pytest.importorskip("drillcore.orbit")
     p = orbit.OrbitParams(rpm=2000.0, force=3.0, lam=5.0)
     with pytest.warns(RuntimeWarning) as rec:
-        cr = torsion.simulate_coupled(p, 0.09, T, 0.5, KT, KC, J, C)
+        cr = torsion.simulate_coupled(P(), p, 0.09)
     assert len(rec) == 1 and "unbounded" in str(rec[0].message)
     assert not cr.bounded and cr.coupled is None and cr.uncoupled is not None
     import warnings
 
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        cr2 = torsion.simulate_coupled(p, 0.09, T, 0.5, KT, KC, J, C, warn=False)
+        cr2 = torsion.simulate_coupled(P(), p, 0.09, warn=False)
     assert not cr2.bounded
     with pytest.raises(ValueError, match="unbounded"):
         torsion.coupling_difference(cr2)
+    assert cr2.summary().to_record() == {"rpm": 2000.0, "force_N": 3.0, "lam_orbit": 5.0, "bounded": False}

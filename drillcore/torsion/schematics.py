@@ -1,0 +1,117 @@
+"""The two schematics of chapter 6, redrawn from the model: figure 6.1 (the drill's torsional spring K_t and
+the work's K_c in parallel, engaged in the cutting direction) and figure 6.22 (the bending-torsion coupling:
+the tip section displaced by S, theta_c = S / R; eqs 6.9-6.10)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..params import MM
+
+__all__ = ["zigzag", "plot_spring_schematic", "CouplingSketch", "coupling_sketch"]
+
+
+def zigzag(x0: float, x1: float, y: float, n: int = 8, amp: float = 0.12):
+    """(x, y) of a spring drawn as a zigzag of ``n`` turns from x0 to x1 at height y."""
+    xs = np.linspace(x0, x1, 2 * n + 1)
+    ys = y + amp * np.array([0] + [(-1) ** k for k in range(2 * n - 1)] + [0])
+    return xs, ys
+
+
+def plot_spring_schematic(ax, kt: float, kc: float) -> None:
+    """Figure 6.1: spindle - K_t (drill) - tip inertia J - K_c (work, engaged on pi < omega t <= 2 pi)."""
+    import matplotlib.patches as mpatches
+
+    ax.add_patch(mpatches.Rectangle((-0.35, -1.3), 0.35, 2.6, hatch="///", fill=False, ec="0.3"))
+    ax.text(-0.18, 1.45, "spindle", ha="center")
+    ax.plot(*zigzag(0.0, 2.6, 0.55), color="tab:blue")
+    ax.text(1.3, 0.8, f"K_t = {kt:.1f} Nm/rad (drill)", ha="center", color="tab:blue")
+    ax.add_patch(mpatches.FancyBboxPatch((2.6, -0.6), 0.7, 1.6, boxstyle="round,pad=0.02", fc="0.85", ec="k"))
+    ax.text(2.95, 0.2, "J", ha="center", va="center", fontsize=12)
+    ax.text(2.95, -0.85, "drill tip", ha="center", fontsize=8)
+    ax.plot(*zigzag(3.3, 5.2, -0.35), color="tab:red")
+    ax.plot([5.2, 5.45], [-0.35, -0.35], color="tab:red")
+    ax.add_patch(mpatches.Rectangle((5.55, -1.3), 0.35, 2.6, hatch="\\\\\\", fill=False, ec="0.3"))
+    ax.plot([5.45, 5.45], [-0.6, -0.1], color="tab:red", lw=2)
+    ax.text(5.72, 1.45, "work", ha="center")
+    ax.text(4.25, -0.05, f"K_c = {kc:.1f} Nm/rad", ha="center", color="tab:red")
+    ax.text(
+        4.2, -1.15, "engaged only in the cutting direction\n(π < ωt ≤ 2π)", ha="center", fontsize=7.5, color="tab:red"
+    )
+    ax.annotate("", xy=(3.5, 1.2), xytext=(2.4, 1.2), arrowprops=dict(arrowstyle="->", color="k"))
+    ax.text(2.95, 1.3, "θ", ha="center")
+    ax.set_xlim(-0.6, 6.2)
+    ax.set_ylim(-1.7, 1.8)
+    ax.set_aspect("equal")
+    ax.axis("off")
+
+
+@dataclass(frozen=True)
+class CouplingSketch:
+    """Figure 6.22's geometry: the tip section of radius R displaced by S (drawn magnified) at the instant of the
+    orbit's largest |z|, in the direction ``angle``."""
+
+    S: float  #: true displacement [m]
+    angle: float  #: its direction [rad]
+    radius: float  #: R [m]
+
+    def to_record(self) -> dict:
+        return {"S_m": self.S, "angle_rad": self.angle, "radius_m": self.radius, "theta_c_rad": self.S / self.radius}
+
+    @property
+    def magnification(self) -> float:
+        return 0.25 * self.radius / self.S
+
+    def note(self) -> str:
+        return f"S = {self.S * 1e6:.2f} µm drawn x{self.magnification:.0f}; θ_c = S/R = {1e3 * self.S / self.radius:.3f} mrad"
+
+    def plot(self, ax) -> None:
+        """The nominal hole, the displaced section with its lips, S, and the arcs of omega, the static twist
+        and theta_c (which points with omega and reduces the twist)."""
+        mag = self.magnification
+        cx, cy = mag * self.S * math.cos(self.angle) / MM, mag * self.S * math.sin(self.angle) / MM
+        Rm = self.radius / MM
+        c = np.linspace(0, 2 * np.pi, 361)
+        ax.plot(Rm * np.cos(c), Rm * np.sin(c), color="0.6", ls="--", lw=0.8, label="nominal hole")
+        ax.plot(
+            cx + Rm * np.cos(c), cy + Rm * np.sin(c), color="tab:blue", lw=1.2, label="drill tip section, displaced"
+        )
+        lip = self.angle + 0.5 * math.pi
+        ax.plot(
+            [cx - Rm * math.cos(lip), cx + Rm * math.cos(lip)],
+            [cy - Rm * math.sin(lip), cy + Rm * math.sin(lip)],
+            color="tab:blue",
+            lw=2.5,
+            label="cutting lips",
+        )
+        ax.annotate("", xy=(cx, cy), xytext=(0, 0), arrowprops=dict(arrowstyle="->", color="k"))
+        ax.text(0.5 * cx, 0.5 * cy + 0.4, "S", fontsize=11)
+        for r_arc, a0, a1, col, lab in (
+            (1.15 * Rm, 0.2, 1.0, "tab:green", "ω (rotation)"),
+            (0.75 * Rm, 1.0, 0.5, "tab:purple", "static twist (mean torque)"),
+            (0.55 * Rm, 0.4, 0.9, "tab:red", "θ_c = S/R (with ω)"),
+        ):
+            arc = np.linspace(a0, a1, 40) * math.pi
+            ax.plot(cx + r_arc * np.cos(arc), cy + r_arc * np.sin(arc), color=col, lw=1.5, label=lab)
+            ax.annotate(
+                "",
+                xy=(cx + r_arc * math.cos(arc[-1]), cy + r_arc * math.sin(arc[-1])),
+                xytext=(cx + r_arc * math.cos(arc[-3]), cy + r_arc * math.sin(arc[-3])),
+                arrowprops=dict(arrowstyle="-|>", color=col),
+            )
+        ax.set_aspect("equal")
+        ax.set_xlim(-1.6 * Rm, 1.6 * Rm)
+        ax.set_ylim(-1.6 * Rm, 1.6 * Rm)
+        ax.set_xlabel("[mm]")
+        ax.set_ylabel("[mm]")
+        ax.legend(loc="lower left", fontsize=7)
+
+
+def coupling_sketch(cr) -> CouplingSketch:
+    """Figure 6.22 of a :class:`~drillcore.torsion.coupling.CoupledResult`: its largest sampled |z|."""
+    o, p = cr.orbit, cr.inputs.orbit_params
+    k = int(np.argmax(np.hypot(o.x, o.y)))
+    return CouplingSketch(p.delta * math.hypot(o.x[k], o.y[k]), math.atan2(o.y[k], o.x[k]), cr.inputs.radius)
