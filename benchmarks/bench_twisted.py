@@ -1,4 +1,5 @@
-"""Timings of the two-plane routes (drillcore.twisted): statics and the three modal routes.
+"""Timings of the two-plane routes (drillcore.twisted): statics, the three modal routes, and the side-by-side
+results the ch08 notebook draws.
 
 Plain script (``make bench``). Each line gives the median wall time and the error against
 the route that is exact to rounding for the quantity (the closed form for statics, the
@@ -48,6 +49,21 @@ def main():
         print(f"{label:<34s} {1e3 * t:10.2f} {np.abs(f / ref - 1).max():12.1e}")
     t, _ = best_of(lambda: tw.tip_receptance(d, m, np.linspace(5, 3000, 600)), repeat=3)
     print(f"{'receptance, 600 frequencies (FE)':<34s} {1e3 * t:10.2f}")
+
+    print("\nthe ch08 results (one call each, thesis drill)")
+    print(f"{'result':<34s} {'time [ms]':>10s}")
+    for label, fn in (
+        ("verify_routes (every route)", lambda: tw.verify_routes(d, m)),
+        (
+            "phase_sweep, 7 pitches x 181",
+            lambda: tw.phase_sweep(d, (80, 64, 60, 56, 52, 48, 32), np.linspace(0, 3.1, 181)),
+        ),
+        ("characteristic_curves", lambda: tw.characteristic_curves(d)),
+        ("frequency_sweep, 25 pitches", lambda: tw.frequency_sweep(d, m)),
+        ("single_plane_error map", lambda: tw.single_plane_error(d, m)),
+    ):
+        t, _ = best_of(fn, repeat=1)
+        print(f"{label:<34s} {1e3 * t:10.2f}")
 
 
 if __name__ == "__main__":

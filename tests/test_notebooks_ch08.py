@@ -54,6 +54,21 @@ def test_recorded_numbers_are_the_models(results):
     assert not z["single_thesis"]["monotonic"]
 
 
+def test_recorded_table_of_differences_is_consistent(results):
+    """Each row's error and agreement word follow from its two numbers (drillcore.twisted.Difference), the counts
+    from the rows, and the many-turn limits are the uniform beams of drillcore.twisted.uniform_frequencies."""
+    v = results(STEM)["values"]
+    rows = v["differences"]
+    for r in rows:
+        d = tw.Difference(r["quantity"], r["single_plane"], r["two_plane"], r["thesis"], r["unit"])
+        assert d.rel_err == pytest.approx(r["rel_err"], rel=1e-12) and d.agreement == r["agreement"], r["quantity"]
+    assert v["difference_counts"] == tw.DifferenceTable.of([tuple(r[k] for k in ("quantity", "single_plane",
+                                                             "two_plane")) for r in rows]).counts  # fmt: skip
+    d = Drill()
+    geo = tw.uniform_frequencies(d, M_STRIP, math.sqrt(d.Izz * d.Iyy), 2)
+    assert v["many_turn_limits_Hz"]["single_plane"] == pytest.approx(geo, rel=1e-12)
+
+
 def test_orbit_rerun_recorded(results):
     v = results(STEM)["values"]
     orb = v["orbit"]

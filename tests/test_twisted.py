@@ -6,8 +6,9 @@ import numpy as np
 import pytest
 import scipy.sparse.linalg as spla
 
-from drillcore import Drill, static
+from drillcore import Drill, modal, static
 from drillcore import twisted as tw
+from drillcore.twisted import frames, statics
 
 THESIS = Drill()
 M_STRIP = THESIS.mass_per_length()
@@ -16,7 +17,7 @@ BETA_L = np.array([1.87510407, 4.69409113, 7.85475744, 10.99554073])  # uniform 
 
 def uniform_hz(drill, I, m, n):
     """Uniform clamped-free cantilever frequencies [Hz]: (beta_n L)^2 sqrt(E I / (m L^4)) / (2 pi)."""
-    return tw.uniform_cantilever_roots(n) ** 2 * np.sqrt(drill.E * I / (m * drill.length**4)) / (2 * np.pi)
+    return modal.cantilever_beta_L(n) ** 2 * np.sqrt(drill.E * I / (m * drill.length**4)) / (2 * np.pi)
 
 
 def rot(t):
@@ -25,7 +26,9 @@ def rot(t):
 
 # --- statics: limits ----------------------------------------------------------------
 def test_uniform_cantilever_roots():
-    assert np.allclose(tw.uniform_cantilever_roots(4), BETA_L, rtol=0, atol=5e-9)
+    """The roots the two-plane limits use are modal's (one implementation, no twisted copy)."""
+    assert np.allclose(modal.cantilever_beta_L(4), BETA_L, rtol=0, atol=5e-9)
+    assert not hasattr(tw, "uniform_cantilever_roots")
 
 
 @pytest.mark.parametrize("method", ["quad", "bvp", "closed"])
@@ -110,9 +113,9 @@ def test_closed_form_small_twist_series_is_continuous():
     """The series branch (|2 beta L| < 0.5) and the closed form meet."""
     L = THESIS.length
     for z in (0.3, 0.5, 0.8):
-        a, b = tw._moment_integral(z / L, L, series=True), tw._moment_integral(z / L, L, series=False)
+        a, b = statics.moment_integral(z / L, L, series=True), statics.moment_integral(z / L, L, series=False)
         assert abs(a - b) < 1e-13 * L**3
-    assert tw._moment_integral(1e-12, L) == pytest.approx(L**3 / 3, rel=1e-10)
+    assert statics.moment_integral(1e-12, L) == pytest.approx(L**3 / 3, rel=1e-10)
 
 
 def test_quadrature_converges_to_the_closed_form():
@@ -124,7 +127,7 @@ def test_quadrature_converges_to_the_closed_form():
     errs = []
     for n_panels in (1, 2, 4, 8):
         x, w = gauss_legendre(0.0, L, n_panels, order=8)
-        a11, _, a12 = tw._compliance_density(d, x, 0.3, True)
+        a11, _, a12 = frames.compliance_density(d, x, 0.3, True)
         wt = w * (L - x) ** 2 / d.E
         errs.append(abs(np.sum(wt * a12) - exact[0, 1]) / abs(exact[0, 1]))
     assert errs[0] > errs[1] > errs[2] > errs[3]
@@ -217,7 +220,7 @@ def test_fe_static_solution_converges_to_the_quadrature():
         K, M, _ = tw.fe_matrices(d, 0.3, True, ne)
         f = np.zeros(K.shape[0])
         f[-4] = 1.0
-        u = spla.spsolve(K, f) * tw._bvp_scale(d)
+        u = spla.spsolve(K, f) * frames.displacement_scale(d)
         got = np.array([u[-4], u[-2]])
         errs.append(np.abs(got - exact).max() / abs(exact[0]))
         assert np.sign(got[1]) == np.sign(exact[1])
@@ -407,11 +410,11 @@ def test_lumped_parameters_are_eqs_4_6_4_26_4_27():
 
     d = Drill()
     Kt, Kd, f1 = 326.54, tw.lateral_stiffness(d, coupling=False), 333.0
-    p = tw.lumped_parameters(Kt, Kd, f1, d.diameter / 2)
+    p = tw.lumped_model(Kt, Kd, f1, d.diameter / 2)
     Kw = orbit.work_stiffness(Kt, Kd, d.diameter / 2)
-    assert p["Kw_N_per_m"] == Kw and p["alpha"] == Kw / Kd
-    assert p["k_N_per_m"] == orbit.equivalent_stiffness(Kd, Kw)
-    assert p["omega_n_rad_s"] == 2 * math.pi * f1 and p["lumped_mass_kg"] == pytest.approx(Kd / (2 * math.pi * f1) ** 2)
+    assert p.Kw_N_per_m == Kw and p.alpha == Kw / Kd
+    assert p.k_N_per_m == orbit.equivalent_stiffness(Kd, Kw)
+    assert p.omega_n_rad_s == 2 * math.pi * f1 and p.lumped_mass_kg == pytest.approx(Kd / (2 * math.pi * f1) ** 2)
 
 
 def test_lumped_parameters_refuse_a_non_positive_work_stiffness():
@@ -421,4 +424,4 @@ def test_lumped_parameters_refuse_a_non_positive_work_stiffness():
     with pytest.raises(
         ValueError, match=r"K_w = K_t/r\^2 - K_d = .* <= 0 \(two-plane model\).*kt_Nm_per_rad > K_d r\^2"
     ):
-        tw.lumped_parameters(0.5 * Kd * r**2, Kd, 200.0, r, "two-plane")
+        tw.lumped_model(0.5 * Kd * r**2, Kd, 200.0, r, "two-plane")

@@ -1,0 +1,277 @@
+"""Both models' statics swept over phase, pitch and length: the results the ch08 figures draw.
+
+Each result is frozen, has typed fields, writes itself with ``to_record()`` ({record key: plain data})
+and draws its figure kind on given matplotlib axes (``plot*``): the phase sweep of figs 2.18-2.24
+(:class:`PhaseSweep`), the deflection out of the load plane (:class:`OutOfPlane`) and the characteristic
+end-deflection curve of fig 2.27 (:class:`CharacteristicCurves`); :mod:`.modal_sweeps` holds the vibration
+ones. Lengths are drawn in mm, as the thesis's figures.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..params import MM, Drill, to_deg
+from ..static import characteristic_tip_deflection, local_extrema, tip_deflection_vs_phase
+from .statics import DeflectionCurve2, characteristic_tip_displacement, deflection_curve, tip_displacement_vs_phase
+
+__all__ = [
+    "PhaseSweep",
+    "phase_sweep",
+    "OutOfPlane",
+    "out_of_plane",
+    "CharacteristicCurves",
+    "characteristic_curves",
+]
+
+
+@dataclass(frozen=True)
+class PhaseSweep:
+    """Tip displacement [m] of both models over the root phase for several pitches (figs 2.18-2.24).
+
+    ``single``, ``two``: shape (pitches, phases, 2), along and across the load.
+    """
+
+    drill: Drill
+    force: float
+    phases: np.ndarray
+    pitches_mm: tuple
+    single: np.ndarray
+    two: np.ndarray
+
+    @property
+    def limit_ratio(self) -> float:
+        """Many-turn limit of two-plane / single-plane, (sqrt r + 1/sqrt r) / 2 with r = Iyy / Izz."""
+        r = self.drill.Iyy / self.drill.Izz
+        return 0.5 * (math.sqrt(r) + 1 / math.sqrt(r))
+
+    def matches_chapter2(self) -> bool:
+        """The single-plane switch equals chapter 2's tip_deflection_vs_phase (rtol 1e-12) at every pitch."""
+        return all(
+            np.allclose(one[:, 0], -tip_deflection_vs_phase(self.drill.replace(pitch=p * MM), self.phases, self.force))
+            for p, one in zip(self.pitches_mm, self.single)
+        )
+
+    def summary(self) -> dict:
+        """{pitch [mm]: extremes of both models [m] and of their ratio}."""
+        out = {}
+        for p, one, two in zip(self.pitches_mm, self.single, self.two):
+            ratio = two[:, 0] / one[:, 0]
+            out[p] = {
+                "single_min_m": one[:, 0].min(),
+                "single_max_m": one[:, 0].max(),
+                "two_min_m": two[:, 0].min(),
+                "two_max_m": two[:, 0].max(),
+                "two_across_maxabs_m": np.abs(two[:, 1]).max(),
+                "ratio_min": ratio.min(),
+                "ratio_max": ratio.max(),
+            }
+        return out
+
+    def plot(self, axes, figure_numbers) -> None:
+        """One panel per pitch (in chapter 2's sign: a downward load, a negative deflection), the last the ratio."""
+        ph = to_deg(self.phases)
+        for ax, number, p, one, two in zip(axes, figure_numbers, self.pitches_mm, self.single, self.two):
+            ax.plot(ph, -one[:, 0] / MM, "--", color="tab:blue", label="single-plane (thesis)")
+            ax.plot(ph, -two[:, 0] / MM, "-", color="tab:red", label="two-plane, along the load")
+            ax.plot(ph, -two[:, 1] / MM, ":", color="tab:red", label="two-plane, across the load")
+            ax.axhline(0, color="0.6", lw=0.6)
+            ax.set_title(f"P = {p} mm (as fig {number})", fontsize=8.5)
+            ax.set_ylabel("tip deflection y [mm]")
+        ax = axes[-1]
+        for p, one, two in zip(self.pitches_mm, self.single, self.two):
+            ax.plot(ph, two[:, 0] / one[:, 0], lw=1, label=f"P = {p} mm")
+        ax.axhline(self.limit_ratio, color="k", ls="--", lw=0.8, label="many-turn limit (√r + 1/√r)/2")
+        ax.set_title("two-plane / single-plane, along the load", fontsize=8.5)
+        ax.set_ylabel("ratio [-]")
+        ax.legend(fontsize=6.5, ncol=2, loc="upper right")
+        axes[0].legend(fontsize=7, loc="best")
+        for a in axes[-2:]:
+            a.set_xlabel("phase angle Φ [deg]")
+            a.set_xticks(range(0, 181, 30))
+
+    def table(self) -> str:
+        lines = [
+            f"{'P [mm]':>6s} {'single min..max [mm]':>22s} {'two-plane min..max [mm]':>25s} "
+            f"{'max|across| [mm]':>17s} {'ratio two/single':>17s}"
+        ]
+        for p, v in self.summary().items():
+            lines.append(
+                f"{p:6d} {v['single_min_m'] / MM:10.6f}..{v['single_max_m'] / MM:9.6f} "
+                f"{v['two_min_m'] / MM:12.6f}..{v['two_max_m'] / MM:10.6f}"
+                f" {v['two_across_maxabs_m'] / MM:17.6f} {v['ratio_min']:8.3f}..{v['ratio_max']:6.3f}"
+            )
+        lines.append(f"many-turn limit of the ratio, (sqrt(r) + 1/sqrt(r))/2 with r = Iyy/Izz: {self.limit_ratio:.4f}")
+        return "\n".join(lines)
+
+    def to_record(self) -> dict:
+        return {
+            "phase_sweep_by_pitch_mm": {str(p): v for p, v in self.summary().items()},
+            "many_turn_ratio_limit": self.limit_ratio,
+        }
+
+    def differences(self) -> list[tuple]:
+        return [
+            (f"largest tip deflection over Phi, P = {p} mm", v["single_max_m"], v["two_max_m"], None, "m")
+            for p, v in self.summary().items()
+        ]
+
+
+def phase_sweep(drill: Drill, pitches_mm, phases, force=1.0) -> PhaseSweep:
+    """Both models' tip displacement over ``phases`` [rad] at each pitch in ``pitches_mm`` [mm]."""
+    one, two = [], []
+    for p in pitches_mm:
+        d = drill.replace(pitch=p * MM)
+        one.append(tip_displacement_vs_phase(d, phases, force, coupling=False))
+        two.append(tip_displacement_vs_phase(d, phases, force))
+    return PhaseSweep(drill, force, np.asarray(phases), tuple(pitches_mm), np.array(one), np.array(two))
+
+
+@dataclass(frozen=True)
+class OutOfPlane:
+    """Deflection curves of both models at one phase, and the two-plane one by solve_bvp (markers)."""
+
+    two: DeflectionCurve2
+    single: DeflectionCurve2
+    bvp: DeflectionCurve2
+
+    @property
+    def tip_direction_deg(self) -> float:
+        """Angle of the two-plane tip displacement off the load line [deg]."""
+        return to_deg(math.atan2(self.two.tip[1], self.two.tip[0]))
+
+    def plot_along(self, ax) -> None:
+        """v and w against x [mm]."""
+        c1, c2, cb = self.single, self.two, self.bvp
+        ax.plot(c1.x / MM, c1.v / MM, "--", color="tab:blue", label="single-plane v (ch. 2)")
+        ax.plot(c2.x / MM, c2.v / MM, color="tab:red", label="two-plane v (along the load)")
+        ax.plot(c2.x / MM, c2.w / MM, ":", color="tab:red", label="two-plane w (across)")
+        ax.plot(cb.x / MM, cb.v / MM, "o", mfc="none", ms=4, color="k", label="two-plane, solve_bvp")
+        ax.plot(cb.x / MM, cb.w / MM, "o", mfc="none", ms=4, color="k")
+        ax.set_xlabel("distance from the fixed end x [mm]")
+        ax.set_ylabel("deflection [mm]")
+        ax.legend(fontsize=7.5, loc="upper left")
+
+    def plot_end_view(self, ax) -> None:
+        """The centre line seen from the tip, the load pointing up."""
+        c1, c2 = self.single, self.two
+        ax.plot(c2.w / MM, c2.v / MM, color="tab:red", label="two-plane")
+        ax.plot(np.zeros_like(c1.v), c1.v / MM, "--", color="tab:blue", label="single-plane")
+        ax.plot(c2.w[-1] / MM, c2.v[-1] / MM, "o", color="tab:red")
+        vmax = c2.v.max() / MM
+        ax.annotate(
+            "F",
+            xy=(-0.3 * vmax, 0.45 * vmax),
+            xytext=(-0.3 * vmax, 0.1 * vmax),
+            color="tab:green",
+            ha="center",
+            arrowprops=dict(arrowstyle="-|>", color="tab:green"),
+        )
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.set_xlabel("w, across the load [mm]")
+        ax.set_ylabel("v, along the load [mm]")
+        ax.legend(fontsize=7.5, loc="lower right")
+
+    def __str__(self) -> str:
+        t2, t1 = self.two.tip, self.single.tip
+        return (
+            f"tip: two-plane v = {t2[0]:.5e} m, w = {t2[1]:.5e} m "
+            f"(tip moves {self.tip_direction_deg:.2f} deg off the load line); single-plane v = {t1[0]:.5e} m"
+        )
+
+    def to_record(self) -> dict:
+        return {"tip_direction_off_load_deg": self.tip_direction_deg}
+
+
+def out_of_plane(drill: Drill, phase=0.0, force=1.0, n=241, n_bvp=25) -> OutOfPlane:
+    """Both models' deflection curves at ``n`` stations, and solve_bvp's at ``n_bvp``."""
+    return OutOfPlane(
+        deflection_curve(drill, phase, force, n=n),
+        deflection_curve(drill, phase, force, n=n, coupling=False),
+        deflection_curve(drill, phase, force, n=n_bvp, method="bvp"),
+    )
+
+
+#: the four curves of :class:`CharacteristicCurves`: (definition, model) and their line style
+CHARACTERISTIC_STYLE = {
+    ("thesis", "single"): ("--", "tab:blue"),
+    ("thesis", "two"): ("-", "tab:red"),
+    ("physical", "single"): ("--", "tab:cyan"),
+    ("physical", "two"): ("-", "tab:orange"),
+}
+
+
+@dataclass(frozen=True)
+class CharacteristicCurves:
+    """Tip displacement [m] at the characteristic phase of each length (fig 2.27), both readings, both models.
+
+    ``curves[(definition, model)]`` has shape (lengths, 2); definition 'thesis' or 'physical'
+    (:func:`drillcore.static.characteristic_phase`), model 'single' or 'two'.
+    """
+
+    drill: Drill
+    force: float
+    lengths: np.ndarray
+    curves: dict
+
+    def matches_chapter2(self) -> bool:
+        """The single-plane switch under the thesis reading equals chapter 2's (rtol 1e-12)."""
+        ch2 = characteristic_tip_deflection(self.drill, self.lengths, "thesis", self.force)
+        return bool(np.allclose(self.curves[("thesis", "single")][:, 0], -ch2, rtol=1e-12))
+
+    def plot(self, ax) -> None:
+        """|end deflection| [mm] against L [mm], one pitch shaded."""
+        for key, u in self.curves.items():
+            ls, col = CHARACTERISTIC_STYLE[key]
+            ax.semilogy(
+                self.lengths / MM, np.abs(u[:, 0]) / MM, ls, color=col, label=f"{key[1]}-plane, {key[0]} reading"
+            )
+        ax.axvspan(0, abs(self.drill.pitch) / MM if self.drill.twisted else 0, color="0.9", zorder=0)
+        ax.set_xlabel("drill length L [mm]")
+        ax.set_ylabel("|end deflection| at Φ_c [mm]")
+        ax.legend(fontsize=7, loc="lower right")
+
+    def zones(self) -> dict:
+        """{'<model>_<definition>': local maxima and minima [mm] of |end deflection|, dip depths, monotonic}."""
+        out = {}
+        for key, u in self.curves.items():
+            xmx, ymx, xmn, ymn = local_extrema(self.lengths, np.abs(u[:, 0]))
+            out[f"{key[1]}_{key[0]}"] = {
+                "unfavourable_mm": (xmx / MM).tolist(),
+                "favourable_mm": (xmn / MM).tolist(),
+                "depth": [(ya - yb) / ya for ya, yb in zip(ymx, ymn)],
+                "monotonic": bool(np.all(np.diff(np.abs(u[:, 0])) > 0)),
+            }
+        return out
+
+    def __str__(self) -> str:
+        lines = []
+        for (dfn, name), z in zip(self.curves, self.zones().values()):
+            mx, mn = z["unfavourable_mm"], z["favourable_mm"]
+            lines.append(
+                f"{name:>6s}-plane, {dfn:<8s}: local max at L = {', '.join(f'{v:6.2f}' for v in mx) or '-':<16s} mm, "
+                f"local min at {', '.join(f'{v:6.2f}' for v in mn) or '-':<16s} mm, "
+                f"dip {', '.join(f'{100 * d:5.1f} %' for d in z['depth']) or '-':<16s}"
+                f" monotonic: {z['monotonic']}"
+            )
+        return "\n".join(lines)
+
+    def to_record(self) -> dict:
+        return {"characteristic_zones": self.zones()}
+
+
+def characteristic_curves(drill: Drill, force=1.0, lengths=None) -> CharacteristicCurves:
+    """:class:`CharacteristicCurves` over ``lengths`` [m] (default: 0.2 mm to 1.15 pitches, or up to L untwisted)."""
+    if lengths is None:
+        if drill.twisted:
+            lengths = np.linspace(0.2 * MM, 1.15 * abs(drill.pitch), 500)
+        else:
+            lengths = np.linspace(1 * MM, drill.length, 200)
+    curves = {}
+    for dfn in ("thesis", "physical"):
+        for coupling, name in ((False, "single"), (True, "two")):
+            curves[(dfn, name)] = characteristic_tip_displacement(drill, lengths, dfn, force, coupling)
+    return CharacteristicCurves(drill, force, lengths, curves)
