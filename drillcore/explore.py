@@ -91,11 +91,11 @@ class OrbitView:
     result: orbit.OrbitResult
     radius: float
     profile: orbit.HoleProfile | None
-    metrics: dict | None
+    metrics: orbit.HoleMetrics | None
     regime: regimes.Regime
 
 
-def orbit_view(params: OrbitParams, radius: float = 6.5e-3) -> OrbitView:
+def orbit_view(params: OrbitParams, radius: float = orbit.THESIS_LIP_RADIUS) -> OrbitView:
     """Simulate ``params`` for :data:`ORBIT_SETTLE_REVOLUTIONS` + 1 revolutions (at least
     :data:`ORBIT_MIN_TAU`) and measure the hole cut over the last revolution by lips of ``radius`` [m]."""
     tau_end = max((ORBIT_SETTLE_REVOLUTIONS + 1) * params.tau_per_rev, ORBIT_MIN_TAU)
@@ -142,8 +142,7 @@ def draw_orbit(view: OrbitView, axes) -> None:
     axh.set_xlabel("polar angle [deg]")
     axh.set_ylabel("hole radius - R [um]")
     axh.set_title(
-        f"{m['lobes']} lobes, out of round {m['ron_mz'] * 1e6:.3f} um (min. zone), "
-        f"centre offset {m['offset'] * 1e6:.3f} um",
+        f"{m.lobes} lobes, out of round {m.ron_mz * 1e6:.3f} um (min. zone), centre offset {m.offset * 1e6:.3f} um",
         fontsize=8,
     )
 
@@ -195,7 +194,7 @@ def drill_explorer(drill: Drill | None = None, phase_deg: float = 0.0, force_N: 
     return widgets.VBox([widgets.HBox([s_pitch, s_phase, s_len]), out])
 
 
-def orbit_explorer(params: OrbitParams | None = None, radius: float = 6.5e-3):
+def orbit_explorer(params: OrbitParams | None = None, radius: float = orbit.THESIS_LIP_RADIUS):
     """Sliders for speed [rpm], imbalance force [N], modulation lambda and clearance [mm] -> trajectory,
     hole profile and hole metrics of the chapter-4 model. Returns the ipywidgets box; needs ipywidgets."""
     import ipywidgets as widgets

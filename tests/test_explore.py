@@ -30,7 +30,7 @@ def test_orbit_view_measures_the_last_revolution():
     assert v.result.bounded and v.profile is not None
     t1 = (explore.ORBIT_SETTLE_REVOLUTIONS + 1) * p.tau_per_rev
     assert (v.profile.tau0, v.profile.tau1) == pytest.approx((t1 - p.tau_per_rev, t1), rel=1e-12)
-    assert v.metrics["lobes"] == 3  # chapter 4: three-lobed holes at 100 rpm
+    assert v.metrics.lobes == 3  # chapter 4: three-lobed holes at 100 rpm
     assert v.regime == regimes.classify(p, radius=6.5e-3) and v.regime.contact == "intermittent"
     assert v.metrics == orbit.hole_metrics(v.profile)
     fig, axes = plt.subplots(1, 2)

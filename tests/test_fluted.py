@@ -219,6 +219,15 @@ def test_drill_from_section(circ, lip):
 # --- downstream: a section as the drill of chapters 2-4 --------------------------------------------
 
 
+def test_section_drill_takes_a_section_params():
+    own = fluted.SectionParams(10.0, 1.5, 80.0, 45.0)
+    sd = fluted.section_drill("circular", own)
+    assert sd.drill.diameter == pytest.approx(10e-3) and sd.drill.pitch == pytest.approx(45e-3)
+    assert own.drill("circular").drill == sd.drill
+    with pytest.raises(ValueError, match="params must be a SectionParams"):
+        fluted.section_drill("circular", 13.0)
+
+
 def test_section_drill_and_run_flags():
     strip = fluted.section_drill("strip")
     assert strip.drill.is_close(Drill()) and strip.properties is None
@@ -248,17 +257,17 @@ def test_chapter4_parameters():
     strip = fluted.section_drill("strip")
     one = fluted.chapter4_parameters(strip, 326.54)
     der = orbit.derived_parameters(Drill(), kt=326.54)
-    assert one["Kd_N_per_m"] == pytest.approx(der.Kd, rel=1e-12) and one["alpha"] == pytest.approx(der.alpha, rel=1e-12)
-    assert one["omega_n_rad_s"] == pytest.approx(der.omega_n, rel=1e-12)
-    assert one["Kd_N_per_m"] / 1e3 == pytest.approx(37.1457, rel=1e-4)  # eq 4.43
+    assert one.Kd_N_per_m == pytest.approx(der.Kd, rel=1e-12) and one.alpha == pytest.approx(der.alpha, rel=1e-12)
+    assert one.omega_n_rad_s == pytest.approx(der.omega_n, rel=1e-12)
+    assert one.Kd_N_per_m / 1e3 == pytest.approx(37.1457, rel=1e-4)  # eq 4.43
     two = fluted.chapter4_parameters(strip, 326.54, "two-plane")
-    assert two["Kd_N_per_m"] == pytest.approx(tw.lateral_stiffness(Drill()), rel=1e-12)
+    assert two.Kd_N_per_m == pytest.approx(tw.lateral_stiffness(Drill()), rel=1e-12)
     circ = fluted.section_drill("circular")
     c1 = fluted.chapter4_parameters(circ, 326.54)
     # K_w = K_t/r^2 - K_d, alpha = K_w/K_d (eqs 4.6, 4.26); the fluted drill is ~10 x stiffer laterally
-    assert c1["Kw_N_per_m"] == pytest.approx(326.54 / 6.5e-3**2 - c1["Kd_N_per_m"], rel=1e-12)
-    assert c1["alpha"] == pytest.approx(c1["Kw_N_per_m"] / c1["Kd_N_per_m"], rel=1e-12)
-    assert 8 < c1["Kd_N_per_m"] / one["Kd_N_per_m"] < 12 and c1["alpha"] < 25
+    assert c1.Kw_N_per_m == pytest.approx(326.54 / 6.5e-3**2 - c1.Kd_N_per_m, rel=1e-12)
+    assert c1.alpha == pytest.approx(c1.Kw_N_per_m / c1.Kd_N_per_m, rel=1e-12)
+    assert 8 < c1.Kd_N_per_m / one.Kd_N_per_m < 12 and c1.alpha < 25
     with pytest.raises(ValueError, match="model must be one of"):
         fluted.chapter4_parameters(circ, 326.54, "three-plane")
     with pytest.raises(ValueError, match="K_w"):
@@ -266,21 +275,47 @@ def test_chapter4_parameters():
 
 
 def test_orbit_hole_of_the_fig_4_6_case():
-    p, res, m = fluted.orbit_hole(200.0, 129.9e3, 2000.0, 6.5e-3)  # Table 4.1, fig 4.6
-    assert m["f0"] == pytest.approx(0.2 / (129.9e3 * 0.04e-3), rel=1e-12)
-    assert m["bounded"] and m["contact_fraction"] == 0.0 and m["lobes"] == 3
-    assert 0 < m["oversize_m"] < m["ron_mz_m"] < 1e-7
-    stiff = fluted.orbit_hole(20.0, 1.0e6, 5600.0, 6.5e-3)[2]
-    assert stiff["lobes"] == 3 and stiff["lobe_amplitude_m"] < 0.1 * m["lobe_amplitude_m"]
+    from drillcore.orbit import OrbitParams
+
+    fig46 = OrbitParams(force=0.2)  # Table 4.1, fig 4.6
+    h = fluted.orbit_hole(fig46, 6.5e-3)
+    assert h.f0 == pytest.approx(0.2 / (129.9e3 * 0.04e-3), rel=1e-12) and h.params == fig46
+    assert h.bounded and h.contact_fraction == 0.0 and h.lobes == 3
+    assert 0 < h.oversize_m < h.ron_mz_m < 1e-7
+    assert h.result.tau_end == pytest.approx(2 * fig46.tau_per_rev)
+    rec = h.to_record()
+    assert set(rec) == {
+        "f0",
+        "max_r",
+        "contact_fraction",
+        "bounded",
+        "lobes",
+        "oversize_m",
+        "ron_mz_m",
+        "ron_lsc_m",
+    } | {
+        "lobe_amplitude_m",
+        "offset_m",
+    }
+    stiff = fluted.orbit_hole(fig46.replace(alpha=20.0, k=1.0e6, omega_n=5600.0), 6.5e-3)
+    assert stiff.lobes == 3 and stiff.lobe_amplitude_m < 0.1 * h.lobe_amplitude_m
+    gone = fluted.orbit_hole(OrbitParams(rpm=9000.0, force=1.0), 6.5e-3, revolutions=50.0)  # leaves the hole
+    assert not gone.bounded and gone.max_r > 1.0  # its hole: the last full revolution before it left
 
 
 def test_web_sweep():
     sw = fluted.web_sweep(D, [0.1, 0.3], ("circular",))
-    assert set(sw) == {"web_ratio", "strip", "circular"}
-    assert sw["strip"]["I_min"][0] == pytest.approx(D * (0.1 * D) ** 3 / 12, rel=1e-12)
-    assert sw["strip"]["J"][1] == pytest.approx(torsion.rect_torsion_constant(D, 0.3 * D), rel=1e-12)
-    assert sw["circular"]["J"][0] < sw["circular"]["J"][1]
-    assert sw["circular"]["J"][1] == pytest.approx(fluted.section_properties(D, 0.3 * D).J, rel=1e-12)
+    assert sw.sections == ("strip", "circular") and set(sw.to_record()) == {"web_ratio", "strip", "circular"}
+    strip, circ = sw.curve("strip"), sw.curve("circular")
+    assert strip.I_min[0] == pytest.approx(D * (0.1 * D) ** 3 / 12, rel=1e-12)
+    assert strip.J[1] == pytest.approx(torsion.rect_torsion_constant(D, 0.3 * D), rel=1e-12)
+    assert circ.J[0] < circ.J[1]
+    assert circ.J[1] == pytest.approx(fluted.section_properties(D, 0.3 * D).J, rel=1e-12)
+    assert sw.to_record()["circular"]["J"] is circ.J
+    assert sw.table().splitlines()[0].split() == ["web/D", "strip", "J", "circular", "J"]
+    assert sw.table().splitlines()[2].startswith(" 0.300 ")
+    with pytest.raises(ValueError, match="section must be one of"):
+        sw.curve("straight-lip")
     with pytest.raises(ValueError, match="web_ratios"):
         fluted.web_sweep(D, [0.0, 1.2])
 

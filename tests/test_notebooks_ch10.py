@@ -44,8 +44,8 @@ def test_thesis_run_numbers_are_the_packages(results):
             ref = fluted.chapter4_parameters(sd, torsion.measured_kt(13.0), m)
             got = v["chapter4_parameters"][s][m]
             for k in ("Kd_N_per_m", "omega_n_rad_s", "alpha", "k_N_per_m"):
-                assert got[k] == pytest.approx(ref[k], rel=1e-9), (s, m, k)
-            assert got["f0"] == pytest.approx(0.2 / (ref["k_N_per_m"] * 0.04e-3), rel=1e-9)
+                assert got[k] == pytest.approx(getattr(ref, k), rel=1e-9), (s, m, k)
+            assert got["f0"] == pytest.approx(0.2 / (ref.k_N_per_m * 0.04e-3), rel=1e-9)
     table = fluted.predict_torsion_tests()
     for row, ref in zip(v["kt_table"], table.rows):
         assert (row["diameter_mm"], row["flute"]) == (ref.diameter_mm, ref.flute)
@@ -64,11 +64,11 @@ def test_run_at_the_10_mm_drill(own_drill_runs):
     assert rec["checks"] and all(c["skipped"] for c in rec["checks"].values())
     assert "claims" not in v
     assert set(v["sections"]) == {"strip", "circular", "straight-lip"}
-    sd = fluted.section_drill("circular", 10.0, 1.5, 80.0, 45.0)
+    sd = fluted.section_drill("circular", fluted.SectionParams(10.0, 1.5, 80.0, 45.0))
     assert v["sections"]["circular"]["I_min_m4"] == pytest.approx(sd.drill.Izz, rel=1e-9)
     assert v["sections"]["strip"]["I_min_m4"] == pytest.approx(10e-3 * 1.5e-3**3 / 12, rel=1e-12)
     c4 = v["chapter4_parameters"]["circular"]["single-plane"]
     kt = torsion.drill_torsional_stiffness(10.0).kt
     assert c4["Kt_Nm_per_rad"] == pytest.approx(kt, rel=1e-12)
-    assert c4["Kd_N_per_m"] == pytest.approx(fluted.chapter4_parameters(sd, kt)["Kd_N_per_m"], rel=1e-9)
+    assert c4["Kd_N_per_m"] == pytest.approx(fluted.chapter4_parameters(sd, kt).Kd_N_per_m, rel=1e-9)
     assert status["figures"] == [f"figure_B10.{i}.png" for i in range(1, 6)]

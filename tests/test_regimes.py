@@ -9,6 +9,7 @@ import pytest
 
 from drillcore import orbit, regimes
 from drillcore.orbit import OrbitParams
+from drillcore.regimes import sweeps
 
 BASE = OrbitParams()  # Table 4.1, lambda = 1
 GRID = {"rpm": np.array([300.0, 6000.0, 9000.0, 20000.0]), "force": np.array([0.2, 1.0])}
@@ -61,8 +62,9 @@ def test_free_case_against_analytic_steady_state():
     t = r.settle_tau + np.linspace(0.0, r.measured_tau, 2001)
     z = orbit.OrbitIntegrator(p, 1e-9, 50.0).advance(t[-1]).evaluate(t)[0]
     zs = orbit.free_steady_state(p, t)
-    zs0, dzs0 = orbit._Model(p).particular(np.array([0.0]))
-    start = abs(zs0[0]) + abs(dzs0[0]) / math.sqrt(p.a - p.xi**2)  # the transient's size at tau = 0
+    h = 1e-6  # the steady orbit and its velocity at tau = 0 (central difference)
+    zs0, zsp, zsm = orbit.free_steady_state(p, np.array([0.0, h, -h]))
+    start = abs(zs0) + abs((zsp - zsm) / (2 * h)) / math.sqrt(p.a - p.xi**2)  # the transient's size at tau = 0
     assert np.max(np.abs(z - zs)) <= 1.01 * regimes.SETTLE_TOL * start
     assert r.max_r == pytest.approx(np.max(np.abs(zs)), rel=1e-4)
 
@@ -164,10 +166,13 @@ def test_resume_from_half_a_store(tmp_path, serial):
         ({}, "grid must map"),
     ],
 )
-def test_bad_grid(grid, match, monkeypatch):
-    monkeypatch.setattr(regimes, "_execute", lambda *a: pytest.fail("work started"))
+def test_bad_grid(grid, match):
+    class NoWork:  # a dask client that fails as soon as the sweep uses it
+        def __getattr__(self, name):
+            pytest.fail("work started")
+
     with pytest.raises(ValueError, match=match):
-        regimes.sweep(grid, BASE, workers=1, progress=False)
+        regimes.sweep(grid, BASE, client=NoWork(), progress=False)
 
 
 def test_failing_orbit_recorded(monkeypatch):
@@ -178,10 +183,89 @@ def test_failing_orbit_recorded(monkeypatch):
             raise RuntimeError("integrator gave up")
         return real(params, **kw)
 
-    monkeypatch.setattr(regimes, "classify", flaky)
+    monkeypatch.setattr(sweeps, "classify", flaky)  # the classify the chunks call
     ds = regimes.sweep(
         {"rpm": [300.0, 6000.0, 20000.0]}, BASE.replace(force=1.0), workers=1, progress=False, boundary_steps=1
     )
     assert list(ds.contact.values) == ["intermittent", "failed", "free"]
     assert ds.message.values[1] == "RuntimeError: integrator gave up" and ds.lobes.values[1] == -1
     assert ds.sizes["boundary"] == 0  # no boundary is bisected next to a failed orbit
+
+
+# --- maps and the chapter-4 speed claims read off them -------------------------------------------------
+def test_regime_map_record_and_summary(serial):
+    m = regimes.RegimeMap("rpm_force", serial, "rpm x force", "computed here", 1.25)
+    assert m.y == "force" and m.shape == (4, 2) and m.n_boundary == serial.sizes["boundary"]
+    rec = m.to_record()
+    assert rec["shape"] == [4, 2] and rec["source"] == "computed here"
+    assert sum(rec["classes"].values()) == 8 and rec["classes"]["unbounded"] >= 1
+    assert m.note == "4 x 2 orbits (computed here); "
+    assert m.summary().startswith("rpm_force            4 x 2 orbits,") and m.summary().endswith("   rpm x force")
+    s = m.force_summary()
+    assert s.unbounded_rpm_at_1N == (9000.0, 9000.0) and s.least_contact_force_at_100rpm_N == 1.0
+    assert sum(s.shares) == pytest.approx(1.0)
+    assert s.to_record()["share"]["unbounded"] == s.shares[regimes.CONTACT_CLASSES.index("unbounded")]
+    assert s.line("single-plane").startswith("single-plane  unbounded cells at 1 N: [9000.0, 9000.0] rpm;")
+
+
+def test_map_row_reads_the_class_between_boundaries(serial):
+    row = regimes.map_row(serial, force=1.0)
+    assert row.contact == tuple(str(c) for c in serial.contact.sel(force=1.0).values)
+    assert np.all(np.diff(row.bounds) > 0) and row.bounds.size == row.widths.size >= 2
+    lo, hi = row.unbounded_window
+    assert 6000.0 < lo < 9000.0 < hi < 20000.0
+    assert row.class_at(300.0) == row.contact[0] and row.class_at(9000.0) in ("unbounded", "boundary")
+    assert row.class_at(float(row.bounds[0])) == "boundary"
+    assert regimes.map_row(serial, force=0.2).unbounded_window is None
+
+
+def test_plot_panels_draw_every_kind(serial):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axs = plt.subplots(2, 2)
+    m = regimes.RegimeMap("rpm_force", serial, "", "computed here", 0.0)
+    m.plot_panels(axs.ravel())
+    assert [ax.get_title() for ax in axs.ravel()] == [t for _, t in regimes.PANELS]
+    assert axs[0, 0].get_xscale() == "log" and axs[0, 0].get_yscale() == "log"
+    assert axs[0, 0].get_ylabel() == "imbalance force F [N]" and len(fig.axes) == 6  # two colour bars
+    with pytest.raises(ValueError, match="var must be one of"):
+        regimes.plot_panel(axs[0, 0], serial, "speed", "t")
+    plt.close(fig)
+
+
+def test_load_map_reads_a_complete_store_else_sweeps(tmp_path, serial):
+    path = tmp_path / "m.zarr"
+    computed = regimes.load_map("m", GRID, BASE, "c", store=path, workers=1, chunk_size=3, boundary_steps=2)
+    assert computed.source == "computed here" and not path.exists()
+    same(computed.dataset, serial)
+    regimes.sweep(GRID, BASE, workers=1, store=path, **KW)
+    read = regimes.load_map("m", GRID, BASE, "c", store=path)
+    assert read.source == "make maps" and read.wall_s >= 0.0
+    same(read.dataset, regimes.open_store(path))
+
+
+def test_speed_claims_on_a_small_map(serial):
+    c = regimes.check_speed_claims(serial)
+    assert [s.text for s in c.claims] == [
+        "three-lobed holes at 100-1000 rpm",
+        "unbounded window near 7000-9000 rpm",
+        "no contact at >= 18000 rpm",
+    ]
+    assert all(s.single_runs for s in c.claims)  # Table 4.1 at 1 N: the chapter-4 speed sweep
+    assert c.claims[1].on_map and c.claims[2].on_map  # 9000 rpm unbounded, 20000 free on the 4-speed row
+    assert c.regime(9000.0).contact == "unbounded" and c.regime(100.0).lobes == 3
+    rec = c.to_record()
+    assert rec["claims"]["no contact at >= 18000 rpm"] == {"map": True, "single_runs": True}
+    assert rec["single_runs"]["9000.0"] == {"contact": "unbounded", "lobes": -1, "whirl": "backward"}
+    assert rec["unbounded_window_rpm"] == list(c.window)
+    assert "-> agree" in c.table() and c.table().startswith("F = 1 N, lambda = 1 row: unbounded between")
+    assert regimes.SpeedClaim("t", True, False).line().endswith("-> DISAGREE")
+
+
+def test_regime_record_is_its_fields():
+    r = regimes.classify(BASE.replace(rpm=1000.0, force=0.2))
+    rec = r.to_record()
+    assert list(rec) == list(regimes.steady.FIELDS) and rec["contact"] == "free" and rec["lobes"] == 3

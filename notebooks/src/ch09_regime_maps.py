@@ -34,167 +34,47 @@ run = runs.start("ch09_regime_maps", globals())  # checks every parameter above;
 # %%
 import time
 
-import matplotlib.colors as mcolors
-import matplotlib.pyplot as plt
-import numpy as np
-
 from drillcore import plotting, regimes, report
-from drillcore.orbit import OrbitParams
 
 plotting.use_style()
 rec = report.Record(run.stem, run=run)
-maps = regimes.standard_maps(n_rpm, n_other)
 store_dir = runs.project_root() / "build" / "maps"
 
 # %%
 # NBVAL_IGNORE_OUTPUT
 # (wall times; and the maps come from `make maps` when its stores are complete)
-ds, source = {}, {}
 t_all = time.perf_counter()
-for name, (grid, base, caption) in maps.items():
-    t0 = time.perf_counter()
-    try:
-        if not use_maps:
-            raise ValueError("use_maps = False")
-        ds[name], source[name] = regimes.open_store(store_dir / f"{name}.zarr"), "make maps"
-    except ValueError:
-        ds[name] = regimes.sweep(grid, base, progress=False, workers=workers or None, boundary_steps=boundary_steps)
-        source[name] = "computed here"
-    shape = " x ".join(str(ds[name].sizes[d]) for d in ds[name].contact.dims)
-    print(
-        f"{name:<17s} {shape:>8s} orbits, {ds[name].sizes['boundary']:4d} boundary points, {source[name]:<13s} "
-        f"{time.perf_counter() - t0:6.1f} s   {caption}"
+maps = {}
+for name, (grid, base, caption) in regimes.standard_maps(n_rpm, n_other).items():
+    store = store_dir / f"{name}.zarr" if use_maps else None
+    maps[name] = regimes.load_map(
+        name, grid, base, caption, store, workers=workers or None, boundary_steps=boundary_steps
     )
+    print(maps[name].summary())
 print(f"all maps: {time.perf_counter() - t_all:.1f} s")
-rec.set(
-    "maps",
-    {
-        n: {
-            "shape": list(ds[n].contact.shape),
-            "source": source[n],
-            "n_boundary": ds[n].sizes["boundary"],
-            "classes": {c: int((ds[n].contact == c).sum()) for c in regimes.CONTACT_CLASSES},
-        }
-        for n in ds
-    },
-)
+rec.set("maps", {n: m.to_record() for n, m in maps.items()})
 
 # %% [markdown]
 # ## Drawing a map
 #
-# Four panels per map: contact class, lobe count (−1: no hole, the orbit is unbounded; 0: round), minimum-zone
-# out-of-roundness (µm, logarithmic) and whirl direction. Black dots: the bisected contact-class boundaries.
-# Crosses: the thesis's figure cases that lie on the map's plane (open circles: cases at another force, drawn at
-# their own speed and λ).
-
-# %%
-CONTACT_COLORS = ["#cfe8cf", "#f6d37a", "#e07b39", "#7a1f1f", "#888888"]
-WHIRL_COLORS = ["#4c78a8", "#e45756", "#dddddd", "#888888"]
-
-
-def panel(ax, d, y, var, yscale, yfac, title):
-    x, yy = d.rpm.values, d[y].values * yfac
-    if var in ("contact", "whirl"):
-        classes = regimes.CONTACT_CLASSES if var == "contact" else regimes.WHIRL_CLASSES
-        cols = CONTACT_COLORS if var == "contact" else WHIRL_COLORS
-        code = np.vectorize(classes.index)(d[var].values)
-        m = ax.pcolormesh(
-            x, yy, code.T, shading="nearest", cmap=mcolors.ListedColormap(cols), vmin=-0.5, vmax=len(classes) - 0.5
-        )
-        used = sorted(set(code.ravel()))
-        ax.legend(
-            handles=[plt.Rectangle((0, 0), 1, 1, color=cols[i]) for i in used],
-            labels=[classes[i] for i in used],
-            fontsize=6,
-            loc="upper left",
-        )
-    elif var == "lobes":
-        m = ax.pcolormesh(x, yy, d.lobes.values.T, shading="nearest", cmap="tab10", vmin=-1.5, vmax=8.5)
-        plt.colorbar(m, ax=ax, ticks=range(-1, 9))
-    else:
-        ron = d.out_of_roundness_m.values.T * 1e6
-        m = ax.pcolormesh(
-            x,
-            yy,
-            np.where(ron > 0, ron, np.nan),
-            shading="nearest",
-            cmap="viridis",
-            norm=mcolors.LogNorm(vmin=1e-3, vmax=100.0),
-        )
-        plt.colorbar(m, ax=ax, label="µm")
-    b = d.boundary_field.values == "contact"
-    ax.plot(d["boundary_rpm"].values[b], d[f"boundary_{y}"].values[b] * yfac, ".", color="k", ms=2)
-    ax.set_xscale("log")
-    ax.set_yscale(yscale)
-    ax.set_title(title, fontsize=9)
-    ax.set_xlabel("spindle speed N [rpm]")
-
-
-# %%
-def draw(number, name, y, ylabel, yscale="linear", yfac=1.0, on=(), off=(), note=""):
-    d = ds[name]
-    fig, axs = plotting.figure(
-        number,
-        note=f"{d.contact.shape[0]} x {d.contact.shape[1]} orbits ({source[name]}); " + note,
-        nrows=2,
-        ncols=2,
-        figsize=(10, 8),
-    )
-    for ax, var, t in zip(
-        axs.ravel(),
-        ("contact", "lobes", "ron", "whirl"),
-        ("contact class", "lobes of the hole", "out-of-roundness (minimum zone)", "whirl"),
-    ):
-        panel(ax, d, y, var, yscale, yfac, t)
-        ax.set_ylabel(ylabel)
-        if on:
-            ax.plot(*np.array(on).T, "x", color="crimson", ms=6, mew=1.5)
-        if off:
-            ax.plot(*np.array(off).T, "o", mfc="none", color="crimson", ms=5)
-    plotting.save(fig)
-
+# Four panels per map (`RegimeMap.plot_panels`): contact class, lobe count (−1: no hole, the orbit is unbounded;
+# 0: round), minimum-zone out-of-roundness (µm, logarithmic) and whirl direction. Black dots: the bisected
+# contact-class boundaries. Crosses: the thesis's figure cases that lie on the map's plane (open circles: cases at
+# another force, drawn at their own speed and λ).
 
 # %% [markdown]
 # ## Figures B9.1–B9.4 — speed against force, λ, clearance and friction
 
 # %%
-cases = regimes.THESIS_CASES
-draw(
-    "B9.1",
-    "rpm_force",
-    "force",
-    "imbalance force F [N]",
-    "log",
-    on=[(N, F) for N, F, L in cases if L == 1.0],
-    note="λ = 1; x: thesis cases at λ = 1",
-)
-draw(
-    "B9.2",
-    "rpm_lam",
-    "lam",
-    "modulation λ",
-    on=[(N, L) for N, F, L in cases if F == 1.0],
-    off=[(N, L) for N, F, L in cases if F != 1.0],
-    note="F = 1 N; o: the λ-sweep/combined cases (F = 0.2-1 N)",
-)
-draw(
-    "B9.3",
-    "rpm_delta",
-    "delta",
-    "radial clearance δ [µm]",
-    "log",
-    1e6,
-    on=[(N, 40.0) for N, F, L in cases if (F, L) == (1.0, 1.0)],
-    note="F = 1 N, λ = 1",
-)
-draw(
-    "B9.4",
-    "rpm_mu",
-    "mu",
-    "friction μ",
-    on=[(N, 0.25) for N, F, L in cases if (F, L) == (1.0, 1.0)],
-    note="F = 1 N, λ = 1",
-)
+for number, name, note in (
+    ("B9.1", "rpm_force", "λ = 1; x: thesis cases at λ = 1"),
+    ("B9.2", "rpm_lam", "F = 1 N; o: the λ-sweep/combined cases (F = 0.2-1 N)"),
+    ("B9.3", "rpm_delta", "F = 1 N, λ = 1"),
+    ("B9.4", "rpm_mu", "F = 1 N, λ = 1"),
+):
+    fig, axs = plotting.figure(number, note=maps[name].note + note, nrows=2, ncols=2, figsize=(10, 8))
+    maps[name].plot_panels(axs.ravel())
+    plotting.save(fig)
 
 # %% [markdown]
 # The free/contact boundary dips where a component of the force meets the free drill's natural frequency
@@ -207,69 +87,15 @@ draw(
 #
 # On the map's F = 1 N, λ = 1 row, the class at a speed N is the class of the cell whose side of the bisected
 # boundary N lies on ("boundary" when N lies within a boundary's final bisection bracket: the map cannot tell).
-# Each claim is also checked by `classify` at the speeds themselves (single runs).
-
-
-# %%
-def row_classes(d, **at):
-    """The map's row nearest ``at`` (e.g. force=1.0) and the rpm of the contact-class boundaries along it."""
-    r = d.sel(**at, method="nearest")
-    b = (d.boundary_axis.values == "rpm") & (d.boundary_field.values == "contact")
-    for k in at:
-        b &= d[f"boundary_{k}"].values == float(r[k])
-    order = np.argsort(d.boundary_rpm.values[b])
-    return r, d.boundary_rpm.values[b][order], d.boundary_width.values[b][order]
-
-
-def read(r, bounds, widths, N):
-    """The map's class at speed N on row r: 'boundary' within the final bisection bracket of a boundary."""
-    if np.any(np.abs(bounds - N) <= widths / 2):
-        return "boundary"
-    i = int(np.clip(np.searchsorted(r.rpm.values, N) - 1, 0, r.rpm.size - 2))
-    inside = bounds[(bounds > r.rpm.values[i]) & (bounds < r.rpm.values[i + 1])]
-    return str(r.contact.values[i if not inside.size or N < inside[0] else i + 1])
-
+# Each claim is also checked by `classify` at the speeds themselves (single runs): `regimes.check_speed_claims`.
 
 # %%
 # NBVAL_IGNORE_OUTPUT
 # (the numbers read off the map depend on whether `make maps` ran)
-row, bounds, widths = row_classes(ds["rpm_force"], force=1.0)
-unb = row.rpm.values[row.contact.values == "unbounded"]
-window = [float(bounds[bounds < unb.min()].max()), float(bounds[bounds > unb.max()].min())] if unb.size else None
-single = {
-    N: regimes.classify(OrbitParams(rpm=N, force=1.0, lam=1.0))
-    for N in (100.0, 300.0, 500.0, 1000.0, 6000.0, 7000.0, 8000.0, 9000.0, 10000.0, 18000.0, 20000.0, 25000.0)
-}
-low = row.sel(rpm=slice(100.0, 1000.0))
-claims = {
-    "three-lobed holes at 100-1000 rpm": (
-        bool(np.all(low.lobes.values == 3)),
-        all(single[N].lobes == 3 for N in (100.0, 300.0, 500.0, 1000.0)),
-    ),
-    "unbounded window near 7000-9000 rpm": (
-        window is not None and window[0] < 8000.0 < window[1],
-        all(single[N].contact == "unbounded" for N in (7000.0, 8000.0, 9000.0)),
-    ),
-    "no contact at >= 18000 rpm": (
-        bool(np.all(row.sel(rpm=slice(18000.0, None)).contact.values == "free")),
-        all(single[N].contact == "free" for N in (18000.0, 20000.0, 25000.0)),
-    ),
-}
-print(
-    f"F = 1 N, lambda = 1 row: unbounded between {window[0]:.0f} and {window[1]:.0f} rpm (brackets "
-    + ", ".join(f"{b:.0f} +- {w / 2:.0f}" for b, w in zip(bounds, widths))
-    + " rpm)"
-    if window
-    else "no unbounded cell"
-)
-print(f"{'speed [rpm]':>11s} {'map':>13s} {'single run':>13s} {'lobes':>6s} {'whirl':>9s}")
-for N, r in single.items():
-    print(f"{N:11.0f} {read(row, bounds, widths, N):>13s} {r.contact:>13s} {r.lobes:6d} {r.whirl:>9s}")
-for claim, (on_map, runs_) in claims.items():
-    print(f"{claim:<38s} map: {on_map!s:<5} single runs: {runs_!s:<5} -> {'agree' if on_map == runs_ else 'DISAGREE'}")
-rec.set("claims", {k: {"map": v[0], "single_runs": v[1]} for k, v in claims.items()})
-rec.set("unbounded_window_rpm", window)
-rec.set("single_runs", {str(N): {"contact": r.contact, "lobes": r.lobes, "whirl": r.whirl} for N, r in single.items()})
+speed_claims = regimes.check_speed_claims(maps["rpm_force"].dataset)
+print(speed_claims.table())
+for key, value in speed_claims.to_record().items():
+    rec.set(key, value)
 
 # %% [markdown]
 # ## Figure B9.5 — single-plane against two-plane stiffness
@@ -285,27 +111,14 @@ fig, axs = plotting.figure(
 )
 moved = {}
 for k, name in enumerate(("rpm_force_single", "rpm_force_two")):
-    d = ds[name]
-    label = name.split("_")[-1] + "-plane"
-    for ax, var in zip(axs[k], ("contact", "ron")):
-        panel(ax, d, "force", var, "log", 1.0, f"{label}: ω_n = {float(d.omega_n):.0f} rad/s, α = {float(d.alpha):.0f}")
-        ax.set_ylabel("imbalance force F [N]")
-    r, _, _ = row_classes(d, force=1.0)
-    u = r.rpm.values[r.contact.values == "unbounded"]
-    touch = d.contact.values != "free"
-    moved[label] = {
-        "unbounded_rpm_at_1N": [float(u.min()), float(u.max())] if u.size else None,
-        "least_contact_force_at_100rpm_N": float(d.force.values[touch[0]].min()) if touch[0].any() else None,
-        "share": {c: float((d.contact == c).mean()) for c in regimes.CONTACT_CLASSES},
-    }
+    d, label = maps[name].dataset, name.split("_")[-1] + "-plane"
+    title = f"{label}: ω_n = {float(d.omega_n):.0f} rad/s, α = {float(d.alpha):.0f}"
+    maps[name].plot_panels(axs[k], panels=(("contact", title), ("ron", title)), marks=False)
+    moved[label] = maps[name].force_summary()
 plotting.save(fig)
 for label, m in moved.items():
-    print(
-        f"{label:<13s} unbounded cells at 1 N: {m['unbounded_rpm_at_1N']} rpm; least force touching the wall at "
-        f"100 rpm: {m['least_contact_force_at_100rpm_N']} N; shares "
-        + ", ".join(f"{c} {v:.0%}" for c, v in m["share"].items() if v)
-    )
-rec.set("two_plane_vs_single_plane", moved)
+    print(m.line(label))
+rec.set("two_plane_vs_single_plane", {label: m.to_record() for label, m in moved.items()})
 
 # %% [markdown]
 # **How the regimes move.** The speed axis of the model is ρ = ω/ω_n: every speed-dependent feature — the

@@ -59,49 +59,18 @@ import math
 
 import numpy as np
 
-from drillcore import fluted, orbit, plotting, report, thesis, torsion
-from drillcore.params import GPA, MM, THESIS_DRILL
+from drillcore import fluted, plotting, report, thesis, torsion
+from drillcore.params import MM, THESIS_DRILL
 
 plotting.use_style()
 rec = report.Record(run.stem, run=run)
 thesis_label = "thesis" if run.compare else "thesis drill"
+rename = {} if run.compare else {"Table 4.1": "thesis drill, T4.1"}  # how the Table 4.1 set is printed
 flutes = fluted.FLUTES if flute == "both" else (flute,)
-names = ("strip", *flutes)
-sd = {
-    s: fluted.section_drill(s, diameter_mm, web_mm, length_mm, pitch_mm, E_GPa, point_angle_deg, density_kg_m3)
-    for s in names
-}
-G = torsion.shear_modulus(E_GPa * GPA, nu)
-helix = math.atan(math.pi * diameter_mm / abs(pitch_mm)) if math.isfinite(pitch_mm) else 0.0
-strip = sd["strip"].drill
-print(strip.describe())
-print(f"helix angle psi = {math.degrees(helix):.2f} deg, point angle {point_angle_deg:.1f} deg, G = {G / GPA:.3f} GPa")
-print(
-    f"{'section':<13s} {'A [mm^2]':>9s} {'I_min [m^4]':>12s} {'I_max [m^4]':>12s} {'J [m^4]':>11s} "
-    f"{'axis [deg]':>10s} {'I_min/strip':>11s} {'I_max/strip':>11s} {'J/strip':>8s} {'m [kg/m]':>9s}"
-)
-J_strip = torsion.rect_torsion_constant(strip.diameter, strip.web)
-sections = {}
-for s, v in sd.items():
-    p = v.properties
-    A, J, ang = (strip.area, J_strip, 0.0) if p is None else (p.area, p.J, math.degrees(p.principal_angle))
-    sections[s] = {
-        "area_m2": A,
-        "I_min_m4": v.drill.Izz,
-        "I_max_m4": v.drill.Iyy,
-        "J_m4": J,
-        "principal_angle_deg": ang,
-        "mass_per_length_kg_m": v.mass_per_length,
-    }
-    print(
-        f"{s:<13s} {A / MM**2:9.3f} {v.drill.Izz:12.4e} {v.drill.Iyy:12.4e} {J:11.4e} {ang:10.2f} "
-        f"{v.drill.Izz / strip.Izz:11.2f} {v.drill.Iyy / strip.Iyy:11.3f} {J / J_strip:8.2f} {v.mass_per_length:9.4f}"
-    )
-print(
-    "strip: I from section 2.3 (thesis) at 13 x 2 mm, else D b^3/12, b D^3/12; J the rectangle's series; "
-    f"mesh: {sd[flutes[0]].properties.n_elements} quadratic triangles ({flutes[0]})"
-)
-rec.set("sections", sections)
+spec = fluted.SectionParams(diameter_mm, web_mm, length_mm, pitch_mm, E_GPa, nu, point_angle_deg, density_kg_m3)
+sections = fluted.compare_sections(spec, flutes)
+print(sections.table())
+rec.set("sections", sections.to_record())
 
 # %% [markdown]
 # ### Every chapter on the fluted section
@@ -109,14 +78,9 @@ rec.set("sections", sections)
 # on the length, so they also apply to chapter 3's 100 mm drill). Without them a chapter uses the strip.
 
 # %%
-geo = (
-    ""
-    if (diameter_mm, web_mm, pitch_mm) == (13.0, 2.0, 56.0)
-    else f"-p diameter_mm {diameter_mm:g} -p web_mm {web_mm:g} -p pitch_mm {pitch_mm:g} "
-)
-for s in flutes:
-    print(f"{s:<13s} papermill -k python3 notebooks/<chapter>.ipynb out.ipynb {geo}{sd[s].run_flags()}")
-rec.set("run_flags", {s: geo + sd[s].run_flags() for s in flutes})
+for s, flags in sections.run_flags().items():
+    print(f"{s:<13s} papermill -k python3 notebooks/<chapter>.ipynb out.ipynb {flags}")
+rec.set("run_flags", sections.run_flags())
 
 # %% [markdown]
 # ## B10.1 — the sections
@@ -126,31 +90,11 @@ rec.set("run_flags", {s: geo + sd[s].run_flags() for s in flutes})
 # %%
 fig, axs = plotting.figure(
     "B10.1",
-    note=f"D = {diameter_mm:g} mm, b = {web_mm:g} mm, psi = {math.degrees(helix):.1f} deg",
-    ncols=len(names),
-    figsize=(3.6 * len(names), 4.5),
+    note=f"D = {diameter_mm:g} mm, b = {web_mm:g} mm, psi = {math.degrees(spec.helix_angle):.1f} deg",
+    ncols=len(sections.names),
+    figsize=(3.6 * len(sections.names), 4.5),
 )
-R, w = diameter_mm / 2, web_mm / 2
-for ax, s in zip(np.atleast_1d(axs), names):
-    if s == "strip":
-        ax.fill([-R, R, R, -R], [-w, -w, w, w], color="0.75", ec="k", lw=0.8)
-        ax.plot([-1.1 * R, 1.1 * R], [0, 0], "-", color="C3", lw=1)
-        ax.plot([0, 0], [-1.1 * R, 1.1 * R], "--", color="C3", lw=1)
-        ax.plot(
-            R * np.cos(np.linspace(0, 2 * np.pi, 181)),
-            R * np.sin(np.linspace(0, 2 * np.pi, 181)),
-            ":",
-            color="0.4",
-            lw=0.8,
-        )
-        ax.set_aspect("equal")
-        ax.set_xlabel("x along the lips [mm]")
-    else:
-        sd[s].properties.plot(ax=ax)
-    v = sections[s]
-    ax.set_title(f"{s}: I_min {v['I_min_m4']:.3g}, I_max {v['I_max_m4']:.3g},\nJ {v['J_m4']:.3g} m^4", fontsize=8)
-    ax.set_xlim(-1.25 * R, 1.25 * R)
-    ax.set_ylim(-1.25 * R, 1.25 * R)
+sections.plot_sections(np.atleast_1d(axs))
 plotting.save(fig)
 
 # %% [markdown]
@@ -161,24 +105,12 @@ plotting.save(fig)
 # %%
 ratios = sorted({0.08, 0.12, 0.16, 0.2, 0.3, 0.4, round(web_mm / diameter_mm, 6)})
 # a mesh twice as coarse as the default for the sweep: J within about 1e-3 of the converged value, 3x faster
-sweep = fluted.web_sweep(diameter_mm * MM, ratios, flutes, math.radians(point_angle_deg), helix, mesh_size=0.08)
+sweep = fluted.web_sweep(diameter_mm * MM, ratios, flutes, spec.point_angle, spec.helix_angle, mesh_size=0.08)
 fig, axs = plotting.figure("B10.2", note=f"D = {diameter_mm:g} mm", ncols=4, figsize=(13.0, 3.6))
-for ax, (key, lab, sc) in zip(
-    axs,
-    (("area", "A [mm^2]", MM**-2), ("I_min", "I_min [m^4]", 1.0), ("I_max", "I_max [m^4]", 1.0), ("J", "J [m^4]", 1.0)),
-):
-    for s, st in (("strip", "k--"), ("circular", "C0-o"), ("straight-lip", "C1-s")):
-        if s in sweep:
-            ax.semilogy(sweep["web_ratio"], sweep[s][key] * sc, st, ms=3, label=s)
-    ax.axvline(web_mm / diameter_mm, color="0.5", lw=0.7, ls=":")
-    ax.set_xlabel("web / D")
-    ax.set_ylabel(lab)
-axs[0].legend(fontsize=7)
+sweep.plot_properties(axs, web_mm / diameter_mm)
 plotting.save(fig)
-print(f"{'web/D':>6s} " + " ".join(f"{s + ' J':>16s}" for s in ("strip", *flutes)))
-for i, q in enumerate(sweep["web_ratio"]):
-    print(f"{q:6.3f} " + " ".join(f"{sweep[s]['J'][i]:16.4e}" for s in ("strip", *flutes)))
-rec.set("web_sweep", {k: (v if k == "web_ratio" else {n: a for n, a in v.items()}) for k, v in sweep.items()})
+print(sweep.table())
+rec.set("web_sweep", sweep.to_record())
 
 # %% [markdown]
 # ## The measured torsional stiffness, predicted (section 5.2)
@@ -188,55 +120,10 @@ rec.set("web_sweep", {k: (v if k == "web_ratio" else {n: a for n, a in v.items()
 # the small-twist formula E β²(I₄ − I_p²/A) (upper) and its helical-fibre weighting (lower); "none" is G J / L.
 
 # %%
-tables = {
-    m: fluted.predict_torsion_tests(
-        flutes, web_mm / diameter_mm, test_length_mm, helix, math.radians(point_angle_deg), E_GPa, nu, m
-    )
-    for m in fluted.PRETWIST_MODELS
-}
-main, lo, sv = tables["small-twist"], tables["helical-fibre"], tables["none"]
-print(
-    f"{'D [mm]':>6s} {'flute':<13s} {'L [mm]':>6s} {'J [m^4]':>11s} {'GJ/L':>8s} {'helical':>8s} {'small-tw':>8s} "
-    f"{'measured':>8s} {'ratio':>6s} {'bracket':>13s} {'L match':>8s}"
-)
-kt_rows = []
-for r, r_lo, r_sv in zip(main.rows, lo.rows, sv.rows):
-    print(
-        f"{r.diameter_mm:6.1f} {r.flute:<13s} {r.test_length_mm:6.1f} {r.J:11.4e} {r_sv.kt_predicted:8.2f} "
-        f"{r_lo.kt_predicted:8.2f} {r.kt_predicted:8.2f} {r.kt_measured:8.2f} {r.ratio:6.3f} "
-        f"{r_lo.ratio:6.3f}-{r.ratio:5.3f} {r.matching_length_mm:8.1f}"
-    )
-    kt_rows.append(
-        {
-            "diameter_mm": r.diameter_mm,
-            "flute": r.flute,
-            "test_length_mm": r.test_length_mm,
-            "J_m4": r.J,
-            "kt_none": r_sv.kt_predicted,
-            "kt_helical": r_lo.kt_predicted,
-            "kt_small_twist": r.kt_predicted,
-            "kt_measured": r.kt_measured,
-            "ratio": r.ratio,
-            "ratio_helical": r_lo.ratio,
-        }
-    )
-fit = torsion.power_law_fit(
-    [r.diameter_mm for r in main.for_flute(flutes[0])], [r.kt_measured for r in main.for_flute(flutes[0])]
-)
-print(
-    f"D-scaling K_t ~ D^n: measured n = {fit.exponent:.3f}; predicted "
-    + ", ".join(f"{s} n = {main.exponent(s):.3f}" for s in flutes)
-    + " (uniform section at fixed web/D: 4 - 1 = 3 with L ~ D)"
-)
-L13 = fluted.DIN338_FLUTE_LENGTH_MM[13.0] if test_length_mm is None else test_length_mm
-k_strip = torsion.strip_torsional_stiffness(THESIS_DRILL.replace(length=L13 * MM), nu, "small-twist")
-print(
-    f"the 13 x 2 mm strip at L = {L13:.0f} mm: (G J + small-twist gain)/L = {k_strip:.2f} N m/rad, "
-    f"{k_strip / torsion.measured_kt(13.0):.3f} of the measured {torsion.measured_kt(13.0):.2f}"
-)
-rec.set("kt_table", kt_rows)
-rec.set("kt_exponents", {"measured": fit.exponent, **{s: main.exponent(s) for s in flutes}})
-rec.set("kt_strip_13mm", k_strip)
+kt = fluted.compare_torsion_tests(spec, flutes, test_length_mm)
+print(kt.table())
+for key, value in kt.to_record().items():  # kt_table, kt_exponents, kt_strip_13mm
+    rec.set(key, value)
 
 # %% [markdown]
 # ## B10.3 — predicted against measured K_t
@@ -246,45 +133,11 @@ rec.set("kt_strip_13mm", k_strip)
 # %%
 fig, axs = plotting.figure(
     "B10.3",
-    note=f"web/D = {web_mm / diameter_mm:.4f}, psi = {math.degrees(helix):.1f} deg",
+    note=f"web/D = {web_mm / diameter_mm:.4f}, psi = {math.degrees(spec.helix_angle):.1f} deg",
     ncols=2,
     figsize=(11.0, 4.2),
 )
-Ls = np.linspace(60.0, 150.0, 91)
-for j, s in enumerate(flutes):
-    rows = [(r, q, z) for r, q, z in zip(main.rows, lo.rows, sv.rows) if r.flute == s]
-    Ds = np.array([r.diameter_mm for r, _, _ in rows]) + (j - 0.5) * 0.12
-    axs[0].vlines(
-        Ds,
-        [q.kt_predicted for _, q, _ in rows],
-        [r.kt_predicted for r, _, _ in rows],
-        color=f"C{j}",
-        lw=4,
-        label=f"{s}: pre-twist bracket",
-    )
-    axs[0].plot(Ds, [z.kt_predicted for _, _, z in rows], "o", color=f"C{j}", mfc="none", label=f"{s}: G J / L")
-    for r, _, _ in rows:
-        axs[1].plot(
-            Ls,
-            [r.at_length(L) / r.kt_measured for L in Ls],
-            color=f"C{j}",
-            lw=0.9,
-            label=s if r.diameter_mm == 13.0 else None,
-        )
-        axs[1].plot(r.test_length_mm, r.ratio, "|", color="k", ms=8)
-axs[0].plot(
-    [r.diameter_mm for r in main.for_flute(flutes[0])],
-    [r.kt_measured for r in main.for_flute(flutes[0])],
-    "ks",
-    label="measured (section 5.2)",
-)
-axs[0].set_xlabel("D [mm]")
-axs[0].set_ylabel("K_t [N m/rad]")
-axs[0].legend(fontsize=7, loc="upper left")
-axs[1].axhline(1.0, color="0.4", lw=0.7)
-axs[1].set_xlabel("test length L [mm]")
-axs[1].set_ylabel("predicted / measured (small-twist)")
-axs[1].legend(fontsize=7)
+kt.plot(axs)
 plotting.save(fig)
 
 # %% [markdown]
@@ -299,35 +152,18 @@ plotting.save(fig)
 kts = torsion.drill_torsional_stiffness(diameter_mm, kt_Nm_per_rad)
 print(kts.note)
 delta = thesis.value("T4.1-delta") * MM
-c4 = {
-    s: {m: fluted.chapter4_parameters(sd[s], kts.kt, m, math.radians(phase_deg)) for m in fluted.MODELS} for s in names
-}
-for s in names:
-    for m in fluted.MODELS:
-        c4[s][m]["f0"] = orbit_force_N / (c4[s][m]["k_N_per_m"] * delta)
-sp = c4["strip"]["single-plane"]
-rec.check("4.43", sp["Kd_N_per_m"] / 1e3, 1e-4, label="4.43  strip K_d [N/mm] (single-plane)")
-rec.check("4.44", sp["Kw_N_per_m"], 1e-4, label="4.44  strip K_w [N/m]")
-rec.check("4.46", sp["alpha"], 1e-4, label="4.46  strip alpha")
-rec.check("4.47", sp["k_N_per_m"] / 1e3, 1e-4, label="4.47  strip k [N/mm]")
-qty = (
-    ("K_d [N/mm]", "Kd_N_per_m", 1e-3, "4.43"),
-    ("omega_n [rad/s]", "omega_n_rad_s", 1.0, "4.45"),
-    ("K_w [N/mm]", "Kw_N_per_m", 1e-3, "4.44"),
-    ("alpha", "alpha", 1.0, "4.46"),
-    ("k [N/mm]", "k_N_per_m", 1e-3, "4.47"),
-    (f"F/(k delta), F = {orbit_force_N:g} N", "f0", 1.0, None),
-)
-cols = [(s, m) for s in names for m in fluted.MODELS]
-print(f"{'quantity':<24s} {thesis_label + ' (id)':>19s} " + " ".join(f"{s[:8] + ' ' + m[:3]:>13s}" for s, m in cols))
-for lab, key, sc, nid in qty:
-    ref = f"{thesis.value(nid) * (1e-3 if nid == '4.44' else 1.0):10.4f} ({nid})" if nid else f"{'-':>19s}"
-    print(f"{lab:<24s} {ref:>19s} " + " ".join(f"{c4[s][m][key] * sc:13.4f}" for s, m in cols))
+c4 = fluted.chapter4_table(sections, kts.kt, math.radians(phase_deg), orbit_force_N, delta)
+sp = c4.get("strip", "single-plane")
+rec.check("4.43", sp.Kd_N_per_m / 1e3, 1e-4, label="4.43  strip K_d [N/mm] (single-plane)")
+rec.check("4.44", sp.Kw_N_per_m, 1e-4, label="4.44  strip K_w [N/m]")
+rec.check("4.46", sp.alpha, 1e-4, label="4.46  strip alpha")
+rec.check("4.47", sp.k_N_per_m / 1e3, 1e-4, label="4.47  strip k [N/mm]")
+print(c4.table(thesis_label, {nid: thesis.value(nid) for nid in ("4.43", "4.44", "4.45", "4.46", "4.47")}))
 print(
     f"Table 4.1 (thesis): alpha {thesis.value('T4.1-alpha'):g}, k {thesis.value('T4.1-k'):g} N/mm, omega_n "
     f"{thesis.value('T4.1-wn'):g} rad/s, F/(k delta) {thesis.value('T4.1-Fn', 0):g}-{thesis.value('T4.1-Fn', 1):g} (T4.1-Fn)"
 )
-rec.set("chapter4_parameters", c4)
+rec.set("chapter4_parameters", c4.to_record())
 
 # %% [markdown]
 # ## B10.4 — the corrected parameters relative to the thesis drill's strip
@@ -335,22 +171,7 @@ rec.set("chapter4_parameters", c4)
 
 # %%
 fig, ax = plotting.figure("B10.4", note=f"K_t = {kts.kt:.1f} N m/rad ({kts.source})", figsize=(8.0, 4.0))
-keys = [q for q in qty if q[1] != "Kw_N_per_m"]
-x = np.arange(len(keys))
-for i, (s, m) in enumerate(cols):
-    ax.bar(
-        x + (i - (len(cols) - 1) / 2) * 0.8 / len(cols),
-        [c4[s][m][k] / sp[k] for _, k, _, _ in keys],
-        0.8 / len(cols),
-        label=f"{s}, {m}",
-        color=f"C{names.index(s)}",
-        alpha=1.0 if m == "single-plane" else 0.5,
-    )
-ax.set_yscale("log")
-ax.axhline(1.0, color="k", lw=0.7)
-ax.set_xticks(x, [k[0].split(" [")[0].split(",")[0] for k in keys])
-ax.set_ylabel("value / strip single-plane (thesis chain)")
-ax.legend(fontsize=7, ncol=2)
+c4.plot_ratios(ax)
 plotting.save(fig)
 
 # %% [markdown]
@@ -361,42 +182,18 @@ plotting.save(fig)
 # sweep (3 N, figs 4.26–4.29) is tabulated too: does the drill still reach the wall?
 
 # %%
-sets = {
-    "Table 4.1": (
-        thesis.value("T4.1-alpha"),
-        thesis.value("T4.1-k") * 1e3,
-        thesis.value("T4.1-wn"),
-        THESIS_DRILL.diameter / 2,
-    )
-}
-sets.update(
-    {
-        f"{s}, {m}": (c4[s][m]["alpha"], c4[s][m]["k_N_per_m"], c4[s][m]["omega_n_rad_s"], sd[s].drill.diameter / 2)
-        for s, m in cols
-    }
+table41 = fluted.OrbitSet(
+    "Table 4.1",
+    thesis.value("T4.1-alpha"),
+    thesis.value("T4.1-k") * 1e3,
+    thesis.value("T4.1-wn"),
+    THESIS_DRILL.diameter / 2,
 )
+sets = (table41, *c4.orbit_sets())
 F_max = thesis.value("T4.1-F", 1)
-orbits, holes = {}, {}
-print(
-    f"{'parameters':<26s} {'F [N]':>5s} {'F/(k d)':>8s} {'max r/d':>8s} {'contact':>7s} {'lobes':>5s} "
-    f"{'oversize [nm]':>13s} {'RON mz [nm]':>11s} {'lobe amp [nm]':>13s}"
-)
-for name, (a, k, wn, r_lip) in sets.items():
-    for F in (orbit_force_N, F_max):
-        p, res, m = fluted.orbit_hole(a, k, wn, r_lip, orbit_rpm, F, orbit_lambda, orbit_revs)
-        holes[f"{name} | F = {F:g} N"] = m
-        if F == orbit_force_N:
-            orbits[name] = (p, res)
-
-        def nm(v):
-            return f"{1e9 * v:13.4f}" if v is not None else f"{'-':>13s}"
-
-        print(
-            f"{(name if run.compare or name != 'Table 4.1' else 'thesis drill, T4.1'):<26s} {F:5.2f} {m['f0']:8.5f} "
-            f"{m['max_r']:8.4f} {m['contact_fraction']:7.4f} {str(m['lobes']):>5s} {nm(m['oversize_m'])} "
-            f"{nm(m['ron_mz_m'])[2:]} {nm(m['lobe_amplitude_m'])}"
-        )
-rec.set("orbit_holes", holes)
+holes = fluted.orbit_holes(sets, orbit_rpm, (orbit_force_N, F_max), orbit_lambda, orbit_revs)
+print(holes.table(rename))
+rec.set("orbit_holes", holes.to_record())
 
 # %%
 fig, axs = plotting.figure(
@@ -405,21 +202,7 @@ fig, axs = plotting.figure(
     ncols=2,
     figsize=(11.5, 5.0),
 )
-for name, (p, res) in orbits.items():
-    col = "0.3" if name == "Table 4.1" else f"C{names.index(name.split(',')[0])}"
-    ls = "-" if name == "Table 4.1" or "single" in name else "--"
-    shown = name if run.compare or name != "Table 4.1" else "thesis drill, Table 4.1"
-    axs[0].plot(res.x * p.delta / MM * 1e3, res.y * p.delta / MM * 1e3, ls, color=col, lw=0.9, label=shown)
-    if orbit.revolutions(res):
-        prof = orbit.hole_profile(res, *orbit.revolutions(res)[-1], radius=sets[name][3])
-        axs[1].plot(np.degrees(prof.theta), prof.deviation * 1e9, ls, color=col, lw=0.9, label=shown)
-axs[0].set_aspect("equal")
-axs[0].set_xlabel("X [um]")
-axs[0].set_ylabel("Y [um]")
-axs[0].legend(fontsize=7)
-axs[1].set_yscale("symlog", linthresh=0.1)
-axs[1].set_xlabel("polar angle [deg]")
-axs[1].set_ylabel("hole radius - D/2 [nm] (last revolution)")
+holes.plot(axs, {} if run.compare else {"Table 4.1": "thesis drill, Table 4.1"})
 plotting.save(fig)
 
 # %% [markdown]
@@ -431,26 +214,9 @@ plotting.save(fig)
 # resolution printed. The full maps over speed × force, λ, clearance and friction are chapter 9's.
 
 # %%
-speeds = np.geomspace(100.0, 25000.0, 16)
-regime_sets = {
-    name: fluted.speed_regimes(
-        orbit.OrbitParams(alpha=a, k=k, omega_n=wn, force=1.0), speeds, boundary_steps=5, radius=r_lip
-    )
-    for name, (a, k, wn, r_lip) in sets.items()
-}
-print(f"{'parameters':<26s} {'unbounded window(s) [rpm]':>30s} {'last contact [rpm]':>19s} {'resolution':>11s}")
-for name, g in regime_sets.items():
-    win = ", ".join(f"{lo_:.0f}-{hi_:.0f}" for lo_, hi_ in g.unbounded) or "none"
-    shown = name if run.compare or name != "Table 4.1" else "thesis drill, T4.1"
-    last = "never" if math.isnan(g.last_contact_rpm) else f"{g.last_contact_rpm:.0f}"
-    print(f"{shown:<26s} {win:>30s} {last:>19s} {g.resolution_rpm:11.0f}")
-rec.set(
-    "speed_regimes",
-    {
-        n: {"unbounded_rpm": [list(w) for w in g.unbounded], "last_contact_rpm": g.last_contact_rpm}
-        for n, g in regime_sets.items()
-    },
-)
+regime_sets = fluted.speed_regime_table(sets, np.geomspace(100.0, 25000.0, 16), boundary_steps=5)
+print(regime_sets.table(rename))
+rec.set("speed_regimes", regime_sets.to_record())
 
 # %% [markdown]
 # ## Which thesis claims survive
@@ -458,58 +224,14 @@ rec.set(
 # model above), the speed claims read off the regime boundaries just computed.
 
 # %%
-real = [f"{s}, {m}" for s, m in cols if s != "strip"]
-at = {F: {n: holes[f"{n} | F = {F:g} N"] for n in sets} for F in (orbit_force_N, F_max)}
-amp = [at[orbit_force_N][n]["lobe_amplitude_m"] / at[orbit_force_N]["Table 4.1"]["lobe_amplitude_m"] for n in real]
-ratios_kt = [r.ratio for r in main.rows] + [r.ratio for r in lo.rows]
-kt_strip_all = [
-    torsion.strip_torsional_stiffness(THESIS_DRILL.replace(length=L13 * MM), nu, m) / torsion.measured_kt(13.0)
-    for m in fluted.PRETWIST_MODELS
-]
-claims = {  # claim: (holds with Table 4.1 / the strip, real-section cases where it holds)
-    "three-lobed hole at the fig 4.6 case (sections 4.6.1, 4.6.4)": (
-        at[orbit_force_N]["Table 4.1"]["lobes"] == 3,
-        sum(at[orbit_force_N][n]["lobes"] == 3 for n in real),
-    ),
-    f"the drill reaches the wall at F = {F_max:g} N (end of the figs 4.6-4.29 sweep)": (
-        at[F_max]["Table 4.1"]["contact_fraction"] > 0,
-        sum(at[F_max][n]["contact_fraction"] > 0 for n in real),
-    ),
-    "an unbounded (whirl) window near 7000-9000 rpm at F = 1 N (our chapter 4, section 4.6.6)": (
-        any(lo_ < 9000 and hi_ > 7000 for lo_, hi_ in regime_sets["Table 4.1"].unbounded),
-        sum(any(lo_ < 9000 and hi_ > 7000 for lo_, hi_ in regime_sets[n].unbounded) for n in real),
-    ),
-    "no wall contact at 18000 rpm and above (section 4.6.6.3)": (
-        not regime_sets["Table 4.1"].last_contact_rpm >= 18000,
-        sum(not regime_sets[n].last_contact_rpm >= 18000 for n in real),
-    ),
-    "K_d = 37.1 N/mm within 10 % (eq 4.43)": (
-        True,
-        sum(abs(c4[s][m]["Kd_N_per_m"] / 37145.7 - 1) < 0.1 for s, m in cols if s != "strip"),
-    ),
-    "alpha = 200 within 10 % (Table 4.1)": (
-        True,
-        sum(abs(c4[s][m]["alpha"] / 200.0 - 1) < 0.1 for s, m in cols if s != "strip"),
-    ),
-    "(implied) the bending section explains the measured K_t (0.5-2)": (
-        min(kt_strip_all) > 0.5 and max(kt_strip_all) < 2,
-        sum(0.5 < x < 2.0 for x in ratios_kt),
-    ),
-}
-print(f"lobe amplitude of the fig 4.6 hole on the real section / Table 4.1's: {min(amp):.4f}-{max(amp):.4f}")
-print(
-    f"predicted / measured K_t, four drills, both flutes, pre-twist bracket: {min(ratios_kt):.3f}-{max(ratios_kt):.3f}; "
-    f"the 13 mm strip: {min(kt_strip_all):.3f} (G J/L) to {max(kt_strip_all):.3f} (small-twist)"
-)
+claims = fluted.surviving_claims(holes, regime_sets, c4, kt)
+print(claims.summary())
 if run.compare:
-    print(f"{'claim':<88s} {'Table 4.1 / strip':>17s} {'real section':>13s}")
-    for c, (t, r) in claims.items():
-        n = len(real) if "K_t" not in c else len(ratios_kt)
-        print(f"{c:<88s} {str(t):>17s} {f'{r} of {n}':>13s}")
-    rec.set("claims", {c: {"thesis_parameters": t, "real_section_cases": int(r)} for c, (t, r) in claims.items()})
+    print(claims.table())
+    rec.set("claims", claims.to_record())
 else:
     print("claim verdicts: evaluated only at the thesis's parameters (" + run.differs_text() + ")")
-rec.set("lobe_amplitude_ratio", [min(amp), max(amp)])
+rec.set("lobe_amplitude_ratio", list(claims.lobe_amplitude_ratio))
 
 # %% [markdown]
 # ### What changes (the thesis drill; `discrepancies/ch10.md`)
@@ -522,7 +244,9 @@ rec.set("lobe_amplitude_ratio", [min(amp), max(amp)])
 #   from 207 (200) to 20–63, k rises from 130 to 382–1001 N/mm, F/(kδ) at 0.2 N falls from 0.038 to 0.005–0.013.
 # * **Holes.** The fig 4.6 hole keeps its three lobes, but they are 2–14 % of Table 4.1's (0.4–2.7 nm instead of
 #   18.5 nm); at 3 N only one of the four real-section cases still reaches the wall.
-# * **Not redone here:** the regime boundaries (no regime-map module in drillcore yet).
+# * **Regime boundaries** (F = 1 N, 100–25000 rpm, above): Table 4.1's drill leaves the hole at about 6600–9200 rpm
+#   and touches the wall up to about 14 700 rpm; none of the four real-section cases has an unbounded window or
+#   touches the wall at any speed (the speed maps of every parameter are chapter 9's).
 
 # %% [markdown]
 # ## Summary and results record

@@ -70,8 +70,8 @@ explore.drill_explorer(drill, phase_deg, force_N)
 oview = explore.orbit_view(orbit_params, radius=drill.diameter / 2.0)
 m = oview.metrics
 print(
-    f"bounded: {oview.result.bounded}; last-revolution hole: {m['lobes']} lobes, out of round "
-    f"{m['ron_mz'] * 1e6:.4f} um (minimum zone), centre offset {m['offset'] * 1e6:.4f} um"
+    f"bounded: {oview.result.bounded}; last-revolution hole: {m.lobes} lobes, out of round "
+    f"{m.ron_mz * 1e6:.4f} um (minimum zone), centre offset {m.offset * 1e6:.4f} um"
 )
 g = oview.regime
 print(

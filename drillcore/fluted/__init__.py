@@ -1,0 +1,112 @@
+"""A real two-flute drill section and its properties by finite elements (issue 14), and what it does downstream.
+
+The thesis computes with a D x b strip (section 2.3) while describing the body as "cylindrical with two
+semicircular helical flutes ground on periphery" whose conical tip forms "two straight cutting lips" (section
+1.2). :mod:`~drillcore.fluted.geometry` builds that body's cross-section normal to the axis for two flute forms
+("circular", "straight-lip"; the derivation is in its docstring); :mod:`~drillcore.fluted.fe` meshes it and
+computes, with ``sectionproperties``, the area, centroid, principal second moments and their orientation
+relative to the lips, and the torsion constant J (:func:`section_properties`).
+
+Beyond the section (:mod:`~drillcore.fluted.stiffness`): :func:`pretwist_stiffening` (the pre-twist gain of
+torsional rigidity), :func:`drill_from_section` (a :class:`drillcore.params.Drill` whose I_zz, I_yy come from
+the section) and :func:`predict_torsion_tests` (the four measured stiffnesses of chapter 5 against G J / L +
+pre-twist, with the test length a stated parameter). Downstream (:mod:`~drillcore.fluted.downstream`, the ch10
+notebook): :func:`section_drill` (a drill of the strip or a flute form, with its mass per length and the ``-p``
+flags that run any chapter notebook on it), :func:`chapter4_parameters` (section 4.5's K_d, omega_n, K_w, alpha,
+k in the single-plane or two-plane model), :func:`orbit_hole` (one chapter-4 orbit and its hole metrics),
+:func:`web_sweep` (properties against web / D) and :func:`speed_regimes`. The ch10 study
+(:mod:`~drillcore.fluted.study`, :mod:`~drillcore.fluted.claims`): one :class:`SectionParams` -> the sections
+compared, the torsion tests predicted, chapter 4 redone, the orbits and holes, the speed regimes and the thesis
+claims that survive, each a result that prints, records and draws itself.
+"""
+
+from .chapter4 import (
+    QUANTITIES,
+    Chapter4Table,
+    LumpedColumn,
+    OrbitHoles,
+    OrbitSet,
+    SpeedRegimeTable,
+    chapter4_table,
+    orbit_holes,
+    speed_regime_table,
+)
+from .claims import SurvivingClaim, SurvivingClaims, surviving_claims
+from .downstream import (
+    MODELS,
+    SECTIONS,
+    OrbitHole,
+    SectionDrill,
+    SpeedRegimes,
+    SweepCurve,
+    WebSweep,
+    chapter4_parameters,
+    orbit_hole,
+    section_drill,
+    speed_regimes,
+    web_sweep,
+)
+from .fe import SectionProperties, polygon_properties, section_properties
+from .geometry import (
+    DEFAULT_MESH_SIZE,
+    DEFAULT_POINT_ANGLE,
+    DIN338_FLUTE_LENGTH_MM,
+    FLUTES,
+    THESIS_HELIX_ANGLE,
+    THESIS_WEB_RATIO,
+    section_polygon,
+    semicircular_flute,
+)
+from .spec import THESIS_SECTION, SectionParams
+from .stiffness import PRETWIST_MODELS, KtRow, KtTable, drill_from_section, predict_torsion_tests, pretwist_stiffening
+from .study import KtComparison, SectionComparison, compare_sections, compare_torsion_tests
+
+__all__ = [
+    "SpeedRegimes",
+    "speed_regimes",
+    "FLUTES",
+    "DEFAULT_MESH_SIZE",
+    "DEFAULT_POINT_ANGLE",
+    "THESIS_HELIX_ANGLE",
+    "THESIS_WEB_RATIO",
+    "DIN338_FLUTE_LENGTH_MM",
+    "PRETWIST_MODELS",
+    "SectionProperties",
+    "section_polygon",
+    "section_properties",
+    "polygon_properties",
+    "semicircular_flute",
+    "pretwist_stiffening",
+    "drill_from_section",
+    "KtRow",
+    "KtTable",
+    "predict_torsion_tests",
+    "SECTIONS",
+    "MODELS",
+    "SectionDrill",
+    "section_drill",
+    "chapter4_parameters",
+    "orbit_hole",
+    "OrbitHole",
+    "web_sweep",
+    "WebSweep",
+    "SweepCurve",
+    "SectionParams",
+    "THESIS_SECTION",
+    "SectionComparison",
+    "compare_sections",
+    "KtComparison",
+    "compare_torsion_tests",
+    "LumpedColumn",
+    "Chapter4Table",
+    "chapter4_table",
+    "QUANTITIES",
+    "OrbitSet",
+    "OrbitHoles",
+    "orbit_holes",
+    "SpeedRegimeTable",
+    "speed_regime_table",
+    "SurvivingClaim",
+    "SurvivingClaims",
+    "surviving_claims",
+]

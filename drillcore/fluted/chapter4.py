@@ -1,0 +1,278 @@
+"""The ch10 study of the real section, part 2: chapter 4 redone on it (section 4.5: K_d, omega_n, K_w, alpha, k,
+F/(k delta); :func:`chapter4_table`), the orbit of fig 4.6 and its hole for each parameter set
+(:func:`orbit_holes`, eqs 4.40/4.41) and the regime boundaries along the speed axis (:func:`speed_regime_table`,
+:mod:`drillcore.regimes`). Each result prints its table, records itself and draws its figure."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, fields
+
+import numpy as np
+
+from ..params import MM
+from .downstream import MODELS, OrbitHole, SpeedRegimes, chapter4_parameters, orbit_hole, speed_regimes
+
+__all__ = [
+    "LumpedColumn",
+    "Chapter4Table",
+    "chapter4_table",
+    "OrbitSet",
+    "OrbitHoles",
+    "orbit_holes",
+    "SpeedRegimeTable",
+    "speed_regime_table",
+    "QUANTITIES",
+]
+
+
+@dataclass(frozen=True)
+class LumpedColumn:
+    """Chapter 4's lumped parameters (SI) of one section in one model (:func:`chapter4_parameters`), and
+    F/(k delta) at the orbit force."""
+
+    section: str
+    model: str
+    Kd_N_per_m: float
+    omega_n_rad_s: float
+    f1_Hz: float
+    Kw_N_per_m: float
+    alpha: float
+    k_N_per_m: float
+    lumped_mass_kg: float
+    Kt_Nm_per_rad: float
+    f0: float
+
+    @property
+    def name(self) -> str:
+        return f"{self.section}, {self.model}"
+
+    def to_record(self) -> dict:
+        return {f.name: getattr(self, f.name) for f in fields(self) if f.name not in ("section", "model")}
+
+
+#: the rows of :meth:`Chapter4Table.table`: (label, field, factor, thesis number id); the force label is set there
+QUANTITIES = (
+    ("K_d [N/mm]", "Kd_N_per_m", 1e-3, "4.43"),
+    ("omega_n [rad/s]", "omega_n_rad_s", 1.0, "4.45"),
+    ("K_w [N/mm]", "Kw_N_per_m", 1e-3, "4.44"),
+    ("alpha", "alpha", 1.0, "4.46"),
+    ("k [N/mm]", "k_N_per_m", 1e-3, "4.47"),
+    ("F/(k delta), F = {force:g} N", "f0", 1.0, None),
+)
+
+
+@dataclass(frozen=True)
+class Chapter4Table:
+    """:class:`LumpedColumn` of every section and model (:func:`chapter4_table`), K_t and the orbit force."""
+
+    columns: tuple  #: LumpedColumn, sections in order, each in MODELS order
+    sections: tuple
+    kt: float  #: [N m/rad]
+    force_N: float
+    radius: float  #: lip radius D/2 [m]
+
+    def get(self, section: str, model: str = "single-plane") -> LumpedColumn:
+        for c in self.columns:
+            if (c.section, c.model) == (section, model):
+                return c
+        raise ValueError(f"no column {section!r}, {model!r}")
+
+    def to_record(self) -> dict:
+        return {s: {c.model: c.to_record() for c in self.columns if c.section == s} for s in self.sections}
+
+    def quantities(self) -> tuple:
+        return tuple((lab.format(force=self.force_N), key, sc, nid) for lab, key, sc, nid in QUANTITIES)
+
+    def table(self, ref_label: str, refs: dict) -> str:
+        """Each quantity beside its thesis value (``refs``: {number id: value}, headed ``ref_label``)."""
+        cols = self.columns
+        lines = [
+            f"{'quantity':<24s} {ref_label + ' (id)':>19s} "
+            + " ".join(f"{c.section[:8] + ' ' + c.model[:3]:>13s}" for c in cols)
+        ]
+        for lab, key, sc, nid in self.quantities():
+            ref = f"{refs[nid] * (1e-3 if nid == '4.44' else 1.0):10.4f} ({nid})" if nid else f"{'-':>19s}"
+            lines.append(f"{lab:<24s} {ref:>19s} " + " ".join(f"{getattr(c, key) * sc:13.4f}" for c in cols))
+        return "\n".join(lines)
+
+    def plot_ratios(self, ax):
+        """Bars: each section's K_d, omega_n, alpha, k and F/(k delta) over the strip's single-plane value
+        (logarithmic; light: two-plane)."""
+        sp = self.get("strip", "single-plane")
+        keys = [q for q in self.quantities() if q[1] != "Kw_N_per_m"]
+        x = np.arange(len(keys))
+        n = len(self.columns)
+        for i, c in enumerate(self.columns):
+            ax.bar(
+                x + (i - (n - 1) / 2) * 0.8 / n,
+                [getattr(c, k) / getattr(sp, k) for _, k, _, _ in keys],
+                0.8 / n,
+                label=c.name,
+                color=f"C{self.sections.index(c.section)}",
+                alpha=1.0 if c.model == "single-plane" else 0.5,
+            )
+        ax.set_yscale("log")
+        ax.axhline(1.0, color="k", lw=0.7)
+        ax.set_xticks(x, [k[0].split(" [")[0].split(",")[0] for k in keys])
+        ax.set_ylabel("value / strip single-plane (thesis chain)")
+        ax.legend(fontsize=7, ncol=2)
+        return ax
+
+    def orbit_sets(self) -> tuple:
+        """The :class:`OrbitSet` of every column (lip radius D/2 of the section's drill)."""
+        return tuple(
+            OrbitSet(
+                c.name,
+                c.alpha,
+                c.k_N_per_m,
+                c.omega_n_rad_s,
+                self.radius,
+                f"C{self.sections.index(c.section)}",
+                "-" if "single" in c.name else "--",
+            )
+            for c in self.columns
+        )
+
+
+def chapter4_table(comparison, kt: float, phase: float, force_N: float, delta: float) -> Chapter4Table:
+    """:func:`chapter4_parameters` of every section of ``comparison`` (a
+    :class:`~drillcore.fluted.study.SectionComparison`) in both MODELS with torsional stiffness ``kt``
+    [N m/rad] at root phase ``phase`` [rad], and F/(k delta) at ``force_N`` [N] with clearance ``delta`` [m]."""
+    cols = []
+    for s in comparison.names:
+        sd = comparison.drill(s)
+        for m in MODELS:
+            d = chapter4_parameters(sd, kt, m, phase)
+            keys = [f.name for f in fields(LumpedColumn)][2:-2]  # the LumpedParameters fields
+            cols.append(LumpedColumn(s, m, *(getattr(d, k) for k in keys), float(kt), force_N / (d.k_N_per_m * delta)))
+    return Chapter4Table(tuple(cols), comparison.names, float(kt), float(force_N), comparison.strip.diameter / 2)
+
+
+@dataclass(frozen=True)
+class OrbitSet:
+    """One chapter-4 parameter set: alpha, k [N/m], omega_n [rad/s], lip radius [m], and how its curves are drawn."""
+
+    name: str
+    alpha: float
+    k: float
+    omega_n: float
+    radius: float
+    color: str = "0.3"
+    linestyle: str = "-"
+
+    def params(self, **fields_):
+        """Its :class:`~drillcore.orbit.OrbitParams` (the rest of Table 4.1), with ``fields_`` set."""
+        from ..orbit import OrbitParams
+
+        return OrbitParams(alpha=self.alpha, k=self.k, omega_n=self.omega_n, **fields_)
+
+
+def _nm(v) -> str:
+    return f"{1e9 * v:13.4f}" if v is not None else f"{'-':>13s}"
+
+
+@dataclass(frozen=True)
+class OrbitHoles:
+    """The orbit of each :class:`OrbitSet` at each force and its hole (:func:`orbit_holes`); ``holes`` holds
+    (set, force, :class:`~drillcore.fluted.OrbitHole`) in set-then-force order."""
+
+    sets: tuple
+    forces: tuple
+    holes: tuple
+
+    def metrics(self, name: str, force: float) -> OrbitHole:
+        out = None
+        for s, F, m in self.holes:
+            if s.name == name and F == force:
+                out = m  # the last, as a dict keyed by name would keep
+        if out is None:
+            raise ValueError(f"no hole of {name!r} at F = {force:g} N")
+        return out
+
+    def to_record(self) -> dict:
+        return {f"{s.name} | F = {F:g} N": h.to_record() for s, F, h in self.holes}
+
+    def table(self, rename: dict | None = None) -> str:
+        """One row per set and force (``rename``: {set name: the name printed})."""
+        rename = rename or {}
+        lines = [
+            f"{'parameters':<26s} {'F [N]':>5s} {'F/(k d)':>8s} {'max r/d':>8s} {'contact':>7s} {'lobes':>5s} "
+            f"{'oversize [nm]':>13s} {'RON mz [nm]':>11s} {'lobe amp [nm]':>13s}"
+        ]
+        for s, F, h in self.holes:
+            lines.append(
+                f"{rename.get(s.name, s.name):<26s} {F:5.2f} {h.f0:8.5f} {h.max_r:8.4f} "
+                f"{h.contact_fraction:7.4f} {str(h.lobes):>5s} {_nm(h.oversize_m)} "
+                f"{_nm(h.ron_mz_m)[2:]} {_nm(h.lobe_amplitude_m)}"
+            )
+        return "\n".join(lines)
+
+    def plot(self, axs, rename: dict | None = None):
+        """Left: each set's orbit at the first force [um]; right: its hole over the last full revolution, radius
+        - D/2 [nm] against the polar angle (symlog)."""
+        from .. import orbit
+
+        rename = rename or {}
+        first = {}
+        for s, F, h in self.holes:
+            if F == self.forces[0]:
+                first[s.name] = (s, h.params, h.result)
+        for s, p, res in first.values():
+            shown = rename.get(s.name, s.name)
+            ls, col = s.linestyle, s.color
+            axs[0].plot(res.x * p.delta / MM * 1e3, res.y * p.delta / MM * 1e3, ls, color=col, lw=0.9, label=shown)
+            if orbit.revolutions(res):
+                prof = orbit.hole_profile(res, *orbit.revolutions(res)[-1], radius=s.radius)
+                axs[1].plot(np.degrees(prof.theta), prof.deviation * 1e9, ls, color=col, lw=0.9, label=shown)
+        axs[0].set_aspect("equal")
+        axs[0].set_xlabel("X [um]")
+        axs[0].set_ylabel("Y [um]")
+        axs[0].legend(fontsize=7)
+        axs[1].set_yscale("symlog", linthresh=0.1)
+        axs[1].set_xlabel("polar angle [deg]")
+        axs[1].set_ylabel("hole radius - D/2 [nm] (last revolution)")
+        return axs
+
+
+def orbit_holes(sets, rpm: float, forces, lam: float, revolutions: float) -> OrbitHoles:
+    """:func:`orbit_hole` of every :class:`OrbitSet` at ``rpm`` and each of ``forces`` [N], modulation ``lam``
+    (the rest of Table 4.1: xi, delta, mu), ``revolutions`` simulated (the hole: the last full one)."""
+    holes = []
+    for s in sets:
+        for F in forces:
+            holes.append((s, F, orbit_hole(s.params(rpm=rpm, force=F, lam=lam), s.radius, revolutions)))
+    return OrbitHoles(tuple(sets), tuple(forces), tuple(holes))
+
+
+@dataclass(frozen=True)
+class SpeedRegimeTable:
+    """:class:`~drillcore.fluted.SpeedRegimes` of each :class:`OrbitSet` (:func:`speed_regime_table`)."""
+
+    names: tuple
+    regimes: tuple  #: SpeedRegimes, in ``names`` order
+
+    def get(self, name: str) -> SpeedRegimes:
+        return self.regimes[self.names.index(name)]
+
+    def to_record(self) -> dict:
+        return {n: g.to_record() for n, g in zip(self.names, self.regimes)}
+
+    def table(self, rename: dict | None = None) -> str:
+        rename = rename or {}
+        lines = [
+            f"{'parameters':<26s} {'unbounded window(s) [rpm]':>30s} {'last contact [rpm]':>19s} {'resolution':>11s}"
+        ]
+        for n, g in zip(self.names, self.regimes):
+            win = ", ".join(f"{lo:.0f}-{hi:.0f}" for lo, hi in g.unbounded) or "none"
+            last = "never" if math.isnan(g.last_contact_rpm) else f"{g.last_contact_rpm:.0f}"
+            lines.append(f"{rename.get(n, n):<26s} {win:>30s} {last:>19s} {g.resolution_rpm:11.0f}")
+        return "\n".join(lines)
+
+
+def speed_regime_table(sets, rpm, boundary_steps: int = 5, force: float = 1.0) -> SpeedRegimeTable:
+    """:func:`speed_regimes` of every :class:`OrbitSet` at ``force`` [N] (lambda = 1) over the speeds ``rpm``."""
+    return SpeedRegimeTable(
+        tuple(s.name for s in sets),
+        tuple(speed_regimes(s.params(force=force), rpm, boundary_steps=boundary_steps, radius=s.radius) for s in sets),
+    )

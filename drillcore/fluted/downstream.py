@@ -1,0 +1,319 @@
+"""The corrected thesis downstream (issue 14, items 4 and 6): a section as the drill of chapters 2-4, chapter 4's
+lumped parameters on it (section 4.5), one orbit and its hole (eqs 4.40/4.41), properties against web / D, and the
+speed regimes of one parameter set (:mod:`drillcore.regimes`)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, fields
+
+import numpy as np
+
+from ..params import MM, Drill, require_positive
+from .fe import SectionProperties, section_properties
+from .geometry import DEFAULT_MESH_SIZE, DEFAULT_POINT_ANGLE, FLUTES, THESIS_HELIX_ANGLE
+from .spec import THESIS_SECTION, SectionParams
+from .stiffness import drill_from_section
+
+__all__ = [
+    "SECTIONS",
+    "MODELS",
+    "SectionDrill",
+    "section_drill",
+    "chapter4_parameters",
+    "orbit_hole",
+    "OrbitHole",
+    "web_sweep",
+    "WebSweep",
+    "SweepCurve",
+    "SpeedRegimes",
+    "speed_regimes",
+]
+
+#: the drill sections compared downstream: the thesis's strip and the two flute forms
+SECTIONS = ("strip",) + FLUTES
+#: chapter 4's two models of the lateral stiffness and first frequency (chapters 2-3 single-plane, ch08 two-plane)
+MODELS = ("single-plane", "two-plane")
+
+
+@dataclass(frozen=True)
+class SectionDrill:
+    """A drill of one section: its :class:`~drillcore.params.Drill`, its properties and its mass per length.
+
+    ``section`` is "strip" (the thesis's D x b strip: the stated 8.0e-12 / 357e-12 m^4 at 13 x 2 mm,
+    :func:`drillcore.params.section_inertias` elsewhere, mass density D b), "circular" or "straight-lip"
+    (:func:`section_properties`; I_zz = I_min, I_yy = I_max, mass density A). The root phase Phi of
+    chapters 2-4 is then measured from the section's minimum principal axis (for the straight-lip
+    section that axis makes ``principal_angle`` with the lips).
+    """
+
+    section: str
+    drill: Drill
+    properties: SectionProperties | None  #: None for the strip
+    density: float  #: [kg/m^3]
+    mass_per_length: float  #: [kg/m]
+
+    @property
+    def equivalent_density(self) -> float:
+        """The density [kg/m^3] that gives this mass per length through the chapters' density x D x b."""
+        return self.mass_per_length / self.drill.area
+
+    def run_flags(self) -> str:
+        """The papermill flags that run any chapter notebook on this section (``-p Izz_m4 .. -p Iyy_m4 ..
+        -p density_kg_m3 ..``; the last makes the chapters' mass per length density D b equal to rho A)."""
+        return (
+            f"-p Izz_m4 {self.drill.Izz:.6e} -p Iyy_m4 {self.drill.Iyy:.6e} "
+            f"-p density_kg_m3 {self.equivalent_density:.6g}"
+        )
+
+
+def section_drill(
+    section: str, params: SectionParams = THESIS_SECTION, mesh_size: float = DEFAULT_MESH_SIZE
+) -> SectionDrill:
+    """The drill of ``params`` (:class:`SectionParams`, thesis units) with the ``section`` of :data:`SECTIONS`
+    (see :class:`SectionDrill`).
+
+    The straight-lip flute takes the helix angle of the pitch, tan psi = pi D / |P| (0 untwisted), and
+    ``params.point_angle_deg``.
+    """
+    if section not in SECTIONS:
+        raise ValueError(f"section must be one of {SECTIONS}, got {section!r}")
+    if not isinstance(params, SectionParams):
+        raise ValueError(f"params must be a SectionParams, got {type(params).__name__}")
+    p, rho = params, params.density_kg_m3
+    if section == "strip":
+        d = Drill.from_thesis_units(p.length_mm, p.pitch_mm, p.diameter_mm, p.web_mm, p.E_GPa)
+        return SectionDrill(section, d, None, rho, rho * d.area)
+    geom = {"mesh_size": mesh_size}
+    if section == "straight-lip":
+        geom["point_angle"] = math.radians(p.point_angle_deg)
+    d = drill_from_section(p.diameter_mm, p.web_mm, p.length_mm, p.pitch_mm, p.E_GPa, section, **geom)
+    geom.pop("mesh_size")
+    if section == "straight-lip":
+        geom["helix_angle"] = _helix(d)
+    s = section_properties(d.diameter, d.web, section, mesh_size=mesh_size, **geom)
+    return SectionDrill(section, d, s, rho, rho * s.area)
+
+
+def _helix(drill: Drill) -> float:
+    return 0.0 if math.isinf(drill.pitch) else math.atan(math.pi * drill.diameter / abs(drill.pitch))
+
+
+def chapter4_parameters(sd: SectionDrill, kt: float, model: str = "single-plane", phase: float = 0.0):
+    """Chapter 4's lumped parameters (section 4.5) of a :class:`SectionDrill` with torsional stiffness ``kt``.
+
+    ``"single-plane"``: the thesis's chain, :func:`drillcore.orbit.derived_parameters` (K_d = 1 N / the
+    chapter-2 tip deflection at ``phase``, eq 4.43; omega_n of chapter 3, eq 4.45) with the section's
+    mass per length. ``"two-plane"``: K_d and f1 of :mod:`drillcore.twisted` (the full inertia tensor).
+    Both give K_w = K_t / r^2 - K_d (eq 4.6, r = D/2), alpha (eq 4.26), k (eq 4.27):
+    a :class:`drillcore.twisted.LumpedParameters` (SI).
+    """
+    from .. import orbit
+    from .. import twisted as tw
+
+    if model not in MODELS:
+        raise ValueError(f"model must be one of {MODELS}, got {model!r}")
+    d, r = sd.drill, sd.drill.diameter / 2.0
+    if model == "single-plane":
+        der = orbit.derived_parameters(d, kt=kt, density=sd.equivalent_density, phase=phase)
+        Kd, f1 = der.Kd, der.omega_n / (2.0 * math.pi)
+    else:
+        Kd = tw.lateral_stiffness(d, phase, True)
+        f1 = float(tw.natural_frequencies(d, sd.mass_per_length, 1, phase)[0])
+    return tw.lumped_model(kt, Kd, f1, r, f"{sd.section}, {model}")
+
+
+@dataclass(frozen=True)
+class OrbitHole:
+    """One chapter-4 orbit (:func:`orbit_hole`) and the hole of its last full revolution: ``f0`` = F/(k delta),
+    ``max_r`` (r/delta), ``contact_fraction``, ``bounded``, and :func:`drillcore.orbit.hole_metrics`'s ``lobes``,
+    ``oversize_m`` (mean deviation), ``ron_mz_m``, ``ron_lsc_m``, ``lobe_amplitude_m``, ``offset_m`` (SI); the hole
+    entries are None when less than one full revolution was simulated (an unbounded orbit)."""
+
+    params: object  #: OrbitParams
+    result: object  #: OrbitResult
+    f0: float
+    max_r: float
+    contact_fraction: float
+    bounded: bool
+    lobes: int | None
+    oversize_m: float | None
+    ron_mz_m: float | None
+    ron_lsc_m: float | None
+    lobe_amplitude_m: float | None
+    offset_m: float | None
+
+    def to_record(self) -> dict:
+        return {f.name: getattr(self, f.name) for f in fields(self) if f.name not in ("params", "result")}
+
+
+def orbit_hole(params, radius: float, revolutions: float = 2.0, lip_angle: float = math.pi / 2) -> OrbitHole:
+    """One chapter-4 orbit of ``params`` (an :class:`~drillcore.orbit.OrbitParams`; eqs 4.40/4.41) over
+    ``revolutions`` and the hole of its last full revolution, cut by lips of ``radius`` [m] at ``lip_angle``
+    from the force (section 4.2): an :class:`OrbitHole`."""
+    import warnings
+
+    from .. import orbit
+
+    p = params
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", orbit.UnboundedOrbitWarning)  # reported by "bounded"
+        res = orbit.simulate(p, require_positive("revolutions", revolutions) * p.tau_per_rev)
+    head = (p, res, p.f0, float(res.r.max()), float(res.contact_fraction()), bool(res.bounded))
+    revs = orbit.revolutions(res)
+    if not revs:
+        return OrbitHole(*head, None, None, None, None, None, None)
+    hm = orbit.hole_metrics(orbit.hole_profile(res, *revs[-1], radius=radius, lip_angle=lip_angle))
+    keys = ("lobes", "mean_deviation", "ron_mz", "ron_lsc", "lobe_amplitude", "offset")
+    return OrbitHole(*head, *(getattr(hm, k) for k in keys))
+
+
+@dataclass(frozen=True)
+class SweepCurve:
+    """One section's properties against web / D (SI): area [m^2], I_min, I_max, J [m^4]."""
+
+    section: str
+    area: np.ndarray
+    I_min: np.ndarray
+    I_max: np.ndarray
+    J: np.ndarray
+
+    def to_record(self) -> dict:
+        return {"area": self.area, "I_min": self.I_min, "I_max": self.I_max, "J": self.J}
+
+
+#: the panels of :meth:`WebSweep.plot_properties`: (property, axis label, factor from SI) and the sections' styles
+SWEEP_PANELS = (
+    ("area", "A [mm^2]", MM**-2),
+    ("I_min", "I_min [m^4]", 1.0),
+    ("I_max", "I_max [m^4]", 1.0),
+    ("J", "J [m^4]", 1.0),
+)
+SWEEP_STYLES = (("strip", "k--"), ("circular", "C0-o"), ("straight-lip", "C1-s"))
+
+
+@dataclass(frozen=True)
+class WebSweep:
+    """Section properties against web / D (:func:`web_sweep`): the strip's curve first, then each flute form's."""
+
+    diameter: float  #: D [m]
+    web_ratio: np.ndarray
+    curves: tuple  #: SweepCurve, ...
+
+    @property
+    def sections(self) -> tuple:
+        return tuple(c.section for c in self.curves)
+
+    def curve(self, section: str) -> SweepCurve:
+        for c in self.curves:
+            if c.section == section:
+                return c
+        raise ValueError(f"section must be one of {self.sections}, got {section!r}")
+
+    def to_record(self) -> dict:
+        return {"web_ratio": self.web_ratio, **{c.section: c.to_record() for c in self.curves}}
+
+    def table(self) -> str:
+        """web / D against each section's J [m^4]."""
+        lines = [f"{'web/D':>6s} " + " ".join(f"{s + ' J':>16s}" for s in self.sections)]
+        for i, q in enumerate(self.web_ratio):
+            lines.append(f"{q:6.3f} " + " ".join(f"{c.J[i]:16.4e}" for c in self.curves))
+        return "\n".join(lines)
+
+    def plot_properties(self, axs, web_ratio: float | None = None):
+        """Area, I_min, I_max and J against web / D on four axes (logarithmic), a dotted line at ``web_ratio``."""
+        for ax, (key, lab, sc) in zip(axs, SWEEP_PANELS):
+            for s, st in SWEEP_STYLES:
+                if s in self.sections:
+                    ax.semilogy(self.web_ratio, getattr(self.curve(s), key) * sc, st, ms=3, label=s)
+            if web_ratio is not None:
+                ax.axvline(web_ratio, color="0.5", lw=0.7, ls=":")
+            ax.set_xlabel("web / D")
+            ax.set_ylabel(lab)
+        axs[0].legend(fontsize=7)
+        return axs
+
+
+def web_sweep(
+    diameter: float,
+    web_ratios,
+    flutes=FLUTES,
+    point_angle: float = DEFAULT_POINT_ANGLE,
+    helix_angle: float = THESIS_HELIX_ANGLE,
+    mesh_size: float = DEFAULT_MESH_SIZE,
+) -> WebSweep:
+    """Section properties against web / D (:class:`WebSweep`) of the strip and each of ``flutes``.
+
+    The strip's are the D x b rectangle's closed forms (D b^3/12, b D^3/12, the series torsion constant
+    :func:`drillcore.torsion.rect_torsion_constant`); the flutes' by :func:`section_properties` (SI).
+    """
+    from ..torsion import rect_torsion_constant
+
+    D = require_positive("diameter", diameter)
+    q = np.asarray(web_ratios, dtype=float)
+    if q.ndim != 1 or q.size == 0 or not np.all((q > 0) & (q < 1)):
+        raise ValueError(f"web_ratios must be a 1-D list of web / D in (0, 1), got {web_ratios!r}")
+    b = q * D
+    J = np.array([rect_torsion_constant(D, x) for x in b])
+    curves = [SweepCurve("strip", D * b, D * b**3 / 12, b * D**3 / 12, J)]
+    for fl in flutes:
+        g = dict(point_angle=point_angle, helix_angle=helix_angle) if fl == "straight-lip" else {}
+        ss = [section_properties(D, x, fl, mesh_size=mesh_size, **g) for x in b]
+        curves.append(SweepCurve(fl, *(np.array([getattr(s, n) for s in ss]) for n in ("area", "I_min", "I_max", "J"))))
+    return WebSweep(D, q, tuple(curves))
+
+
+@dataclass(frozen=True)
+class SpeedRegimes:
+    """Where along the speed axis one chapter-4 parameter set leaves the hole or stays off the wall.
+
+    ``rpm`` and ``contact`` are the swept speeds and their :func:`drillcore.regimes.classify` contact class;
+    ``unbounded`` the (low, high) rpm windows of unbounded orbits and ``last_contact_rpm`` the highest speed
+    at which the drill still touches the wall (or leaves the hole), both located by bisection to
+    ``resolution_rpm``; no window is an empty tuple, no contact at any speed a nan ``last_contact_rpm``.
+    """
+
+    rpm: np.ndarray
+    contact: tuple
+    unbounded: tuple
+    last_contact_rpm: float
+    resolution_rpm: float
+
+    def to_record(self) -> dict:
+        """The unbounded windows and the last contact speed (what ch10 records)."""
+        return {"unbounded_rpm": [list(w) for w in self.unbounded], "last_contact_rpm": self.last_contact_rpm}
+
+
+def speed_regimes(params, rpm, boundary_steps: int = 4, radius: float | None = None) -> SpeedRegimes:
+    """Classify ``params`` (an :class:`~drillcore.orbit.OrbitParams`) at every speed of ``rpm`` (increasing)
+    and bisect each change of contact class ``boundary_steps`` times (:func:`drillcore.regimes.sweep`,
+    serial). ``radius`` is the lip radius [m] (default: the thesis drill's)."""
+    from .. import regimes
+
+    rpm = np.asarray(rpm, dtype=float)
+    opts = {} if radius is None else {"radius": radius}
+    ds = regimes.sweep({"rpm": rpm}, base=params, progress=False, workers=1, boundary_steps=boundary_steps, **opts)
+    contact = tuple(str(c) for c in ds["contact"].values)
+    lo, hi = ds["boundary_low"].values, ds["boundary_high"].values
+    at = ds["boundary_rpm"].values if "boundary_rpm" in ds else np.empty(0)
+    edges = sorted((float(r), str(a), str(b)) for r, a, b in zip(at, lo, hi))
+    windows, start = [], None
+    for r, a, b in edges:
+        if b == "unbounded" and a != "unbounded":
+            start = r
+        elif a == "unbounded" and b != "unbounded":
+            windows.append((rpm[0] if start is None else start, r))
+            start = None
+    if start is not None:  # still unbounded at the top speed
+        windows.append((start, float(rpm[-1])))
+    elif not edges and contact[0] == "unbounded":  # unbounded at every speed
+        windows.append((float(rpm[0]), float(rpm[-1])))
+    touching = [r for r, a, b in edges if a in ("intermittent", "continuous", "unbounded") and b == "free"]
+    if touching:
+        last = max(touching)
+    elif all(c == "free" for c in contact):
+        last = math.nan  # never touches the wall over the sweep
+    else:
+        last = float(rpm[-1])  # still touching at the top speed
+    res = float(np.max(np.diff(rpm))) / 2**boundary_steps if rpm.size > 1 else 0.0
+    return SpeedRegimes(rpm, contact, tuple(windows), float(last), res)

@@ -1,0 +1,164 @@
+"""The chapter-4 speed claims read off a regime map's row, against single runs (beyond the thesis; section 4.6.6).
+
+On the map's F = 1 N, lambda = 1 row the class at a speed N is the class of the cell whose side of the bisected
+contact-class boundary N lies on ("boundary" within a boundary's final bisection bracket: the map cannot tell,
+:meth:`MapRow.class_at`). Each claim is also checked by :func:`~drillcore.regimes.classify` at the speeds
+themselves (:func:`check_speed_claims`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..orbit import OrbitParams
+from .steady import Regime, classify
+
+__all__ = ["MapRow", "map_row", "SpeedClaim", "SpeedClaims", "check_speed_claims", "SINGLE_RUN_RPM"]
+
+#: the speeds [rpm] of the single runs: the three claims' speeds
+SINGLE_RUN_RPM = (100.0, 300.0, 500.0, 1000.0, 6000.0, 7000.0, 8000.0, 9000.0, 10000.0, 18000.0, 20000.0, 25000.0)
+
+
+@dataclass(frozen=True)
+class MapRow:
+    """One row of a map along the speed axis: the cells' speeds [rpm], contact classes and lobes, and the
+    contact-class boundaries bisected along it (``bounds`` [rpm], increasing, and their final brackets
+    ``widths`` [rpm])."""
+
+    rpm: np.ndarray
+    contact: tuple
+    lobes: np.ndarray
+    bounds: np.ndarray
+    widths: np.ndarray
+
+    def class_at(self, N: float) -> str:
+        """The map's contact class at speed ``N`` [rpm]: 'boundary' within the final bisection bracket of a boundary."""
+        if np.any(np.abs(self.bounds - N) <= self.widths / 2):
+            return "boundary"
+        i = int(np.clip(np.searchsorted(self.rpm, N) - 1, 0, self.rpm.size - 2))
+        inside = self.bounds[(self.bounds > self.rpm[i]) & (self.bounds < self.rpm[i + 1])]
+        return str(self.contact[i if not inside.size or N < inside[0] else i + 1])
+
+    @property
+    def unbounded_window(self) -> tuple | None:
+        """(low, high) [rpm]: the boundaries enclosing the row's unbounded cells; None when there are none."""
+        unb = self.rpm[np.asarray(self.contact) == "unbounded"]
+        if not unb.size:
+            return None
+        b = self.bounds
+        return float(b[b < unb.min()].max()), float(b[b > unb.max()].min())
+
+    def between(self, lo: float, hi: float = np.inf) -> np.ndarray:
+        """Mask of the cells with lo <= rpm <= hi."""
+        return (self.rpm >= lo) & (self.rpm <= hi)
+
+
+def map_row(ds, **at) -> MapRow:
+    """The :class:`MapRow` of the map ``ds`` (a :func:`~drillcore.regimes.sweep` dataset over rpm x one field)
+    nearest ``at`` (e.g. force=1.0), with the contact-class boundaries bisected along rpm on it."""
+    r = ds.sel(**at, method="nearest")
+    b = (ds.boundary_axis.values == "rpm") & (ds.boundary_field.values == "contact")
+    for k in at:
+        b &= ds[f"boundary_{k}"].values == float(r[k])
+    order = np.argsort(ds.boundary_rpm.values[b])
+    return MapRow(
+        r.rpm.values,
+        tuple(str(c) for c in r.contact.values),
+        r.lobes.values,
+        ds.boundary_rpm.values[b][order],
+        ds.boundary_width.values[b][order],
+    )
+
+
+@dataclass(frozen=True)
+class SpeedClaim:
+    """A chapter-4 speed claim: its text, whether the map's row shows it and whether the single runs do."""
+
+    text: str
+    on_map: bool
+    single_runs: bool
+
+    @property
+    def agree(self) -> bool:
+        return self.on_map == self.single_runs
+
+    def line(self) -> str:
+        return (
+            f"{self.text:<38s} map: {self.on_map!s:<5} single runs: {self.single_runs!s:<5} -> "
+            f"{'agree' if self.agree else 'DISAGREE'}"
+        )
+
+    def to_record(self) -> dict:
+        return {"map": self.on_map, "single_runs": self.single_runs}
+
+
+@dataclass(frozen=True)
+class SpeedClaims:
+    """The three speed claims of chapter 4 on a map's F = 1 N row and in single runs at :data:`SINGLE_RUN_RPM`."""
+
+    row: MapRow
+    single: tuple  #: ((rpm, Regime), ...)
+    claims: tuple  #: SpeedClaim, ...
+
+    @property
+    def window(self) -> tuple | None:
+        return self.row.unbounded_window
+
+    def regime(self, rpm: float) -> Regime:
+        return dict(self.single)[rpm]
+
+    def table(self) -> str:
+        """The row's unbounded window, the single runs beside the map's class, and the claims."""
+        w, r = self.window, self.row
+        lines = [
+            f"F = 1 N, lambda = 1 row: unbounded between {w[0]:.0f} and {w[1]:.0f} rpm (brackets "
+            + ", ".join(f"{b:.0f} +- {d / 2:.0f}" for b, d in zip(r.bounds, r.widths))
+            + " rpm)"
+            if w
+            else "no unbounded cell",
+            f"{'speed [rpm]':>11s} {'map':>13s} {'single run':>13s} {'lobes':>6s} {'whirl':>9s}",
+        ]
+        for N, g in self.single:
+            lines.append(f"{N:11.0f} {r.class_at(N):>13s} {g.contact:>13s} {g.lobes:6d} {g.whirl:>9s}")
+        lines += [c.line() for c in self.claims]
+        return "\n".join(lines)
+
+    def to_record(self) -> dict:
+        """{"claims", "unbounded_window_rpm", "single_runs"}: the three record entries."""
+        w = self.window
+        return {
+            "claims": {c.text: c.to_record() for c in self.claims},
+            "unbounded_window_rpm": None if w is None else list(w),
+            "single_runs": {str(N): {"contact": g.contact, "lobes": g.lobes, "whirl": g.whirl} for N, g in self.single},
+        }
+
+
+def check_speed_claims(ds, base: OrbitParams | None = None) -> SpeedClaims:
+    """The chapter-4 speed claims (three-lobed holes at 100-1000 rpm, an unbounded window near 7000-9000 rpm, no
+    contact at 18000 rpm and above) on the row F = ``base.force`` of the rpm x force map ``ds`` and by
+    :func:`~drillcore.regimes.classify` of ``base`` (default F = 1 N, lambda = 1) at each of :data:`SINGLE_RUN_RPM`."""
+    base = OrbitParams(force=1.0, lam=1.0) if base is None else base
+    row = map_row(ds, force=base.force)
+    single = tuple((float(N), classify(base.replace(rpm=float(N)))) for N in SINGLE_RUN_RPM)
+    g = dict(single)
+    w = row.unbounded_window
+    claims = (
+        SpeedClaim(
+            "three-lobed holes at 100-1000 rpm",
+            bool(np.all(row.lobes[row.between(100.0, 1000.0)] == 3)),
+            all(g[N].lobes == 3 for N in (100.0, 300.0, 500.0, 1000.0)),
+        ),
+        SpeedClaim(
+            "unbounded window near 7000-9000 rpm",
+            w is not None and w[0] < 8000.0 < w[1],
+            all(g[N].contact == "unbounded" for N in (7000.0, 8000.0, 9000.0)),
+        ),
+        SpeedClaim(
+            "no contact at >= 18000 rpm",
+            bool(np.all(np.asarray(row.contact)[row.between(18000.0)] == "free")),
+            all(g[N].contact == "free" for N in (18000.0, 20000.0, 25000.0)),
+        ),
+    )
+    return SpeedClaims(row, single, claims)

@@ -1,0 +1,326 @@
+"""The maps of the chapter-9 notebook and of `make maps`: the thesis's cases, the drill-stiffness bases, the grids."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..orbit import OrbitParams
+from ..params import require_int
+from .steady import CONTACT_CLASSES, WHIRL_CLASSES
+from .store import open_store
+from .sweeps import sweep
+
+__all__ = [
+    "THESIS_CASES",
+    "stiffness_base",
+    "standard_maps",
+    "RegimeMap",
+    "ForceMapSummary",
+    "load_map",
+    "plot_panel",
+    "MapAxis",
+    "AXES",
+    "PANELS",
+    "CONTACT_COLORS",
+    "WHIRL_COLORS",
+]
+
+#: colours of the contact classes (CONTACT_CLASSES order) and of the whirl classes (WHIRL_CLASSES order)
+CONTACT_COLORS = ("#cfe8cf", "#f6d37a", "#e07b39", "#7a1f1f", "#888888")
+WHIRL_COLORS = ("#4c78a8", "#e45756", "#dddddd", "#888888")
+#: the four panels of a map: (variable, title); "ron" is the minimum-zone out-of-roundness
+PANELS = (
+    ("contact", "contact class"),
+    ("lobes", "lobes of the hole"),
+    ("ron", "out-of-roundness (minimum zone)"),
+    ("whirl", "whirl"),
+)
+
+#: the thesis's 25 figure cases of section 4.6 (rpm, force [N], lambda): the force sweep (figs 4.6-4.29), the
+#: lambda sweep (4.30-4.49, its lambda = 1 case is the force sweep's first), the combined sweep (4.50-4.57)
+#: and the speed sweep (4.62-4.98)
+THESIS_CASES = tuple(
+    dict.fromkeys(
+        [(100.0, F, 1.0) for F in (0.2, 0.5, 1.0, 1.5, 2.0, 3.0)]
+        + [(100.0, 0.2, L) for L in (1.0, 2.0, 3.0, 4.0, 5.0)]
+        + [(100.0, F, 3.0) for F in (0.4, 0.7, 1.0)]
+        + [
+            (N, 1.0, 1.0)
+            for N in (100.0, 300.0, 500.0, 1000.0, 1200.0, 3000.0, 6000.0, 10000.0, 14000.0, 18000.0, 20000.0, 25000.0)
+        ]
+    )
+)
+
+
+def stiffness_base(model: str, drill=None, phase: float = 0.0, **fields) -> OrbitParams:
+    """Table 4.1's OrbitParams with alpha, k and omega_n from the drill's K_d and first natural frequency in the
+    ``model`` 'single-plane' (chapters 2 and 3) or 'two-plane' (:mod:`drillcore.twisted`), K_t measured at the
+    thesis diameter or the chapter-5 fit (section 4.5: eqs 4.6, 4.26, 4.27, 4.45; as the ch08 notebook).
+    ``fields`` override other OrbitParams fields."""
+    from .. import modal, torsion
+    from .. import twisted as tw
+    from ..params import MM, Drill
+
+    if model not in ("single-plane", "two-plane"):
+        raise ValueError(f"model must be 'single-plane' or 'two-plane', got {model!r}")
+    drill = drill or Drill()
+    m = drill.mass_per_length()
+    two = model == "two-plane"
+    f1 = (
+        tw.natural_frequencies(drill, m, 1, method="ritz")[0]
+        if two
+        else modal.natural_frequencies(drill, m, 1, phase)[0]
+    )
+    kt = torsion.drill_torsional_stiffness(drill.diameter / MM).kt
+    lp = tw.lumped_model(kt, tw.lateral_stiffness(drill, phase, two), f1, drill.diameter / 2.0, model)
+    return OrbitParams(**{**lp.orbit_fields(), **fields})
+
+
+def standard_maps(n_rpm: int = 100, n_other: int = 100, n_model: int | None = None, n_force: int | None = None) -> dict:
+    """{name: (grid, base, caption)} of the chapter-9 maps: rpm 100-25000 (geometric) against the force
+    0.1-3 N (geometric, lambda = 1), lambda 0-5 (F = 1 N), the clearance 10-100 um (geometric) and the
+    friction 0-0.5 (F = 1 N, lambda = 1: the speed sweep's case), and rpm x force with the single-plane and the
+    two-plane stiffness (:func:`stiffness_base`; ``n_model`` force values, default ``n_other``; ``n_force`` that
+    of the rpm x force map, default ``n_other``). Each second
+    axis also holds the thesis's value (F = 1 N, lambda = 1, delta = 40 um, mu = 0.25), so the chapter-4 speed
+    sweep is a row of every map (n_other + 1 values)."""
+    n_rpm, n_other = require_int("n_rpm", n_rpm, minimum=2), require_int("n_other", n_other, minimum=2)
+    n_model = n_other if n_model is None else require_int("n_model", n_model, minimum=2)
+    n_force = n_other if n_force is None else require_int("n_force", n_force, minimum=2)
+    rpm = np.geomspace(100.0, 25000.0, n_rpm)
+
+    def axis(values, thesis):
+        return np.union1d(values, [thesis])
+
+    force = axis(np.geomspace(0.1, 3.0, n_force), 1.0)
+    force_m = axis(np.geomspace(0.1, 3.0, n_model), 1.0)
+    case = OrbitParams(force=1.0, lam=1.0)
+    return {
+        "rpm_force": ({"rpm": rpm, "force": force}, OrbitParams(lam=1.0), "rpm x force, lambda = 1"),
+        "rpm_lam": ({"rpm": rpm, "lam": axis(np.linspace(0.0, 5.0, n_other), 1.0)}, case, "rpm x lambda, F = 1 N"),
+        "rpm_delta": (
+            {"rpm": rpm, "delta": axis(np.geomspace(10e-6, 100e-6, n_other), 40e-6)},
+            case,
+            "rpm x clearance, F = 1 N, lambda = 1",
+        ),
+        "rpm_mu": (
+            {"rpm": rpm, "mu": axis(np.linspace(0.0, 0.5, n_other), 0.25)},
+            case,
+            "rpm x friction, F = 1 N, lambda = 1",
+        ),
+        "rpm_force_single": (
+            {"rpm": rpm, "force": force_m},
+            stiffness_base("single-plane", lam=1.0),
+            "rpm x force, single-plane K_d, omega_n",
+        ),
+        "rpm_force_two": (
+            {"rpm": rpm, "force": force_m},
+            stiffness_base("two-plane", lam=1.0),
+            "rpm x force, two-plane K_d, omega_n",
+        ),
+    }
+
+
+@dataclass(frozen=True)
+class MapAxis:
+    """How a map's second axis is drawn: its label, scale and the factor from SI to the drawn unit."""
+
+    label: str
+    scale: str = "linear"
+    factor: float = 1.0
+
+
+#: the second axes of the chapter-9 maps
+AXES = {
+    "force": MapAxis("imbalance force F [N]", "log"),
+    "lam": MapAxis("modulation λ"),
+    "delta": MapAxis("radial clearance δ [µm]", "log", 1e6),
+    "mu": MapAxis("friction μ"),
+}
+
+
+def plot_panel(ax, ds, var: str, title: str, y: str | None = None):
+    """Draw one panel of the map ``ds`` (a :func:`sweep` dataset over rpm x ``y``) on ``ax``: ``var`` 'contact'
+    or 'whirl' (classes, with a legend of those present), 'lobes' (-1: no hole, 0: round) or 'ron' (minimum-zone
+    out-of-roundness, um, logarithmic), and the bisected contact-class boundaries as black dots."""
+    import matplotlib.colors as mcolors
+    from matplotlib.patches import Rectangle
+
+    y = ds.contact.dims[1] if y is None else y
+    yax = AXES[y]
+    x, yy = ds.rpm.values, ds[y].values * yax.factor
+    if var in ("contact", "whirl"):
+        classes = CONTACT_CLASSES if var == "contact" else WHIRL_CLASSES
+        cols = list(CONTACT_COLORS if var == "contact" else WHIRL_COLORS)
+        code = np.vectorize(classes.index)(ds[var].values)
+        ax.pcolormesh(
+            x, yy, code.T, shading="nearest", cmap=mcolors.ListedColormap(cols), vmin=-0.5, vmax=len(classes) - 0.5
+        )
+        used = sorted(set(code.ravel()))
+        ax.legend(
+            handles=[Rectangle((0, 0), 1, 1, color=cols[i]) for i in used],
+            labels=[classes[i] for i in used],
+            fontsize=6,
+            loc="upper left",
+        )
+    elif var == "lobes":
+        m = ax.pcolormesh(x, yy, ds.lobes.values.T, shading="nearest", cmap="tab10", vmin=-1.5, vmax=8.5)
+        ax.figure.colorbar(m, ax=ax, ticks=range(-1, 9))
+    elif var == "ron":
+        ron = ds.out_of_roundness_m.values.T * 1e6
+        m = ax.pcolormesh(
+            x,
+            yy,
+            np.where(ron > 0, ron, np.nan),
+            shading="nearest",
+            cmap="viridis",
+            norm=mcolors.LogNorm(vmin=1e-3, vmax=100.0),
+        )
+        ax.figure.colorbar(m, ax=ax, label="µm")
+    else:
+        raise ValueError(f"var must be one of 'contact', 'lobes', 'ron', 'whirl', got {var!r}")
+    b = ds.boundary_field.values == "contact"
+    ax.plot(ds["boundary_rpm"].values[b], ds[f"boundary_{y}"].values[b] * yax.factor, ".", color="k", ms=2)
+    ax.set_xscale("log")
+    ax.set_yscale(yax.scale)
+    ax.set_title(title, fontsize=9)
+    ax.set_xlabel("spindle speed N [rpm]")
+    return ax
+
+
+def thesis_marks(y: str) -> tuple:
+    """(on, off): the thesis's figure cases (:data:`THESIS_CASES`) on the plane of a map over rpm x ``y`` (the
+    speed sweep's F = 1 N, lambda = 1, delta = 40 um, mu = 0.25 elsewhere) and, for the lambda map, the cases at
+    another force drawn at their own speed and lambda; points in the drawn units."""
+    cases = THESIS_CASES
+    if y == "force":
+        return [(N, F) for N, F, L in cases if L == 1.0], []
+    if y == "lam":
+        return [(N, L) for N, F, L in cases if F == 1.0], [(N, L) for N, F, L in cases if F != 1.0]
+    thesis = {"delta": 40.0, "mu": 0.25}[y]
+    return [(N, thesis) for N, F, L in cases if (F, L) == (1.0, 1.0)], []
+
+
+@dataclass(frozen=True)
+class ForceMapSummary:
+    """What an rpm x force map says of its drill: the unbounded cells' speed range at 1 N (None: none), the least
+    force [N] touching the wall at the lowest speed (None: none), the share of each contact class."""
+
+    unbounded_rpm_at_1N: tuple | None
+    least_contact_force_at_100rpm_N: float | None
+    shares: tuple  #: share of each class of CONTACT_CLASSES, in that order
+
+    def to_record(self) -> dict:
+        u = self.unbounded_rpm_at_1N
+        return {
+            "unbounded_rpm_at_1N": None if u is None else list(u),
+            "least_contact_force_at_100rpm_N": self.least_contact_force_at_100rpm_N,
+            "share": dict(zip(CONTACT_CLASSES, self.shares)),
+        }
+
+    def line(self, label: str) -> str:
+        m = self.to_record()
+        return (
+            f"{label:<13s} unbounded cells at 1 N: {m['unbounded_rpm_at_1N']} rpm; least force touching the wall at "
+            f"100 rpm: {m['least_contact_force_at_100rpm_N']} N; shares "
+            + ", ".join(f"{c} {v:.0%}" for c, v in m["share"].items() if v)
+        )
+
+
+@dataclass(frozen=True)
+class RegimeMap:
+    """One regime map: the :func:`sweep` dataset over rpm x a second OrbitParams field, where it came from
+    ("make maps": a complete store; "computed here") and how long that took [s]."""
+
+    name: str
+    dataset: object  #: xarray.Dataset of :func:`sweep`
+    caption: str
+    source: str
+    wall_s: float
+
+    @property
+    def y(self) -> str:
+        """The second axis (an OrbitParams field)."""
+        return self.dataset.contact.dims[1]
+
+    @property
+    def shape(self) -> tuple:
+        return tuple(self.dataset.contact.shape)
+
+    @property
+    def n_boundary(self) -> int:
+        return int(self.dataset.sizes["boundary"])
+
+    @property
+    def note(self) -> str:
+        """The figure note's start: the map's size and source."""
+        return f"{self.shape[0]} x {self.shape[1]} orbits ({self.source}); "
+
+    def counts(self) -> dict:
+        """{contact class: number of cells}."""
+        return {c: int((self.dataset.contact == c).sum()) for c in CONTACT_CLASSES}
+
+    def to_record(self) -> dict:
+        return {
+            "shape": list(self.shape),
+            "source": self.source,
+            "n_boundary": self.n_boundary,
+            "classes": self.counts(),
+        }
+
+    def summary(self) -> str:
+        shape = " x ".join(str(n) for n in self.shape)
+        return (
+            f"{self.name:<17s} {shape:>8s} orbits, {self.n_boundary:4d} boundary points, {self.source:<13s} "
+            f"{self.wall_s:6.1f} s   {self.caption}"
+        )
+
+    def plot_panels(self, axs, panels=PANELS, marks: bool = True):
+        """Draw ``panels`` ((variable, title) pairs: :func:`plot_panel`) on ``axs``, each with the second axis's
+        label and, with ``marks``, the thesis's cases on the map's plane (crosses; open circles: the lambda map's
+        cases at another force)."""
+        on, off = thesis_marks(self.y) if marks else ([], [])
+        for ax, (var, title) in zip(axs, panels):
+            plot_panel(ax, self.dataset, var, title, self.y)
+            ax.set_ylabel(AXES[self.y].label)
+            if on:
+                ax.plot(*np.array(on).T, "x", color="crimson", ms=6, mew=1.5)
+            if off:
+                ax.plot(*np.array(off).T, "o", mfc="none", color="crimson", ms=5)
+        return axs
+
+    def row(self, **at):
+        """The :class:`~drillcore.regimes.claims.MapRow` nearest ``at`` (e.g. force=1.0)."""
+        from .claims import map_row
+
+        return map_row(self.dataset, **at)
+
+    def force_summary(self) -> ForceMapSummary:
+        """:class:`ForceMapSummary` of an rpm x force map."""
+        if self.y != "force":
+            raise ValueError(f"force_summary needs an rpm x force map, got rpm x {self.y}")
+        d = self.dataset
+        r = self.row(force=1.0)
+        u = r.rpm[np.asarray(r.contact) == "unbounded"]
+        touch = d.contact.values != "free"
+        return ForceMapSummary(
+            (float(u.min()), float(u.max())) if u.size else None,
+            float(d.force.values[touch[0]].min()) if touch[0].any() else None,
+            tuple(float((d.contact == c).mean()) for c in CONTACT_CLASSES),
+        )
+
+
+def load_map(name: str, grid: dict, base: OrbitParams, caption: str = "", store=None, **options) -> RegimeMap:
+    """The map ``name`` over ``grid`` at ``base``: read from the zarr ``store`` when it holds the complete sweep
+    (source "make maps"), else swept here (:func:`sweep` with ``options``, no progress bar; "computed here")."""
+    t0 = time.perf_counter()
+    try:
+        if store is None:
+            raise ValueError("no store")
+        ds, source = open_store(store), "make maps"
+    except ValueError:
+        ds, source = sweep(grid, base, progress=False, **options), "computed here"
+    return RegimeMap(name, ds, caption, source, time.perf_counter() - t0)

@@ -1,0 +1,351 @@
+"""One orbit of the chapter-4 model classified (beyond the thesis): :class:`Regime` and :func:`classify`.
+
+The settle criterion, the reduced Poincare section (the symmetry of eqs 4.18/4.19: see the package
+docstring, :mod:`drillcore.regimes`) and the read-off of contact, hole, whirl and period.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import orbit
+from ..orbit import OrbitParams
+from ..params import require_int, require_positive
+
+__all__ = [
+    "Regime",
+    "classify",
+    "settle_span",
+    "check_options",
+    "failed_regime",
+    "FIELDS",
+    "CONTACT_CLASSES",
+    "WHIRL_CLASSES",
+    "PARAM_UNITS",
+    "SETTLE_TOL",
+    "PERIOD_TOL",
+    "SENSITIVE_TOL",
+    "ROUND_FACTOR",
+    "MAP_TOL",
+    "MAX_PERIOD",
+    "MAX_TAU",
+    "THESIS_LIP_RADIUS",
+    "TABLE_4_1",
+]
+
+#: the thesis's Table 4.1 parameters (OrbitParams' defaults: lambda = 1, 100 rpm): sweep's default base
+TABLE_4_1 = OrbitParams()
+CONTACT_CLASSES = ("free", "intermittent", "continuous", "unbounded", "failed")
+WHIRL_CLASSES = ("forward", "backward", "none", "")  # "" only for a failed orbit
+
+#: units of the OrbitParams fields (SI; non-dimensional ones "1")
+PARAM_UNITS = {
+    "xi": "1",
+    "alpha": "1",
+    "k": "N/m",
+    "delta": "m",
+    "lam": "1",
+    "mu": "1",
+    "omega_n": "rad/s",
+    "rpm": "rev/min",
+    "force": "N",
+    "phi": "rad",
+}
+
+SETTLE_TOL = 1e-5  #: settle until the linear transient e^{-xi tau} has decayed below this (relative)
+PERIOD_TOL = 1e-4  #: Poincare points repeat when |dz| and |dz'|/w_c are below this [clearances]
+SENSITIVE_TOL = 1e-6  #: the tol/10 orbit departs by more than this [clearances]: tolerance-sensitive (ch04)
+ROUND_FACTOR = 2.0  #: a hole whose lobe amplitude is below ROUND_FACTOR * settle_tol * delta is round (lobes 0)
+MAP_TOL = 1e-9  #: local error tolerance of the contact steps in maps (ch04 figures: 1e-11)
+MAX_PERIOD = 4  #: longest period (revolutions) looked for
+MAX_TAU = 4000.0  #: longest span simulated for one orbit [tau]
+THESIS_LIP_RADIUS = (
+    orbit.THESIS_LIP_RADIUS
+)  #: D/2 of the thesis's 13 mm drill, whose Table 4.1 parameters OrbitParams defaults to
+
+
+# --- one orbit ----------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Regime:
+    """The classified steady state of one orbit (lengths in m, spans in tau = omega_n t).
+
+    Attributes
+    ----------
+    contact : str
+        'free' (no wall contact over the measured span), 'intermittent', 'continuous' (in contact over the
+        whole measured span), 'unbounded' (r exceeded ``r_limit``: :func:`drillcore.orbit.unbounded_cause` in
+        ``message``) or 'failed' (the orbit raised; the error in ``message``).
+    lobes : int
+        Dominant harmonic n >= 2 of the hole cut over the measured span; 0: a round hole (that harmonic's
+        amplitude below ``ROUND_FACTOR`` settle_tol delta, 0.8 nm at Table 4.1: what the settle criterion
+        resolves); -1: no hole (unbounded or failed).
+    out_of_roundness_m : float
+        Minimum-zone width of that hole.
+    centre_offset_m : float
+        Its least-squares centre's distance from the spindle axis.
+    whirl : str
+        Sign of the dominant non-constant Fourier component of z = x + i y in the fixed frame against the
+        spin (counter-clockwise): 'forward', 'backward', or 'none' (orbit amplitude below 1e-9 clearance).
+    frequency_ratio : float
+        Absolute dominant frequency over the spin frequency rho.
+    period : int
+        1, n (revolutions: p = q / gcd(q, 3) for the smallest lag q, in thirds of a revolution, at which the
+        reduced Poincare points repeat, q up to half the measured thirds), 0 for non-periodic (no repeat, or
+        unbounded), -1 failed.
+    sensitive : bool
+        The orbit at tol/10 departs by more than ``SENSITIVE_TOL`` over the measured span (the ch04
+        tolerance-sensitivity test; only run for non-periodic orbits): a chaotic orbit.
+    settle_tau, measured_tau : float
+        Spans skipped and measured.
+    contact_fraction : float
+        Share of the measured span in contact.
+    max_r : float
+        Largest r over it [clearances].
+    message : str
+        Why an orbit is unbounded or failed ('' otherwise).
+    """
+
+    contact: str
+    lobes: int
+    out_of_roundness_m: float
+    centre_offset_m: float
+    whirl: str
+    frequency_ratio: float
+    period: int
+    sensitive: bool
+    settle_tau: float
+    measured_tau: float
+    contact_fraction: float
+    max_r: float
+    message: str = ""
+
+    def to_record(self) -> dict:
+        """The fields as plain data (for a results record)."""
+        return dataclasses.asdict(self)
+
+
+FIELDS = tuple(f.name for f in dataclasses.fields(Regime))
+
+
+def failed_regime(message: str) -> Regime:
+    return Regime(
+        "failed", -1, math.nan, math.nan, "", math.nan, -1, False, math.nan, math.nan, math.nan, math.nan, message
+    )
+
+
+def check_options(
+    radius=THESIS_LIP_RADIUS,
+    lip_angle=orbit.LIP_ANGLE,
+    tol=MAP_TOL,
+    settle_tol=SETTLE_TOL,
+    period_tol=PERIOD_TOL,
+    max_period=MAX_PERIOD,
+    max_tau=MAX_TAU,
+    n_theta=360,
+    sensitivity=True,
+    r_limit=50.0,
+) -> dict:
+    """The classification options, checked (ValueError naming the option)."""
+    out = {
+        "radius": require_positive("radius", radius),
+        "lip_angle": float(lip_angle),
+        "tol": require_positive("tol", tol),
+        "settle_tol": require_positive("settle_tol", settle_tol),
+        "period_tol": require_positive("period_tol", period_tol),
+        "max_period": require_int("max_period", max_period),
+        "max_tau": require_positive("max_tau", max_tau),
+        "n_theta": require_int("n_theta", n_theta, minimum=8),
+        "sensitivity": bool(sensitivity),
+        "r_limit": require_positive("r_limit", r_limit),
+    }
+    if not out["settle_tol"] < 1:
+        raise ValueError(f"settle_tol must be < 1, got {settle_tol!r}")
+    if not 1e-14 <= out["tol"] <= 1e-3:
+        raise ValueError(f"tol must satisfy 1e-14 <= tol <= 1e-3, got {tol!r}")
+    return out
+
+
+def settle_span(params: OrbitParams, settle_tol: float = SETTLE_TOL) -> float:
+    """The span [tau] skipped before an orbit is measured: tau_s = ln(1/settle_tol) / xi, when every linear
+    transient has decayed below ``settle_tol`` of its start (both regions of eqs 4.40/4.41 damp at the rate xi:
+    eigenvalues -xi +- i sqrt(a - xi^2) free, -xi +- i sqrt(a + b - xi^2) in contact)."""
+    return math.log(1.0 / settle_tol) / params.xi
+
+
+def _poincare(res, t0: float, m: int, third: float, wc: float) -> np.ndarray:
+    """Reduced Poincare points Q_j = e^{-2 pi i j/3} (z, z'/w_c)(t0 + j T/3), j = 0..m, as rows."""
+    j = np.arange(m + 1)
+    z, v = res.evaluate(t0 + j * third)
+    rot = np.exp(-2j * math.pi * (j % 3) / 3.0)
+    return np.column_stack([z * rot, v * rot / wc])
+
+
+def _repeat_lag(Q: np.ndarray, max_lag: int, tol: float) -> int:
+    """Smallest lag q <= max_lag with |Q_j - Q_{j-q}| <= tol for every j of the window, the pattern seen at
+    least twice (len(Q) - 1 >= 2 q); 0 when none."""
+    m = len(Q) - 1
+    for q in range(1, max_lag + 1):
+        if 2 * q > m:
+            break
+        if np.max(np.abs(Q[q:] - Q[:-q])) <= tol:
+            return q
+    return 0
+
+
+def _window_contact(res, t0: float, t1: float, in_contact: bool) -> float:
+    """Share of [t0, t1] spent in contact, from the switches between free flight and contact in the window
+    (``res.events``) and whether the orbit is ``in_contact`` at t0: the free pieces, summed in order."""
+    free, start = 0.0, None if in_contact else t0
+    for te in res.events[(res.events > t0) & (res.events <= t1)].tolist():
+        if start is None:  # leaves the wall at te
+            start = te
+        else:  # reaches the wall at te
+            free += te - start
+            start = None
+    if start is not None:
+        free += t1 - start
+    return max(0.0, 1.0 - free / (t1 - t0))
+
+
+def _samples(params: OrbitParams, t0: float, t1: float) -> np.ndarray:
+    """Uniform samples over [t0, t1): >= 8 per contact-oscillation period, >= 96 per revolution."""
+    wc = math.sqrt(params.a + params.b)
+    dt = min(2.0 * math.pi / wc / 8.0, params.tau_per_rev / 96.0)
+    n = max(64, int(math.ceil((t1 - t0) / dt)))
+    return t0 + (t1 - t0) * np.arange(n) / n
+
+
+def _whirl(params: OrbitParams, z: np.ndarray, dt: float):
+    """(whirl, frequency ratio) of the dominant non-constant Fourier component of z (uniform samples)."""
+    Z = np.fft.fft(z) / z.size
+    Z[0] = 0.0
+    k = int(np.argmax(np.abs(Z)))
+    if abs(Z[k]) < 1e-9:
+        return "none", 0.0
+    w = float(np.fft.fftfreq(z.size, dt)[k]) * 2.0 * math.pi
+    return ("forward" if w > 0 else "backward"), abs(w) / params.rho
+
+
+def classify(params: OrbitParams, **options) -> Regime:
+    """Classify the steady state of one orbit of eqs 4.40/4.41 (see :class:`Regime` for the fields).
+
+    **Settle criterion** (stated, then verified). The orbit starts from rest at the hole centre. The span
+    skipped is :func:`settle_span`, tau_s = ln(1/settle_tol)/xi (164 tau at xi = 0.07, settle_tol = 1e-5):
+    by then every linear transient of the free and of the in-contact oscillator has decayed below settle_tol
+    of its start. It is then *verified* on the reduced Poincare section (module docstring): the orbit is
+    measured over the next revolution and the points Q_j, every T/3, must repeat to ``period_tol`` (1e-4
+    clearances in z and in z'/w_c, w_c = sqrt(a + b)) with some lag q, the pattern seen twice. If they do
+    not, the orbit is continued: settle span doubled (at least one more revolution), two revolutions measured
+    (lags up to 3); then doubled again with 2 ``max_period`` revolutions measured, within ``max_tau``. An
+    orbit that still does not repeat is non-periodic (period 0) and its measured window is re-run from the
+    same start state at tol/10: ``sensitive`` when the two depart by more than ``SENSITIVE_TOL`` (the
+    chapter-4 notebook's test for chaotic cases, over the measured span).
+
+    **Measured span**: one revolution for a period-1 orbit (more when a longer period or none was found).
+    The hole is the envelope cut by both lips over the measured span (:func:`drillcore.orbit.hole_profile`,
+    ``n_theta`` bins); ``whirl``/``frequency_ratio`` come from the Fourier transform of z over the last whole
+    period (the whole measured span when non-periodic).
+
+    Options: ``radius`` lip radius D/2 [m] (default the thesis drill's 6.5 mm, whose Table 4.1 parameters
+    are OrbitParams' defaults - give your drill's), ``lip_angle`` [rad], ``tol`` (contact steps, default
+    1e-9), ``settle_tol``, ``period_tol``, ``max_period`` [revolutions], ``max_tau``, ``n_theta``,
+    ``sensitivity`` (run the tol/10 test), ``r_limit`` [clearances].
+    """
+    if not isinstance(params, OrbitParams):
+        raise ValueError(f"params must be an OrbitParams, got {type(params).__name__}")
+    o = check_options(**options)
+    return _classify(params, o)
+
+
+def _classify(p: OrbitParams, o: dict) -> Regime:
+    T = p.tau_per_rev
+    third = T / 3.0
+    wc = math.sqrt(p.a + p.b)
+    ts1 = settle_span(p, o["settle_tol"])
+    attempts = [(ts1, 3)]  # one revolution after the settle span: lag 1 (symmetric period 1)
+    ts2 = max(2 * ts1, ts1 + T)
+    if ts2 + 2 * T <= o["max_tau"]:
+        attempts.append((ts2, 6))  # settle doubled, two revolutions: lags up to 3 (asymmetric period 1)
+    ts3 = max(2 * ts2, ts2 + 2 * T)
+    m3 = min(6 * o["max_period"], int(math.floor((o["max_tau"] - ts3) / third)))
+    if m3 >= 12:
+        attempts.append((ts3, m3))  # settle doubled again, up to 2 max_period revolutions
+    orb = orbit.OrbitIntegrator(p, o["tol"], o["r_limit"])
+    for t0, m in attempts:
+        orb.advance(t0)
+        start = (orb.t, orb.z, orb.v, orb.in_contact, orb.bounded)  # the state the window starts from
+        res = orb.advance(t0 + m * third)
+        if not res.bounded:
+            return _unbounded(p, res, t0)
+        q = _repeat_lag(_poincare(res, t0, m, third, wc), m // 2, o["period_tol"])
+        if q:
+            break
+    period = q // math.gcd(q, 3) if q else 0
+    t1 = t0 + m * third
+    sensitive = False
+    if not q and o["sensitivity"]:
+        fine = orbit.OrbitIntegrator(
+            p, o["tol"] / 10.0, o["r_limit"]
+        )  # the measured window again from its start, tol/10
+        fine.t, fine.z, fine.v, fine.in_contact, fine.bounded = start
+        fine.advance(t1)
+        if not fine.bounded:
+            sensitive = True
+        else:
+            t = np.linspace(t0, t1, int((t1 - t0) / 0.05) + 2)
+            sensitive = bool(np.max(np.abs(res.evaluate(t)[0] - fine.result().evaluate(t)[0])) > SENSITIVE_TOL)
+    cf = _window_contact(res, t0, t1, start[3])
+    ts = _samples(p, t0, t1)
+    max_r = float(np.max(np.abs(res.evaluate(ts)[0])))
+    contact = "free" if cf == 0.0 else ("continuous" if cf >= 1.0 else "intermittent")
+    # the Fourier window: the last whole period (3-fold symmetric orbits: one revolution)
+    span = period * T if period else (t1 - t0)
+    tw = _samples(p, t1 - span, t1)
+    whirl, ratio = _whirl(p, res.evaluate(tw)[0], tw[1] - tw[0])
+    hm = orbit.hole_metrics(
+        orbit.hole_profile(res, t0, t1, n_theta=o["n_theta"], radius=o["radius"], lip_angle=o["lip_angle"])
+    )
+    lobes = hm.lobes if hm.lobe_amplitude > ROUND_FACTOR * o["settle_tol"] * p.delta else 0
+    return Regime(
+        contact,
+        int(lobes),
+        float(hm.ron_mz),
+        float(hm.offset),
+        whirl,
+        float(ratio),
+        int(period),
+        sensitive,
+        float(t0),
+        float(t1 - t0),
+        float(cf),
+        max_r,
+        "",
+    )
+
+
+def _unbounded(p: OrbitParams, res, settle: float) -> Regime:
+    """An orbit that left the hole: its whirl from the mean angular speed over the last 10 tau before stop."""
+    t1 = res.tau_stop
+    t = np.linspace(max(0.0, t1 - 10.0), t1, 401)
+    z, v = res.evaluate(t)
+    w = float(np.mean((np.conj(z) * v).imag / np.maximum(np.abs(z) ** 2, 1e-300)))
+    whirl = "none" if abs(w) < 1e-12 else ("forward" if w > 0 else "backward")
+    return Regime(
+        "unbounded",
+        -1,
+        math.nan,
+        math.nan,
+        whirl,
+        abs(w) / p.rho,
+        0,
+        False,
+        float(min(settle, t1)),
+        0.0,
+        math.nan,
+        math.nan,
+        orbit.unbounded_cause(res) or "unbounded",
+    )
