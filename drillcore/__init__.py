@@ -14,10 +14,9 @@ Subjected to Cutting Loads", one module per physical model, in SI units.
     explore   the explorer's views and sliders (notebooks/explore.ipynb)
     numerics  shared numerics: Gauss-Legendre quadrature, the DOP853 table
     params    the Drill, units and validation
-    runs      every notebook's parameters checked once; the thesis run vs your run (build/runs/)
-    plotting  the one style and the one figure-saving path
-    report    results records (build/results/*.json) and thesis checks
-    thesis    the thesis's figure list and stated numbers (package data)
+    repro     the reproduction bookkeeping, above the physics (which never imports it): the thesis's
+              data, every notebook's parameters and run, results records and claims, the figure
+              style and save path, the catalogue, chapters 4 and 7's bookkeeping
 """
 
 from importlib import import_module
@@ -40,10 +39,7 @@ _SUBMODULES = (
     "explore",
     "numerics",
     "params",
-    "plotting",
-    "report",
-    "runs",
-    "thesis",
+    "repro",
 )
 __all__ = ["Drill", "THESIS_DRILL", *_SUBMODULES]
 

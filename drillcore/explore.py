@@ -24,9 +24,10 @@ from dataclasses import dataclass
 import matplotlib.pyplot as plt
 import numpy as np
 
-from . import orbit, plotting, regimes, static
+from . import orbit, regimes, static
 from .orbit import OrbitParams
 from .params import MM, Drill
+from .repro import plotting
 
 __all__ = [
     "DrillView",

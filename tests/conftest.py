@@ -16,7 +16,7 @@ from pathlib import Path
 
 import pytest
 
-from drillcore import report, runs
+from drillcore.repro import report, runs
 
 
 def pytest_sessionstart(session):
@@ -169,7 +169,7 @@ def thesis_checks():
 
 def chapter_ids(*prefixes):
     """The numbers.tsv ids whose section starts with one of ``prefixes`` ('2.', '4.')."""
-    from drillcore import thesis
+    from drillcore.repro import thesis
 
     return {k for k, row in thesis.numbers().items() if row["section"].startswith(prefixes)}
 

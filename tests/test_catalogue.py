@@ -16,7 +16,7 @@ from pathlib import Path
 
 import pytest
 
-from drillcore import catalogue, report, thesis
+from drillcore.repro import catalogue, report, thesis
 
 ROOT = Path(__file__).resolve().parent.parent
 REQUIRE = bool(os.environ.get("DRILLCORE_REQUIRE_RESULTS"))

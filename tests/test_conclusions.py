@@ -1,4 +1,4 @@
-"""Chapter 7's bookkeeping (drillcore.conclusions): records read, parameters compared with the thesis's, each
+"""Chapter 7's bookkeeping (drillcore.repro.conclusions): records read, parameters compared with the thesis's, each
 conclusion's evidence and verdict, and the scorecard, on synthetic records (no notebook run needed)."""
 
 import dataclasses
@@ -6,7 +6,7 @@ import json
 
 import pytest
 
-from drillcore import catalogue, conclusions, runs
+from drillcore.repro import catalogue, conclusions, runs
 
 
 def chapter2_record(**parameters):

@@ -16,7 +16,7 @@ import pytest
 from conftest import CHROMIUM
 from conftest import CHROMIUM_FLAGS as _FLAGS
 
-from drillcore import catalogue, report
+from drillcore.repro import catalogue, report
 
 CHROMIUM_FLAGS = ["--headless", *_FLAGS]
 

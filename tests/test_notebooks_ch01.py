@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from drillcore import runs
+from drillcore.repro import runs
 
 STEM = "ch01_introduction"
 

@@ -5,8 +5,9 @@ import math
 import numpy as np
 import pytest
 
-from drillcore import Drill, modal, runs, twisted
+from drillcore import Drill, modal, twisted
 from drillcore.params import MM
+from drillcore.repro import runs
 
 STEM = "ch03_modal"
 FIGURES = {

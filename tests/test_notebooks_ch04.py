@@ -5,10 +5,11 @@ import math
 import pytest
 from conftest import OWN_DRILL, chapter_ids
 
-from drillcore import orbit, runs, torsion
+from drillcore import orbit, torsion
 from drillcore.orbit import OrbitParams
 from drillcore.params import Drill
-from drillcore.report import Claim
+from drillcore.repro import runs
+from drillcore.repro.report import Claim
 
 STEM = "ch04_orbit"
 # Thesis numbers our computation does not reproduce, each explained in discrepancies/ch04.md
@@ -72,7 +73,7 @@ def test_hole_metrics_of_every_case_recorded(results):
 
 def test_claims_verdicts(results):
     """The verdicts the discrepancy log states (lips perpendicular to the force, Table 4.1 values), recorded as
-    Claim objects (drillcore.report.Claim.to_record) under their keys."""
+    Claim objects (drillcore.repro.report.Claim.to_record) under their keys."""
     claims = results(STEM)["claims"]
     expected = {
         "4.6.4-lobes-grow-with-force": True,

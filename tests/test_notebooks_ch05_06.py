@@ -7,7 +7,8 @@ import pytest
 from conftest import OWN_DRILL as DRILL10  # the 10 mm drill of issue 10
 from conftest import chapter_ids
 
-from drillcore import THESIS_DRILL, Drill, orbit, runs, torsion
+from drillcore import THESIS_DRILL, Drill, orbit, torsion
+from drillcore.repro import runs
 
 CH5 = "ch05_torsion_tests"
 CH6 = "ch06_torsional_vibration"
@@ -198,7 +199,7 @@ def test_ch06_rejects_a_bad_stiffness_model():
 )
 def test_ch06_rejects_bad_parameters_by_name(change, message):
     """The notebook's runs.start applies exactly these checks (a kernel run of one is in test_own_drill.py)."""
-    from drillcore import runs
+    from drillcore.repro import runs
 
     with pytest.raises(ValueError) as e:
         runs.check_parameters(CH6, change)

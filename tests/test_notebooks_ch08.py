@@ -6,9 +6,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from drillcore import Drill, modal, runs, torsion
+from drillcore import Drill, modal, torsion
 from drillcore import twisted as tw
 from drillcore.params import MM
+from drillcore.repro import runs
 
 ROOT = Path(__file__).resolve().parent.parent
 STEM = "ch08_two_plane"

@@ -6,7 +6,8 @@ from pathlib import Path
 import papermill as pm
 import pytest
 
-from drillcore import regimes, runs
+from drillcore import regimes
+from drillcore.repro import runs
 
 ROOT = Path(__file__).resolve().parent.parent
 STEM = "ch09_regime_maps"

@@ -6,7 +6,8 @@ from pathlib import Path
 import papermill as pm
 import pytest
 
-from drillcore import fluted, runs, torsion
+from drillcore import fluted, torsion
+from drillcore.repro import runs
 
 ROOT = Path(__file__).resolve().parent.parent
 STEM = "ch10_fluted_section"

@@ -1,4 +1,4 @@
-"""The chapter-4 reproduction helpers (drillcore.orbit.chapter4, chapter4_claims, chapter4_figures) on small
+"""The chapter-4 reproduction helpers (drillcore.repro.ch04_cases, ch04_claims, ch04_figures) on small
 synthetic inputs: the claims as Claim objects, the run cache and its convergence check, the tables, the
 parameter choices and the figures."""
 
@@ -9,12 +9,13 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
-from drillcore import orbit, thesis
-from drillcore.orbit import OrbitParams, chapter4_claims
-from drillcore.orbit import chapter4 as ch4
-from drillcore.orbit import chapter4_figures as ch4f
+from drillcore import orbit
+from drillcore.orbit import OrbitParams
 from drillcore.params import Drill
-from drillcore.report import Claim
+from drillcore.repro import ch04_cases as ch4
+from drillcore.repro import ch04_claims, thesis
+from drillcore.repro import ch04_figures as ch4f
+from drillcore.repro.report import Claim
 
 R13 = orbit.THESIS_LIP_RADIUS
 
@@ -57,7 +58,7 @@ def _claims(rows_f=None, rows_lam=None, rows_comb=None, rows_n=None):
     rows_lam = rows_lam or [_row(a3_um=a) for a in (1, 2, 3, 4, 5)]
     rows_comb = rows_comb or [_row(ron_lsc_um=r) for r in (1, 2, 3)]
     rows_n = rows_n or _speed_rows()
-    return {c.key: c for c in chapter4_claims.claims(rows_f, rows_lam, rows_comb, rows_n)}
+    return {c.key: c for c in ch04_claims.claims(rows_f, rows_lam, rows_comb, rows_n)}
 
 
 def test_claims_are_claim_objects_with_evidence():
@@ -111,7 +112,7 @@ def test_a_case_that_left_the_hole_fails_its_claims():
     assert not _claims(rows_f=rows_f)["4.6.4-lobes-grow-with-force"].holds
     rows_n = _speed_rows()
     rows_n[-1] = {"rpm": 25000.0, "note": "less than one revolution"}
-    assert "25000 rpm: less than one revolution" in chapter4_claims.high_speed_text(rows_n)
+    assert "25000 rpm: less than one revolution" in ch04_claims.high_speed_text(rows_n)
 
 
 # --- parameters ---------------------------------------------------------------------------------------

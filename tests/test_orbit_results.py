@@ -60,7 +60,7 @@ def test_model_frequencies_result():
     with pytest.raises(dataclasses.FrozenInstanceError):
         mf.free_tau = 1.0
     r = mf.to_record()
-    assert r["free_Hz"] == mf.free_hz == pytest.approx(mf.free_rad_s / (2 * math.pi), rel=1e-15)
+    assert r["free_Hz"] == mf.free_Hz == pytest.approx(mf.free_rad_s / (2 * math.pi), rel=1e-15)
     assert r["resonance_rpm"] == dict(zip(("rho", "4rho", "2rho"), mf.resonance_rpm))
     assert mf.resonance_rpm[1] == pytest.approx(mf.resonance_rpm[0] / 4, rel=1e-15)
     assert mf.table().splitlines()[1].split()[0] == "rho"
@@ -170,19 +170,3 @@ def test_nice_magnification_and_line_width():
     p = OrbitParams()
     assert orbit.results.line_width(p, 0.0, 10 * p.tau_per_rev) == 0.5
     assert orbit.results.line_width(p, 0.0, 40 * p.tau_per_rev) == 0.15
-
-
-def test_package_has_no_bookkeeping_imports():
-    """The physics package never imports the reproduction bookkeeping (only chapter4*.py do)."""
-    import ast
-    from pathlib import Path
-
-    for path in Path(orbit.__file__).parent.glob("*.py"):
-        if path.stem.startswith("chapter4"):
-            continue
-        tree = ast.parse(path.read_text(encoding="utf-8"))
-        names = [a.name for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) for a in n.names]
-        mods = [n.module or "" for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)]
-        for bad in ("report", "runs", "thesis", "plotting", "catalogue"):
-            assert bad not in names and not any(m.endswith(bad) for m in mods), (path.name, bad)
-    assert set(orbit.__all__) <= set(dir(orbit))

@@ -13,7 +13,7 @@ import ast
 import pytest
 from conftest import OWN_DRILL, ROOT, thesis_outputs
 
-from drillcore import runs
+from drillcore.repro import runs
 
 
 @pytest.mark.notebook

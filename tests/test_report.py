@@ -1,8 +1,8 @@
-"""drillcore.report: claims and records."""
+"""drillcore.repro.report: claims and records."""
 
 from types import SimpleNamespace
 
-from drillcore.report import Claim, Record
+from drillcore.repro.report import Claim, Record
 
 
 def test_a_claim_is_its_text_evidence_and_verdict():

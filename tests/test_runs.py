@@ -1,12 +1,13 @@
-"""drillcore.runs: the parameter check (errors in the units typed), thesis run vs your run, status.json."""
+"""drillcore.repro.runs: the parameter check (errors in the units typed), thesis run vs your run, status.json."""
 
 import json
 import math
 
 import pytest
 
-from drillcore import Drill, plotting, report, runs
+from drillcore import Drill
 from drillcore.params import section_inertias
+from drillcore.repro import plotting, report, runs
 
 STEM = "ch02_static_bending"
 

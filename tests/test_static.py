@@ -5,9 +5,10 @@ import math
 import numpy as np
 import pytest
 
-from drillcore import Drill, static, thesis
+from drillcore import Drill, static
 from drillcore.numerics import gauss_legendre
 from drillcore.params import MM
+from drillcore.repro import thesis
 
 D = Drill()
 

@@ -6,8 +6,9 @@ import math
 import numpy as np
 import pytest
 
-from drillcore import Drill, thesis, torsion
+from drillcore import Drill, torsion
 from drillcore.params import MM, STEEL_DENSITY, rpm_to_rad_s
+from drillcore.repro import thesis
 from drillcore.torsion.integrators import hermite_extreme
 
 # --- chapter 5 -------------------------------------------------------------------------------

@@ -15,7 +15,7 @@ M_STRIP = THESIS.mass_per_length()
 BETA_L = np.array([1.87510407, 4.69409113, 7.85475744, 10.99554073])  # uniform clamped-free roots
 
 
-def uniform_hz(drill, I, m, n):
+def uniform_Hz(drill, I, m, n):
     """Uniform clamped-free cantilever frequencies [Hz]: (beta_n L)^2 sqrt(E I / (m L^4)) / (2 pi)."""
     return modal.cantilever_beta_L(n) ** 2 * np.sqrt(drill.E * I / (m * drill.length**4)) / (2 * np.pi)
 
@@ -233,19 +233,19 @@ def test_fe_static_solution_converges_to_the_quadrature():
 @pytest.mark.parametrize("method, rtol", [("fe", 5e-6), ("ritz", 1e-10)])
 def test_untwisted_frequencies_are_both_uniform_planes(method, rtol):
     d = THESIS.replace(pitch=math.inf)
-    want = np.sort(np.r_[uniform_hz(d, d.Izz, M_STRIP, 4), uniform_hz(d, d.Iyy, M_STRIP, 4)])[:5]
+    want = np.sort(np.r_[uniform_Hz(d, d.Izz, M_STRIP, 4), uniform_Hz(d, d.Iyy, M_STRIP, 4)])[:5]
     got = tw.natural_frequencies(d, M_STRIP, 5, method=method)
     assert np.allclose(got, want, rtol=rtol)
     assert np.all(got >= want * (1 - 1e-12))  # Rayleigh-Ritz bounds from above
     one = tw.natural_frequencies(d, M_STRIP, 3, coupling=False)
-    assert np.allclose(one, uniform_hz(d, d.Izz, M_STRIP, 3), rtol=1e-6)
+    assert np.allclose(one, uniform_Hz(d, d.Izz, M_STRIP, 3), rtol=1e-6)
 
 
 def test_square_section_frequencies_are_pitch_independent_and_double():
     I = 50e-12
     for pitch in (0.03, 0.056, -0.1):
         d = THESIS.replace(Izz=I, Iyy=I, pitch=pitch)
-        want = np.repeat(uniform_hz(d, I, M_STRIP, 2), 2)
+        want = np.repeat(uniform_Hz(d, I, M_STRIP, 2), 2)
         assert np.allclose(tw.natural_frequencies(d, M_STRIP, 4), want, rtol=1e-6)
         assert np.allclose(tw.natural_frequencies(d, M_STRIP, 4, method="ritz"), want, rtol=1e-10)
 
@@ -267,10 +267,10 @@ def test_shooting_route_matches_fe_single_plane():
 
 def test_shooting_isotropic_and_untwisted_limits():
     d = THESIS.replace(Izz=50e-12, Iyy=50e-12)
-    want = np.repeat(uniform_hz(d, 50e-12, M_STRIP, 1), 2)
+    want = np.repeat(uniform_Hz(d, 50e-12, M_STRIP, 1), 2)
     assert np.allclose(tw.natural_frequencies(d, M_STRIP, 2, method="shooting"), want, rtol=1e-9)
     u = THESIS.replace(pitch=math.inf)
-    want = np.sort(np.r_[uniform_hz(u, u.Izz, M_STRIP, 2), uniform_hz(u, u.Iyy, M_STRIP, 1)])
+    want = np.sort(np.r_[uniform_Hz(u, u.Izz, M_STRIP, 2), uniform_Hz(u, u.Iyy, M_STRIP, 1)])
     assert np.allclose(tw.natural_frequencies(u, M_STRIP, 3, method="shooting"), want, rtol=1e-9)
 
 
@@ -310,7 +310,7 @@ def test_coupled_frequencies_do_not_depend_on_phase_but_single_plane_ones_do():
 
 def test_two_plane_fundamental_lies_between_the_uniform_weak_and_strong_strips():
     f1 = tw.natural_frequencies(THESIS, M_STRIP, 1)[0]
-    lo, hi = uniform_hz(THESIS, THESIS.Izz, M_STRIP, 1)[0], uniform_hz(THESIS, THESIS.Iyy, M_STRIP, 1)[0]
+    lo, hi = uniform_Hz(THESIS, THESIS.Izz, M_STRIP, 1)[0], uniform_Hz(THESIS, THESIS.Iyy, M_STRIP, 1)[0]
     assert lo < f1 < hi
     assert f1 < tw.natural_frequencies(THESIS, M_STRIP, 1, coupling=False)[0]
 
@@ -383,7 +383,7 @@ def test_characteristic_curve_switch():
         (lambda: tw.natural_frequencies(THESIS, M_STRIP, 2, n_elements=0), "n_elements"),
         (lambda: tw.natural_frequencies(THESIS, M_STRIP, 2, method="sweep"), "method"),
         (lambda: tw.natural_frequencies(THESIS, M_STRIP, 2, coupling=False, method="ritz"), "coupling"),
-        (lambda: tw.tip_receptance(THESIS, M_STRIP, [-1.0]), "frequencies_hz"),
+        (lambda: tw.tip_receptance(THESIS, M_STRIP, [-1.0]), "frequencies_Hz"),
         (lambda: tw.tip_receptance(THESIS, M_STRIP, [1.0], loss_factor=-0.1), "loss_factor"),
         (lambda: tw.lateral_stiffness(THESIS, definition="mean"), "definition"),
         (lambda: tw.tip_displacement_vs_phase(THESIS, [0.0, np.nan]), "phases"),

@@ -226,8 +226,8 @@ def test_phase_ranges_and_receptance(ax, check):
         "single_plane_f1_range_over_phase_Hz",
     }
     h = tw.receptance(D, M, 0.0, check.f_chapter3[1], n=40)
-    assert h.frequencies_hz[-1] == 3000.0 and h.two.shape == (40, 2)
-    assert tw.receptance(D, M, 0.0, 3000.0, n=3).frequencies_hz[-1] == 3750.0
+    assert h.frequencies_Hz[-1] == 3000.0 and h.two.shape == (40, 2)
+    assert tw.receptance(D, M, 0.0, 3000.0, n=3).frequencies_Hz[-1] == 3750.0
     h.plot(ax, check.f_ritz, check.f_chapter3)
     assert str(h).startswith("static limits [m/N]: two-plane ")
 

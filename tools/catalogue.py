@@ -5,7 +5,7 @@
     python tools/catalogue.py --strict   the same, and exit 1 if any expected figure is missing
     python tools/catalogue.py --list     print the whole catalogue (tab-separated) to stdout
 
-The catalogue itself is `drillcore.catalogue` (thesis figure list + external-figure reasons +
+The catalogue itself is `drillcore.repro.catalogue` (thesis figure list + external-figure reasons +
 registered beyond-the-thesis figures; the notebook of each figure from the run manifest or the
 notebook file names), so it fills itself as chapter notebooks land.
 """
@@ -16,8 +16,8 @@ import csv
 import io
 import sys
 
-from drillcore import catalogue
-from drillcore.report import figures_dir
+from drillcore.repro import catalogue
+from drillcore.repro.report import figures_dir
 
 COLUMNS = (
     "figure",

@@ -199,7 +199,7 @@ def chapters_index(stems: list[str]) -> str:
 
 def assemble(rev: str | None) -> dict:
     """Write build/docs/src (and the gallery's images under build/docs/src/_extra); returns counts."""
-    from drillcore.report import figures_dir
+    from drillcore.repro.report import figures_dir
 
     seen: set[Path] = set()
     for p in sorted(DOCS.rglob("*")):

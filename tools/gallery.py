@@ -26,8 +26,8 @@ import sys
 import unicodedata
 from pathlib import Path
 
-from drillcore import catalogue
-from drillcore.report import figures_dir, project_root, results_dir
+from drillcore.repro import catalogue
+from drillcore.repro.report import figures_dir, project_root, results_dir
 
 KIND_LABEL = {
     "computed": "computed",

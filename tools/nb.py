@@ -12,7 +12,7 @@
 (build/staging/figures, build/staging/results) that replaces figures/ and build/results/ only when
 every notebook succeeded. A failed notebook leaves the previous thesis outputs as they were (the
 failed run's stay in build/staging/ to look at). Runs at your own parameters never come here: they
-go to build/runs/<run_name>/ (drillcore.runs).
+go to build/runs/<run_name>/ (drillcore.repro.runs).
 
 The text twins are jupytext "percent" scripts, read with jupytext and paired with the notebooks by
 notebooks/jupytext.toml: ``# %%`` starts a code cell (``# %% tags=["parameters"]`` the papermill
@@ -158,8 +158,8 @@ STAGING = ROOT / "build" / "staging"
 
 
 def _record_written(stem: str, log: Path) -> list[str]:
-    """Add the figures ``stem`` wrote (drillcore.plotting.save logs each to $DRILLCORE_FIGURE_LOG) to
-    the staged figures/manifest.json, which drillcore.catalogue reads."""
+    """Add the figures ``stem`` wrote (drillcore.repro.plotting.save logs each to $DRILLCORE_FIGURE_LOG) to
+    the staged figures/manifest.json, which drillcore.repro.catalogue reads."""
     wrote = sorted(set(log.read_text(encoding="utf-8").split())) if log.is_file() else []
     path = STAGING / "figures" / "manifest.json"
     data = json.loads(path.read_text(encoding="utf-8")) if path.is_file() else {}
@@ -169,7 +169,7 @@ def _record_written(stem: str, log: Path) -> list[str]:
 
 
 def _write_manifest(path: Path, data: dict):
-    from drillcore.runs import write_json_atomic
+    from drillcore.repro.runs import write_json_atomic
 
     # every chapter notebook (the catalogue expects each), and any other notebook only if it wrote figures
     keep = {k: v for k, v in data.items() if (SRC_DIR / f"{k}.py").is_file() and (k.startswith("ch") or v)}
@@ -183,7 +183,7 @@ def _swap_in(todo: list[str], everything: bool):
     notebooks replaces those notebooks' figures and records and keeps the others'."""
     import shutil
 
-    from drillcore import runs
+    from drillcore.repro import runs
 
     figs, res = runs.thesis_figures_dir(), runs.thesis_results_dir()
     new_figs, new_res = STAGING / "figures", STAGING / "results"
@@ -250,7 +250,7 @@ def cmd_run(names, inplace=False, jobs=None):
     (STAGING / "results").mkdir(parents=True)
     if set(LAST) & set(todo):
         # ch07 reads the other records: from the staged ones of this run, else the thesis run's present ones
-        from drillcore import runs
+        from drillcore.repro import runs
 
         for p in sorted(runs.thesis_results_dir().glob("*.json")):
             if p.stem not in todo:

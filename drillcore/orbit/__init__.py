@@ -33,9 +33,9 @@ The package, by concern:
 * :mod:`~drillcore.orbit.hole` - the lip locus and the hole profile it cuts (section 4.6);
 * :mod:`~drillcore.orbit.metrics` - hole metrics (lobes, out-of-roundness, offset) and the orbit's shape.
 
-:mod:`drillcore.orbit.chapter4` and :mod:`drillcore.orbit.chapter4_figures` hold the chapter-4 notebook's
-cases, run cache, tables, claim verdicts and figures (reproduction bookkeeping: they import
-:mod:`drillcore.report` and :mod:`drillcore.plotting`, so this package does not import them).
+:mod:`drillcore.repro.ch04_cases`, :mod:`~drillcore.repro.ch04_claims` and :mod:`~drillcore.repro.ch04_figures`
+hold the chapter-4 notebook's cases, run cache, tables, claim verdicts and figures: reproduction bookkeeping,
+above this package, which never imports them.
 """
 
 from .hole import HoleProfile, LipLocus, hole_profile, lip_locus, lip_radius, minimum_zone, revolutions

@@ -307,7 +307,7 @@ class ModelFrequencies:
 
     free_tau: float
     free_rad_s: float
-    free_hz: float
+    free_Hz: float
     contact_tau: float
     contact_rad_s: float
     resonance_rpm: tuple[float, float, float]  #: (rho, 4 rho, 2 rho)
@@ -319,7 +319,7 @@ class ModelFrequencies:
         return {
             "free_tau": self.free_tau,
             "free_rad_s": self.free_rad_s,
-            "free_Hz": self.free_hz,
+            "free_Hz": self.free_Hz,
             "contact_tau": self.contact_tau,
             "contact_rad_s": self.contact_rad_s,
             "resonance_rpm": dict(zip(FORCING_COMPONENTS, self.resonance_rpm)),
@@ -342,7 +342,7 @@ def model_frequencies(params: OrbitParams) -> ModelFrequencies:
     return ModelFrequencies(
         free_tau=wf,
         free_rad_s=wf * params.omega_n,
-        free_hz=wf * params.omega_n / (2 * math.pi),
+        free_Hz=wf * params.omega_n / (2 * math.pi),
         contact_tau=wc,
         contact_rad_s=wc * params.omega_n,
         resonance_rpm=(wf * per_rpm, wf * per_rpm / 4.0, wf * per_rpm / 2.0),

@@ -201,13 +201,13 @@ def phase_ranges(drill: Drill, mass_per_length: float, f1_two: float, n=72) -> P
 class Receptance:
     """Tip receptance [m/N] of both models against forcing frequency [Hz], shape (frequencies, 2)."""
 
-    frequencies_hz: np.ndarray
+    frequencies_Hz: np.ndarray
     two: np.ndarray
     single: np.ndarray
 
     def plot(self, ax, peaks_two, peaks_single) -> None:
         """|receptance| [mm/N] on a log scale, the natural frequencies as thin lines."""
-        f = self.frequencies_hz
+        f = self.frequencies_Hz
         ax.semilogy(f, np.abs(self.single[:, 0]) / MM, "--", color="tab:blue", label="single-plane, along")
         ax.semilogy(f, np.abs(self.two[:, 0]) / MM, color="tab:red", label="two-plane, along")
         ax.semilogy(f, np.abs(self.two[:, 1]) / MM, ":", color="tab:red", label="two-plane, across")
@@ -222,7 +222,7 @@ class Receptance:
     def __str__(self) -> str:
         return (
             f"static limits [m/N]: two-plane {self.two[0, 0]:.5e}, single-plane {self.single[0, 0]:.5e} "
-            f"(at {self.frequencies_hz[0]:.0f} Hz)"
+            f"(at {self.frequencies_Hz[0]:.0f} Hz)"
         )
 
 

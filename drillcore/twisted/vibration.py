@@ -173,7 +173,7 @@ def mode_shapes(drill: Drill, mass_per_length, n_modes=4, phase=0.0, coupling=Tr
 def tip_receptance(
     drill: Drill,
     mass_per_length,
-    frequencies_hz,
+    frequencies_Hz,
     phase=0.0,
     load_angle=0.0,
     coupling=True,
@@ -193,9 +193,9 @@ def tip_receptance(
     load_angle = require_finite("load_angle", load_angle)
     coupling = require_bool("coupling", coupling)
     eta = require_nonnegative("loss_factor", loss_factor)
-    f = np.asarray(frequencies_hz, dtype=float).ravel()
+    f = np.asarray(frequencies_Hz, dtype=float).ravel()
     if not np.all(np.isfinite(f) & (f >= 0)):
-        raise ValueError("frequencies_hz must be finite and >= 0")
+        raise ValueError("frequencies_Hz must be finite and >= 0")
     planes = 2 if coupling else 1
     K, M, _ = fe_matrices(drill, phase - load_angle, coupling, n_elements, planes)
     per = 2 * planes

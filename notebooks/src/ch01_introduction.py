@@ -30,15 +30,16 @@ azim_deg = -64.0  # 3-D view: azimuth
 n_stations = 241  # stations along the length for the 3-D surface
 
 # %%
-from drillcore import runs
+from drillcore.repro import runs
 
 run = runs.start("ch01_introduction", globals())  # checks every parameter above; prints where this run writes
 
 # %%
 import math
 
-from drillcore import plotting, report, schematics
+from drillcore import schematics
 from drillcore.params import MM, section_inertias
+from drillcore.repro import plotting, report
 
 plotting.use_style()
 
@@ -93,10 +94,10 @@ plotting.save(fig)
 # ## Figure 1.1 — Schematic diagram of a Bench Press and Radial Arm Drilling Machine
 # External: drawings of two commercial drilling machines taken from reference [1]. No chapter models the
 # machine (the spindle and the workpiece enter only as the clamped shank and the hole wall), so there is
-# nothing to compute; the catalogue records it with that reason (`drillcore/data/external_figures.tsv`).
+# nothing to compute; the catalogue records it with that reason (`drillcore/repro/data/external_figures.tsv`).
 
 # %%
-from drillcore import catalogue
+from drillcore.repro import catalogue
 
 e = catalogue.by_number()["1.1"]
 print(f"figure {e.number} ({e.kind}): {e.caption}\n  reason: {e.reason}\n  instead: {e.instead}")

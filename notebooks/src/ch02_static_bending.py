@@ -34,7 +34,7 @@ Iyy_m4 = None  # strong principal second moment; None: 357e-12 (thesis) at 13 x 
 force_N = 1.0  # tip load (positive: downward)
 
 # %%
-from drillcore import runs
+from drillcore.repro import runs
 
 run = runs.start("ch02_static_bending", globals())  # checks every parameter above; prints where this run writes
 
@@ -43,8 +43,9 @@ import math
 
 import numpy as np
 
-from drillcore import plotting, report, schematics, section, static, static_studies, thesis
+from drillcore import schematics, section, static, static_studies
 from drillcore.params import MM, section_inertias, to_deg
+from drillcore.repro import plotting, report, thesis
 
 plotting.use_style()
 drill = run.drill()

@@ -55,7 +55,7 @@ sweep_max_Hz = 3000.0  # upper end of the sweep; 0 means automatic (1.25 x the e
 sweep_points = 1201  # forcing frequencies from 0 to sweep_max_Hz
 
 # %%
-from drillcore import runs
+from drillcore.repro import runs
 
 run = runs.start("ch03_modal", globals())  # checks every parameter above; prints where this run writes
 
@@ -64,8 +64,9 @@ import math
 
 import numpy as np
 
-from drillcore import modal, plotting, report, thesis, twisted
+from drillcore import modal, twisted
 from drillcore.params import MM, section_inertias
+from drillcore.repro import plotting, report, thesis
 
 plotting.use_style()
 np.set_printoptions(precision=5)

@@ -75,7 +75,7 @@ density_kg_m3 = 7850.0
 kt_Nm_per_rad = None  # torsional stiffness K_t; None: measured (chapter 5: 5.6992 N m/deg at 13 mm), else the D^n fit
 
 # %%
-from drillcore import runs
+from drillcore.repro import runs
 
 run = runs.start("ch04_orbit", globals())  # checks every parameter above; prints where this run writes
 
@@ -85,11 +85,12 @@ import math
 import matplotlib
 import numpy as np
 
-from drillcore import orbit, plotting, report, torsion
-from drillcore.orbit import OrbitParams, chapter4_claims
-from drillcore.orbit import chapter4 as ch4
-from drillcore.orbit import chapter4_figures as ch4f
+from drillcore import orbit, torsion
+from drillcore.orbit import OrbitParams
 from drillcore.params import MM, section_inertias
+from drillcore.repro import ch04_cases as ch4
+from drillcore.repro import ch04_claims, plotting, report
+from drillcore.repro import ch04_figures as ch4f
 
 plotting.use_style()
 matplotlib.rcParams["figure.max_open_warning"] = 0  # ~100 figures stay open for the inline display
@@ -221,7 +222,7 @@ for p in (cs.speed[100.0], cs.speed[14000.0]) if figures_mode else (base,):
 
 # %% [markdown]
 # ## Plotting helpers
-# One helper per figure kind (`drillcore.orbit.chapter4_figures`, around the results' own `plot_trajectory` and
+# One helper per figure kind (`drillcore.repro.ch04_figures`, around the results' own `plot_trajectory` and
 # `plot_lip_locus`; the physics is in `drillcore.orbit`). Trajectories are in clearances (x = X/δ) with the wall
 # r = 1 drawn; loci in mm, magnified radial deviation.
 
@@ -235,7 +236,7 @@ opts = ch4f.FigureOptions(radius=R_lip, lip_angle=lip_angle, true_scale=true_sca
 # (and the minimum zone for the last revolution), the least-squares centre offset, and the share of the
 # harmonic power above n = 5 ("polygonality", sharp corners). Tables give the last revolution and the spread
 # over the revolutions after the first (shape changing with depth). (`CaseRunner.summary` and `.table` in
-# `drillcore.orbit.chapter4`.)
+# `drillcore.repro.ch04_cases`.)
 
 # %% [markdown]
 # ## One orbit (`cases = "single"`)
@@ -346,8 +347,8 @@ if figures_mode:  # cases = "single": the one orbit above instead
 
 # %%
 if figures_mode:  # cases = "single": the one orbit above instead
-    rec.claims(chapter4_claims.claims(rows_F, rows_lam, rows_comb, rows_N))  # printed; recorded at the thesis's values
-    print(chapter4_claims.high_speed_text(rows_N))
+    rec.claims(ch04_claims.claims(rows_F, rows_lam, rows_comb, rows_N))  # printed; recorded at the thesis's values
+    print(ch04_claims.high_speed_text(rows_N))
     rec.set(
         "cases",
         {

@@ -45,15 +45,16 @@ nu = 0.3  # Poisson's ratio of tool steel (shear modulus G: E / 2(1 + nu))
 confidence = 0.95  # confidence level of the K_t ~ D^n exponent
 
 # %%
-from drillcore import runs
+from drillcore.repro import runs
 
 run = runs.start("ch05_torsion_tests", globals())  # checks every parameter above; prints where this run writes
 
 # %%
 import re
 
-from drillcore import plotting, report, thesis, torsion
+from drillcore import torsion
 from drillcore.params import GPA, MM
+from drillcore.repro import plotting, report, thesis
 
 plotting.use_style()
 

@@ -71,7 +71,7 @@ coupled_cases = [[200.0, 0.3, 1.5], [200.0, 0.2, 2.0], [200.0, 0.2, 3.0]]  # [rp
 n_out = 4001  # output samples per time plot
 
 # %%
-from drillcore import runs
+from drillcore.repro import runs
 
 run = runs.start("ch06_torsional_vibration", globals())  # checks every parameter above; prints where this run writes
 
@@ -80,8 +80,9 @@ import math
 
 import numpy as np
 
-from drillcore import plotting, report, thesis, torsion
+from drillcore import torsion
 from drillcore.params import MM, rpm_to_rad_s, section_inertias
+from drillcore.repro import plotting, report, thesis
 
 plotting.use_style()
 

@@ -14,7 +14,7 @@
 # and carries on.
 #
 # The bookkeeping (reading the records, comparing their parameters with the thesis's, each conclusion's evidence
-# and verdict, the scorecard) is `drillcore.conclusions`, unit-tested in `tests/test_conclusions.py`.
+# and verdict, the scorecard) is `drillcore.repro.conclusions`, unit-tested in `tests/test_conclusions.py`.
 #
 # The cells that read other notebooks' results are tagged `nbval-ignore-output`: their numbers are checked
 # where they are computed (each chapter's own notebook, nbval and tests), and `tests/test_catalogue.py` checks
@@ -33,12 +33,12 @@ results_path = ""  # folder of the results records (empty: the thesis run's buil
 figures_path = ""  # folder of the figures (empty: the thesis run's figures/, or your run's)
 
 # %%
-from drillcore import runs
+from drillcore.repro import runs
 
 run = runs.start("ch07_conclusions", globals())  # checks every parameter above; prints where this run writes
 
 # %%
-from drillcore import conclusions, report
+from drillcore.repro import conclusions, report
 
 resdir, figdir = conclusions.result_dirs(run_name, results_path, figures_path)
 rec = report.Record(run.stem, run=run)

@@ -60,16 +60,17 @@ orbit_lambda = 1.0  # amplitude modulation factor
 orbit_revs = 6.0  # revolutions simulated
 
 # %%
-from drillcore import runs
+from drillcore.repro import runs
 
 run = runs.start("ch08_two_plane", globals())  # checks every parameter above; prints where this run writes
 
 # %%
 import numpy as np
 
-from drillcore import Drill, orbit, plotting, report, thesis, torsion
+from drillcore import Drill, orbit, torsion
 from drillcore import twisted as tw
 from drillcore.params import MM, section_inertias
+from drillcore.repro import plotting, report, thesis
 
 plotting.use_style()
 np.set_printoptions(precision=5)

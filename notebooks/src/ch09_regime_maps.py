@@ -27,14 +27,15 @@ use_maps = True  # use the full-resolution maps of `make maps` (build/maps/) whe
 workers = 1  # process-pool workers; 1: in this process (make figures runs two notebooks at once); 0: every core
 
 # %%
-from drillcore import runs
+from drillcore.repro import runs
 
 run = runs.start("ch09_regime_maps", globals())  # checks every parameter above; prints where this run writes
 
 # %%
 import time
 
-from drillcore import plotting, regimes, report
+from drillcore import regimes
+from drillcore.repro import plotting, report
 
 plotting.use_style()
 rec = report.Record(run.stem, run=run)

@@ -50,7 +50,7 @@ orbit_lambda = 1.0  # amplitude modulation factor
 orbit_revs = 2.0  # revolutions simulated; the hole is the last full one
 
 # %%
-from drillcore import runs
+from drillcore.repro import runs
 
 run = runs.start("ch10_fluted_section", globals())  # checks every parameter above; prints where this run writes
 
@@ -59,8 +59,9 @@ import math
 
 import numpy as np
 
-from drillcore import fluted, plotting, report, thesis, torsion
+from drillcore import fluted, torsion
 from drillcore.params import MM, THESIS_DRILL
+from drillcore.repro import plotting, report, thesis
 
 plotting.use_style()
 rec = report.Record(run.stem, run=run)

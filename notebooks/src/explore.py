@@ -31,7 +31,7 @@ lam = 1.0  # force modulation lambda
 delta_mm = 0.04  # radial clearance
 
 # %%
-from drillcore import runs
+from drillcore.repro import runs
 
 p = runs.parameters("explore", globals())  # checks every parameter above (the explorer writes nothing)
 
@@ -40,8 +40,9 @@ import math
 
 import matplotlib.pyplot as plt
 
-from drillcore import Drill, explore, report
+from drillcore import Drill, explore
 from drillcore.orbit import OrbitParams
+from drillcore.repro import report
 
 drill = Drill.from_thesis_units(
     **{k: p[k] for k in ("length_mm", "pitch_mm", "diameter_mm", "web_mm", "E_GPa", "Izz_m4", "Iyy_m4")}

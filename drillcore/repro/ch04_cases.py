@@ -1,9 +1,9 @@
 """The chapter-4 reproduction: the cases of section 4.6, their run cache, tables and the text's claims.
 
-Reproduction bookkeeping for ``notebooks/ch04_orbit.ipynb`` (it imports :mod:`drillcore.thesis`, so :mod:`drillcore.orbit` does not import it): the simulation parameters of
+Reproduction bookkeeping for ``notebooks/ch04_orbit.ipynb`` (it imports :mod:`drillcore.repro.thesis`, so :mod:`drillcore.orbit` does not import it): the simulation parameters of
 section 4.5 against Table 4.1, the sweeps of section 4.6 (:func:`thesis_cases`), :class:`CaseRunner` (each
 orbit once, with its convergence check at tol/10), the hole-metric rows and tables, and the claims of
-sections 4.6.4-4.6.6 in :mod:`drillcore.orbit.chapter4_claims`.
+sections 4.6.4-4.6.6 in :mod:`drillcore.repro.ch04_claims`.
 """
 
 from __future__ import annotations
@@ -14,14 +14,20 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .. import thesis
+from ..orbit import (
+    DerivedParameters,
+    OrbitParams,
+    OrbitResult,
+    UnboundedOrbitWarning,
+    hole_history,
+    model_frequencies,
+    revolutions,
+    simulate,
+    simulate_reference,
+    unbounded_cause,
+)
 from ..params import MM
-from .hole import revolutions
-from .integrate import simulate
-from .metrics import hole_history
-from .params import DerivedParameters, OrbitParams, UnboundedOrbitWarning, model_frequencies
-from .reference import simulate_reference
-from .results import OrbitResult, unbounded_cause
+from . import thesis
 
 __all__ = [
     "CONV_TARGET",
@@ -237,13 +243,13 @@ def frequencies_text(base: OrbitParams, thesis_drill: bool) -> str:
     """The model's own natural frequencies (eq 4.36 scales by k) and resonant speeds, as printed in chapter 4."""
     mf = model_frequencies(base)
     ratio = (
-        f"(omega_n came from 333 Hz; ratio {mf.free_hz / 333.0:.3f})"
+        f"(omega_n came from 333 Hz; ratio {mf.free_Hz / 333.0:.3f})"
         if thesis_drill
         else f"(omega_n / 2 pi = {base.omega_n / (2 * math.pi):.1f} Hz; ratio {mf.free_tau:.3f})"
     )
     return "\n".join(
         [
-            f"free drill: sqrt(K_d/k) = {mf.free_tau:.5f} in tau  ->  {mf.free_rad_s:.1f} rad/s = {mf.free_hz:.1f} Hz "
+            f"free drill: sqrt(K_d/k) = {mf.free_tau:.5f} in tau  ->  {mf.free_rad_s:.1f} rad/s = {mf.free_Hz:.1f} Hz "
             + ratio,
             f"in contact: sqrt((K_d+K_w)/k) = {mf.contact_tau:.4f} in tau -> {mf.contact_rad_s:.0f} rad/s",
             mf.table(),

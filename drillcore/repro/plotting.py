@@ -3,7 +3,7 @@
 Every figure of the project is made by :func:`figure` and written by
 :func:`save`: the file is ``<figures_dir>/figure_<number>.png`` (for example
 ``figures/figure_2.18.png``), titled with the thesis caption. Numbers not in
-the thesis's figure list must be registered in ``drillcore/data/extra_figures.tsv``
+the thesis's figure list must be registered in ``drillcore/repro/data/extra_figures.tsv``
 ("beyond the thesis" figures, ids such as ``B2.1``), so no notebook can write a
 figure the catalogue does not know. PNGs from Agg are byte-identical across runs.
 """
@@ -62,7 +62,7 @@ def catalogue_caption(number: str) -> str:
     if number in _extra():
         return _extra()[number]["caption"]
     raise ValueError(
-        f"figure number {number!r} is neither a thesis figure nor registered in drillcore/data/extra_figures.tsv"
+        f"figure number {number!r} is neither a thesis figure nor registered in drillcore/repro/data/extra_figures.tsv"
     )
 
 

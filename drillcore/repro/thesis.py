@@ -1,6 +1,6 @@
 """The thesis's figure list and stated numbers, as package data.
 
-``drillcore/data/figures.tsv`` and ``numbers.tsv`` are copies of the facts taken
+``drillcore/repro/data/figures.tsv`` and ``numbers.tsv`` are copies of the facts taken
 from the thesis (every figure with its caption and kind; every number the text
 states). They are references for checks only: no thesis number is an output.
 """
@@ -16,7 +16,7 @@ __all__ = ["read_tsv", "figures", "numbers", "caption", "value"]
 
 
 def read_tsv(name: str) -> list[dict]:
-    text = resources.files("drillcore").joinpath("data", name).read_text(encoding="utf-8")
+    text = resources.files("drillcore.repro").joinpath("data", name).read_text(encoding="utf-8")
     return list(csv.DictReader(text.splitlines(), delimiter="\t"))
 
 

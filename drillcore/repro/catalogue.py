@@ -11,7 +11,7 @@ The catalogue is built from three package-data tables, never typed twice:
   kind ``beyond``) the chapter notebooks register.
 
 Each entry also names the file it is written to (``figures/figure_<number>.png``,
-the one save path of :mod:`drillcore.plotting`) and the notebook that draws it:
+the one save path of :mod:`drillcore.repro.plotting`) and the notebook that draws it:
 the notebook that wrote it in the last ``tools/nb.py run`` (the run manifest
 ``figures/manifest.json``), else the notebook of its chapter
 (``notebooks/src/chNN_<slug>.py``; a stem ``ch05_06_<slug>`` covers chapters
@@ -114,7 +114,7 @@ class Entry:
 
     @property
     def file(self) -> str:
-        """File name in the figures folder (the one save path of drillcore.plotting)."""
+        """File name in the figures folder (the one save path of drillcore.repro.plotting)."""
         return f"figure_{self.number}.png"
 
     @property

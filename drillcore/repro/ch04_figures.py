@@ -1,7 +1,7 @@
 """The chapter-4 figures: the schematics 4.1-4.5.2 redrawn from the model, and each case's trajectory and
-lip-locus figures (4.6-4.98), titled by the thesis's captions and written by :mod:`drillcore.plotting`.
+lip-locus figures (4.6-4.98), titled by the thesis's captions and written by :mod:`drillcore.repro.plotting`.
 
-Reproduction bookkeeping for ``notebooks/ch04_orbit.ipynb`` (it imports :mod:`drillcore.plotting`, so
+Reproduction bookkeeping for ``notebooks/ch04_orbit.ipynb`` (it imports :mod:`drillcore.repro.plotting`, so
 :mod:`drillcore.orbit` does not import it). The drawing itself is the results' own
 (:meth:`~drillcore.orbit.results.OrbitResult.plot_trajectory`, ``plot_lip_locus``); this module makes the
 numbered figure around it, saves it, and (``show_inline`` off) closes it.
@@ -17,12 +17,10 @@ import matplotlib.patches
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .. import plotting
+from ..orbit import OrbitParams, OrbitResult, hole_profile, orbit_shape, revolutions, unbounded_cause
+from ..orbit.results import plot_wall
 from ..params import MM, Drill
-from .hole import hole_profile, revolutions
-from .metrics import orbit_shape
-from .params import OrbitParams
-from .results import OrbitResult, plot_wall, unbounded_cause
+from . import plotting
 
 __all__ = [
     "FigureOptions",

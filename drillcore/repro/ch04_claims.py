@@ -1,14 +1,14 @@
 """The claims of chapter 4's text (sections 4.6.4-4.6.6), tested on the hole metrics of the sweeps.
 
-Reproduction bookkeeping (it imports :class:`drillcore.report.Claim`; :mod:`drillcore.orbit` does not import
-it): each claim is a :class:`~drillcore.report.Claim` with its key, section, text, the evidence (numbers at
-fixed precision) and the verdict, computed from the rows of :meth:`drillcore.orbit.chapter4.CaseRunner.summary`.
+Reproduction bookkeeping (it imports :class:`drillcore.repro.report.Claim`; :mod:`drillcore.orbit` does not import
+it): each claim is a :class:`~drillcore.repro.report.Claim` with its key, section, text, the evidence (numbers at
+fixed precision) and the verdict, computed from the rows of :meth:`drillcore.repro.ch04_cases.CaseRunner.summary`.
 Disagreements are logged in ``discrepancies/ch04.md``.
 """
 
 from __future__ import annotations
 
-from ..report import Claim
+from .report import Claim
 
 __all__ = ["claims", "high_speed_text"]
 

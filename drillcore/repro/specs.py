@@ -5,7 +5,7 @@
 number is ``ValueError: length_mm must be a number, got 'abc'``, a value out of range
 ``length_mm must be > 0, got -80``, an unknown name is reported with the names the notebook takes).
 The parameters of one drill (:data:`DRILL_PARAMETERS`) have one meaning in every chapter, so one set
-of ``-p`` flags describes one drill everywhere. :mod:`drillcore.runs` starts a run from them.
+of ``-p`` flags describes one drill everywhere. :mod:`drillcore.repro.runs` starts a run from them.
 """
 
 from __future__ import annotations

@@ -18,7 +18,7 @@ Every chapter notebook starts with a ``parameters`` cell in the thesis's units a
    run's files;
 3. prints that folder first, and at other parameters one line naming what differs from the thesis
    (``thesis comparisons skipped: diameter_mm 10 (thesis 13), pitch_mm 45 (thesis 56)``): the run's
-   :class:`~drillcore.report.Record` then evaluates no thesis comparison and :attr:`Run.compare` is
+   :class:`~drillcore.repro.report.Record` then evaluates no thesis comparison and :attr:`Run.compare` is
    False, so a notebook states no claim verdict;
 4. keeps ``status.json`` of your run: ``running`` at the start, ``ok`` when the record is written
    (the notebook's last step, atomically), ``failed`` with the error when a cell raises.
@@ -26,7 +26,7 @@ Every chapter notebook starts with a ``parameters`` cell in the thesis's units a
 The parameters of one drill (``length_mm``, ``pitch_mm``, ``diameter_mm``, ``web_mm``, ``E_GPa``,
 ``Izz_m4``, ``Iyy_m4``, ``density_kg_m3``, ``kt_Nm_per_rad``) have one meaning in every chapter
 (:data:`DRILL_PARAMETERS`), so one set of ``-p`` flags describes one drill everywhere. The
-specifications themselves live in :mod:`drillcore.specs` (re-exported here).
+specifications themselves live in :mod:`drillcore.repro.specs` (re-exported here).
 """
 
 from __future__ import annotations
@@ -196,7 +196,7 @@ class Run:
     # -- the drill of this run --------------------------------------------------------------------
     def drill(self):
         """The :class:`~drillcore.params.Drill` of this run's drill parameters (inertias per ``Izz_m4``'s rule)."""
-        from .params import Drill
+        from ..params import Drill
 
         names = ("length_mm", "pitch_mm", "diameter_mm", "web_mm", "E_GPa", "Izz_m4", "Iyy_m4")
         return Drill.from_thesis_units(**{n: self.values[n] for n in names if n in self.values})
@@ -220,7 +220,7 @@ class Run:
         return json.loads(path.read_text(encoding="utf-8")).get(self.stem, {}) if path.is_file() else {}
 
     def figure_written(self, path: Path) -> None:
-        """Called by :func:`drillcore.plotting.save` for each figure file: your run lists them in status.json."""
+        """Called by :func:`drillcore.repro.plotting.save` for each figure file: your run lists them in status.json."""
         if self.is_thesis:
             return
         figs = self.status().get("figures", [])
@@ -353,10 +353,10 @@ def _hook_failures(run: Run) -> None:
 
 
 def main(argv=None) -> int:  # pragma: no cover - a small command-line view of the specifications
-    """``python -m drillcore.runs [NOTEBOOK]``: list a notebook's parameters, defaults and allowed values."""
+    """``python -m drillcore.repro.runs [NOTEBOOK]``: list a notebook's parameters, defaults and allowed values."""
     import argparse
 
-    ap = argparse.ArgumentParser(prog="python -m drillcore.runs", description=main.__doc__)
+    ap = argparse.ArgumentParser(prog="python -m drillcore.repro.runs", description=main.__doc__)
     ap.add_argument("notebook", nargs="?", choices=sorted(SPECS))
     a = ap.parse_args(argv)
     for stem in [a.notebook] if a.notebook else sorted(SPECS):

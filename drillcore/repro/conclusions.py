@@ -490,7 +490,7 @@ class Scorecard:
 
 
 def scorecard(ev: Evidence, figdir: Path) -> Scorecard:
-    """The :class:`Scorecard` of the thesis chapters from :func:`drillcore.catalogue.scorecard`."""
+    """The :class:`Scorecard` of the thesis chapters from :func:`drillcore.repro.catalogue.scorecard`."""
     rows = {}
     for s in catalogue.scorecard(ev.results, figdir):
         if s.chapter not in THESIS_CHAPTERS:

@@ -24,7 +24,7 @@ __all__ = ["figures_dir", "results_dir", "rel_err", "fmt", "Claim", "Record", "l
 
 
 def figures_dir() -> Path:
-    """Where figures are written: the current run's folder (:mod:`drillcore.runs`), else the thesis run's
+    """Where figures are written: the current run's folder (:mod:`drillcore.repro.runs`), else the thesis run's
     (``$DRILLCORE_FIGURES``, else <project>/figures)."""
     run = runs.current()
     return run.figures_dir if run is not None else runs.thesis_figures_dir()
@@ -101,7 +101,7 @@ class Record:
     """The numbers one notebook computed, for ``build/results/<stem>.json``."""
 
     def __init__(self, stem: str, parameters: dict | None = None, run: "runs.Run | None" = None):
-        """``run`` (from :func:`drillcore.runs.start`) supplies the parameters and the folder, and switches
+        """``run`` (from :func:`drillcore.repro.runs.start`) supplies the parameters and the folder, and switches
         every thesis comparison off when its parameters are not the thesis's."""
         self.stem = stem
         self.run = run
