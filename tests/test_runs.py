@@ -226,3 +226,11 @@ def test_a_failing_cell_marks_the_run_failed_and_writes_no_record(tmp_path, monk
     status = json.loads((folder / "status.json").read_text())["ch02_static_bending"]
     assert status["state"] == "failed" and status["error"] == "RuntimeError: boom at tau 18.15"
     assert not (folder / "results" / "ch02_static_bending.json").exists()
+
+
+def test_project_root_is_the_checkout():
+    """drillcore/repro/runs.py finds the checkout it lives in, from any working directory."""
+    from pathlib import Path
+
+    root = runs.project_root()
+    assert (root / "pyproject.toml").is_file() and root == Path(__file__).resolve().parent.parent

@@ -64,7 +64,7 @@ __all__ = [
 
 def project_root() -> Path:
     """The checkout this package lives in (editable install), else the working directory."""
-    here = Path(__file__).resolve().parent.parent
+    here = Path(__file__).resolve().parents[2]  # drillcore/repro/runs.py -> the checkout
     return here if (here / "pyproject.toml").is_file() else Path.cwd()
 
 
