@@ -2,8 +2,7 @@
 Subjected to Cutting Loads", one module per physical model, in SI units.
 
     section   cross-section inertia (eqs 2.1-2.8, 2.14)
-    static    static bending of the twisted cantilever (ch. 2)
-    static_studies  chapter 2's phase, characteristic-length and convergence studies (results that plot)
+    static    static bending of the twisted cantilever (ch. 2; package: the two routes, the studies)
     modal     natural frequencies, mode shapes, harmonic response (ch. 3; package: closed form, FE, harmonic, studies)
     schematics  the drill and its sections drawn from the model's geometry (figs 1.2, 2.1-2.3, 2.25)
     orbit     lumped-mass orbit in an oversize hole, hole metrics (ch. 4)
@@ -28,7 +27,6 @@ __version__ = "0.1.0"
 _SUBMODULES = (
     "section",
     "static",
-    "static_studies",
     "modal",
     "schematics",
     "orbit",

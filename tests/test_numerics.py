@@ -56,3 +56,33 @@ def test_dop853_step_has_order_8():
 
     errs = [abs(step(h) - math.exp(h)) for h in (0.4, 0.2)]
     assert math.log2(errs[0] / errs[1]) == pytest.approx(9.0, abs=0.3)
+
+
+def test_magnus_step_is_exact_for_constant_stiffness_and_linear_force():
+    """J th'' + C th' + K th = F0 + F1 t has the particular solution (F0 - C F1/K)/K + F1 t/K plus the damped
+    free motion; with K constant and F linear the Magnus step is exact, whatever its size."""
+    from drillcore.numerics import ForcedOscillator, magnus_steps
+    from drillcore.numerics.magnus import affine_scan, expm2
+
+    J, C, K, F0, F1 = 2.0e-4, 3.0e-3, 50.0, 1.5, -4.0
+    osc = ForcedOscillator(lambda t: np.full(np.shape(t), K), lambda t: F0 + F1 * np.asarray(t), J, C)
+    wn, z = math.sqrt(K / J), C / (2 * math.sqrt(K * J))
+    wd = wn * math.sqrt(1 - z * z)
+    part = lambda t: (F0 - C * F1 / K) / K + F1 * t / K  # noqa: E731
+    a = -part(0.0)
+    b = (-F1 / K + z * wn * a) / wd  # theta(0) = theta'(0) = 0
+    t = np.linspace(0.0, 0.05, 8)  # steps of ~ 30 periods of the oscillator
+    exact = part(t) + np.exp(-z * wn * t) * (a * np.cos(wd * t) + b * np.sin(wd * t))
+    y = magnus_steps(t, osc, [0.0, 0.0])
+    assert np.max(np.abs(y[:, 0] - exact)) < 1e-12 * np.max(np.abs(exact))
+    # the pieces: exp of a stack of 2x2 matrices, and the scan y_{n+1} = E_n y_n + g_n
+    M = np.array([[[0.0, 1.0], [-4.0, -0.1]], [[1e-6, 0.0], [0.0, -1e-6]]])
+    from scipy.linalg import expm
+
+    assert np.allclose(expm2(M), np.stack([expm(m) for m in M]), rtol=1e-13, atol=1e-15)
+    E, g = np.stack([np.eye(2) * 0.5] * 5), np.ones((5, 2))
+    ys = affine_scan(E, g, [1.0, 0.0])
+    ref = [np.array([1.0, 0.0])]
+    for _ in range(5):
+        ref.append(0.5 * ref[-1] + 1.0)
+    assert np.allclose(ys, ref, rtol=1e-15)

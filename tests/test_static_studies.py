@@ -9,7 +9,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
-from drillcore import Drill, static, static_studies  # noqa: E402
+from drillcore import Drill, static  # noqa: E402
 from drillcore.params import MM  # noqa: E402
 
 D = Drill()
@@ -29,7 +29,7 @@ def test_phase_extremes_is_a_typed_result_that_unpacks_as_before():
 
 def test_phase_readings_shift_by_a_quarter_turn():
     e = static.PhaseExtremes(math.radians(24.0), math.radians(114.0), -2.0, -1.0)
-    readings = static_studies.phase_readings(e)
+    readings = static.studies.phase_readings(e)
     assert [r[0] for r in readings] == [
         "2.5-phase-max",
         "2.5-phase-min",
@@ -52,30 +52,30 @@ def test_critical_lengths_unpack_record_and_none():
 
 
 def test_characteristic_study_reproduces_the_monotonic_flags():
-    st = static_studies.characteristic_study(D)
+    st = static.studies.characteristic_study(D)
     assert st.monotonic == {"thesis": False, "acute": False, "physical": True}
     assert st.critical.lengths_max.size >= 1
     assert st.to_record()["characteristic_monotonic"] == st.monotonic
-    flat = static_studies.characteristic_study(D.replace(pitch=math.inf))
+    flat = static.studies.characteristic_study(D.replace(pitch=math.inf))
     assert flat.critical.lengths_max.size == 0 and flat.lengths.size == 200
 
 
 def test_phase_study_holds_both_routes_and_its_extremes():
     d = D.replace(pitch=64 * MM)
-    st = static_studies.phase_study(d)
+    st = static.studies.phase_study(d)
     assert st.tips == pytest.approx(static.tip_deflection_vs_phase(d, st.phases), rel=1e-15)
     assert st.bvp_tips == pytest.approx([static.tip_deflection(d, p) for p in st.bvp_phases], rel=1e-6)
     assert st.extremes == static.phase_extremes(d)
-    assert "64" in static_studies.phase_table({64: st})
-    studies = {p: static_studies.phase_study(D.replace(pitch=p * MM), n=31) for p in (48, 64, 80)}
-    assert static_studies.range_grows(studies)
+    assert "64" in static.studies.phase_table({64: st})
+    studies = {p: static.studies.phase_study(D.replace(pitch=p * MM), n=31) for p in (48, 64, 80)}
+    assert static.studies.range_grows(studies)
 
 
 def test_convergence_and_fluted_inertia_checks():
-    c = static_studies.quadrature_convergence(D)
+    c = static.studies.quadrature_convergence(D)
     assert c.quadrature[-1][2] < 1e-12  # the default panels are converged (to round-off)
     assert c.bvp[-1][1] < 1e-8 and "BVP tol" in c.table()
-    f = static_studies.fluted_inertia_check(D.Izz, D.Iyy)
+    f = static.studies.fluted_inertia_check(D.Izz, D.Iyy)
     assert f.rotation_agrees and f.sums_agree
     assert f.to_record()[3] == pytest.approx(1.5 * (D.Izz + D.Iyy) * np.eye(2), rel=1e-12, abs=1e-25)
 
@@ -96,7 +96,7 @@ def test_deflection_curve_scales_and_plots_itself():
 
 def test_plot_deflection_study_draws_both_routes_and_the_strips():
     fig, ax = plt.subplots()
-    c = static_studies.plot_deflection_study(ax, D, 0.0, compare_strips=True)
+    c = static.studies.plot_deflection_study(ax, D, 0.0, compare_strips=True)
     assert c.tip == pytest.approx(static.tip_deflection(D), rel=1e-9)
     labels = [ln.get_label() for ln in ax.get_lines()]
     assert labels[:4] == [

@@ -17,8 +17,9 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.interpolate import CubicSpline
 
+from ..numerics.magnus import ForcedOscillator
 from ..params import MM, THESIS_DRILL, require_nonnegative, require_positive, rpm_to_rad_s
-from .integrators import ForcedOscillator, dense_windows, merge_windows, stiffness_fun, switch_times
+from .integrators import dense_windows, merge_windows, stiffness_fun, switch_times
 from .parameters import Solver, TorsionParams
 from .vibration import TorsionResult, simulate
 

@@ -247,7 +247,7 @@ def simulate(
     problem is stiff and lightly damped. Two integrators (``solver``, :class:`Solver`):
 
     * ``method="magnus"`` (default): a fourth-order Magnus exponential integrator with exact treatment of the
-      forcing (:func:`~drillcore.torsion.integrators.magnus_steps`), step h <= ``step_factor`` / omega_t,
+      forcing (:func:`~drillcore.numerics.magnus.magnus_steps`), step h <= ``step_factor`` / omega_t,
       with every half-revolution instant (where K_s jumps or kinks) and every output time a step boundary,
       and h <= 2 pi / (omega MIN_STEPS_PER_REV) so that a step never spans more than 1/128 of a revolution
       when omega_t is not >> omega. Fourth order in h for every model: the homogeneous propagator is exact

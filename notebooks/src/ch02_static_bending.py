@@ -43,7 +43,7 @@ import math
 
 import numpy as np
 
-from drillcore import schematics, section, static, static_studies
+from drillcore import schematics, section, static
 from drillcore.params import MM, section_inertias, to_deg
 from drillcore.repro import plotting, report, thesis
 
@@ -80,7 +80,7 @@ assert abs(tip_bvp - tip_quad) <= 1e-6 * abs(tip_quad)
 # collocation tolerance tightens. Each column is the relative change against the finest quadrature.
 
 # %%
-print(static_studies.quadrature_convergence(drill, phase, F).table())
+print(static.studies.quadrature_convergence(drill, phase, F).table())
 
 # %% [markdown]
 # ## Section 2.2 — moment of inertia of fluted sections (eqs 2.1–2.8)
@@ -90,7 +90,7 @@ print(static_studies.quadrature_convergence(drill, phase, F).table())
 # flutes. Sector inertias here are the parameters' Izz, Iyy (any values would do).
 
 # %%
-fluted = static_studies.fluted_inertia_check(drill.Izz, drill.Iyy)
+fluted = static.studies.fluted_inertia_check(drill.Izz, drill.Iyy)
 assert fluted.rotation_agrees and fluted.sums_agree
 print(fluted.table())
 rec.set("fluted_inertia_2_3_4", fluted.to_record())
@@ -164,8 +164,8 @@ for number, ph, I, where, number_id in (
     ("2.5", 0.0, drill.Izz, "horizontally", "2.3a"),
 ):
     fig, ax = plotting.figure(number, note=f"L = {strip.length / MM:.0f} mm, I = {I:.3e} m^4")
-    c = static_studies.plot_deflection_study(ax, strip, ph, F)
-    static_studies.plot_closed_form_strip(ax, c, strip, I, F)
+    c = static.studies.plot_deflection_study(ax, strip, ph, F)
+    static.studies.plot_closed_form_strip(ax, c, strip, I, F)
     plotting.save(fig)
     print(f"fig {number}: tip deflection {report.fmt(c.tip)} m = {c.tip / MM:.7f} mm")
     rec.check(f"fig{number}", c.tip, 1e-4, number_id=number_id, label=f"fig {number}  strip placed {where}", **in_m)
@@ -181,7 +181,7 @@ for number, ph_deg in (("2.6", 0), ("2.7", 45), ("2.8", 90), ("2.9", 135), ("2.1
     fig, ax = plotting.figure(
         number, note=f"L = {drill.length / MM:.0f} mm, P = {drill.pitch / MM:.0f} mm, Φ = {ph_deg} deg"
     )
-    c = static_studies.plot_deflection_study(ax, drill, np.radians(ph_deg), F, compare_strips=True)
+    c = static.studies.plot_deflection_study(ax, drill, np.radians(ph_deg), F, compare_strips=True)
     plotting.save(fig)
     rec.check(f"fig{number}", c.tip, 1e-4, label=f"fig {number:<5s} twist drill, Phi = {ph_deg:3d} deg", **in_m)
 
@@ -218,7 +218,7 @@ for number, d, ph, q, note, over, label in (
     ("2.17", long_drill, 0.0, "curvature", note_d, long_strip, None),
 ):
     fig, ax = plotting.figure(number, note=note)
-    c = static_studies.plot_deflection_study(ax, d, ph, F, quantity=q, overlay=over)
+    c = static.studies.plot_deflection_study(ax, d, ph, F, quantity=q, overlay=over)
     plotting.save(fig)
     if label:
         rec.check(f"fig{number}", c.tip, 1e-4, label=label, **in_m)
@@ -241,20 +241,20 @@ THESIS_MARKS = ((72, "thesis: largest near 72°"), (112, "thesis: smallest near 
 studies = {}
 for number, p_mm in pitches_mm.items():
     d = drill.replace(pitch=math.copysign(p_mm, drill.pitch) * MM)  # keep the parameters' hand of twist
-    studies[p_mm] = static_studies.phase_study(d, F)
+    studies[p_mm] = static.studies.phase_study(d, F)
     fig, ax = plotting.figure(number, note=f"L = {d.length / MM:.0f} mm, P = {p_mm} mm")
     studies[p_mm].plot(ax, marks=THESIS_MARKS if number == "2.18" else ())
     plotting.save(fig)
-print(static_studies.phase_table(studies))
+print(static.studies.phase_table(studies))
 rec.set("phase_extremes_deg", {str(p): st.to_record()["phases_deg"] for p, st in studies.items()})
 rec.set("phase_extreme_deflections_m", {str(p): st.to_record()["deflections_m"] for p, st in studies.items()})
-for key, ours, idx, lab in static_studies.phase_readings(studies[80].extremes):  # as stated, and 90 deg shifted
+for key, ours, idx, lab in static.studies.phase_readings(studies[80].extremes):  # as stated, and 90 deg shifted
     ref = thesis.value("2.5-phase", idx)
     rec.check(
         key, ours, 0.0, ref=ref, number_id="2.5-phase", label=lab, unit="deg", applies=at_thesis, digits=4, atol=5.0
     )
-print(static_studies.thesis_angles_note(drill.replace(pitch=80 * MM), F) if at_thesis else "")
-print("The range of the end deflection grows with the pitch (section 2.5):", static_studies.range_grows(studies))
+print(static.studies.thesis_angles_note(drill.replace(pitch=80 * MM), F) if at_thesis else "")
+print("The range of the end deflection grows with the pitch (section 2.5):", static.studies.range_grows(studies))
 
 # %% [markdown]
 # ## Eq 2.17 — the constant G
@@ -316,13 +316,13 @@ plotting.save(fig)
 # %%
 if drill.twisted:
     fig, axs = plotting.figure("2.26", note=f"P = {drill.pitch / MM:.6g} mm", nrows=3, sharex=True, figsize=(6.4, 6.4))
-    static_studies.plot_characteristic_phases(axs, drill)
+    static.studies.plot_characteristic_phases(axs, drill)
     plotting.save(fig)
 else:
     print("figure 2.26 needs a twisted drill")
 
 # %%
-char = static_studies.characteristic_study(drill, F)
+char = static.studies.characteristic_study(drill, F)
 fig, ax = plotting.figure("2.27", note=f"P = {abs(drill.pitch) / MM:.6g} mm; the thesis plots 0–P (shaded)")
 char.plot(ax, F)
 plotting.save(fig)

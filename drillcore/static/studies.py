@@ -23,8 +23,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import section, static
-from .params import MM, Drill, to_deg
+from .. import section
+from ..params import MM, Drill, to_deg
+from . import bending as static
 
 __all__ = [
     "plot_deflection_study",

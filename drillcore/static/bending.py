@@ -37,9 +37,9 @@ import numpy as np
 from scipy.integrate import solve_bvp
 from scipy.optimize import minimize_scalar
 
-from .numerics import GL_ORDER, gauss_legendre
-from .params import MM, Drill, require_choice, require_finite, require_int, require_positive, to_deg
-from .section import Izz_along, singularity_distance
+from ..numerics import GL_ORDER, gauss_legendre
+from ..params import MM, Drill, require_choice, require_finite, require_int, require_positive, to_deg
+from ..section import Izz_along, singularity_distance
 
 __all__ = [
     "METHODS",
