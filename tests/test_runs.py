@@ -205,7 +205,7 @@ def test_a_failing_cell_marks_the_run_failed_and_writes_no_record(tmp_path, monk
     nb.cells = [
         params,
         nbformat.v4.new_code_cell(
-            "from drillcore import report, runs\n"
+            "from drillcore.repro import report, runs\n"
             'run = runs.start("ch02_static_bending", globals())\n'
             "rec = report.Record(run.stem, run=run)"
         ),
