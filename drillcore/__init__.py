@@ -1,5 +1,5 @@
 """drillcore: the equations of Kadam's "Static and Dynamic Analysis of Twist Drills
-Subjected to Cutting Loads", one module per physical model, in SI units.
+Subjected to Cutting Loads", one package per physical model, in SI units.
 
     section   cross-section inertia (eqs 2.1-2.8, 2.14)
     static    static bending of the twisted cantilever (ch. 2; package: the two routes, the studies)
@@ -11,7 +11,7 @@ Subjected to Cutting Loads", one module per physical model, in SI units.
     fluted    the real two-flute section by finite elements, K_t predicted (beyond the thesis)
     regimes   every orbit classified, swept over parameter grids, boundaries located (beyond the thesis)
     explore   the explorer's views and sliders (notebooks/explore.ipynb)
-    numerics  shared numerics: Gauss-Legendre quadrature, the DOP853 table
+    numerics  shared numerics: Gauss-Legendre quadrature, the DOP853 table, the Magnus step
     params    the Drill, units and validation
     repro     the reproduction bookkeeping, above the physics (which never imports it): the thesis's
               data, every notebook's parameters and run, results records and claims, the figure

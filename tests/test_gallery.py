@@ -161,7 +161,7 @@ def test_every_figure_has_its_section():
     assert where["6.5"]["title"].startswith("Figures 6.4, 6.5")
     assert where["B8.3"]["title"].startswith("Figure B8.3 ")
     assert gallery.heading_anchor("Figures 4.62–4.96 — effect (F = 1 N, λ = 1)") == "figures-4-624-96-effect-f-1-n-1"
-    assert gallery._figure_refs("Section 2.2 — moment of inertia (eqs 2.1–2.8)") == []
+    assert gallery.figure_refs("Section 2.2 — moment of inertia (eqs 2.1–2.8)") == []
 
 
 def _gallery_in(tmp_path, monkeypatch, numbers) -> Path:

@@ -36,7 +36,7 @@ def test_full_run_replaces_both_folders(nb, tmp_path):
     (tmp_path / "figures").mkdir()
     (tmp_path / "figures" / "stale.png").write_text("old")
     _stage(tmp_path, {"ch02_static_bending": ["figure_2.1.png"]}, ["figure_2.1.png"], ["ch02_static_bending"])
-    nb._swap_in(["ch02_static_bending"], everything=True)
+    nb.swap_in(["ch02_static_bending"], everything=True)
     assert sorted(p.name for p in (tmp_path / "figures").iterdir()) == ["figure_2.1.png", "manifest.json"]
     assert (tmp_path / "results" / "ch02_static_bending.json").is_file()
 
@@ -50,7 +50,7 @@ def test_partial_run_replaces_only_its_notebooks(nb, tmp_path):
         json.dumps({"ch02_static_bending": ["figure_2.1.png", "figure_2.99.png"], "ch03_modal": ["figure_3.1.png"]})
     )
     _stage(tmp_path, {"ch02_static_bending": ["figure_2.1.png"]}, ["figure_2.1.png"], ["ch02_static_bending"])
-    nb._swap_in(["ch02_static_bending"], everything=False)
+    nb.swap_in(["ch02_static_bending"], everything=False)
     assert (figs / "figure_2.1.png").read_text() == "new figure_2.1.png"
     assert not (figs / "figure_2.99.png").exists()  # no longer written by ch02
     assert (figs / "figure_3.1.png").read_text() == "old figure_3.1.png"

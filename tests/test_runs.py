@@ -18,8 +18,9 @@ def isolated(tmp_path, monkeypatch):
     monkeypatch.setenv("DRILLCORE_FIGURES", str(tmp_path / "thesis" / "figures"))
     monkeypatch.setenv("DRILLCORE_RESULTS", str(tmp_path / "thesis" / "results"))
     monkeypatch.setenv("DRILLCORE_RUNS", str(tmp_path / "runs"))
-    monkeypatch.setattr(runs, "_CURRENT", None)
+    runs.forget_current()
     yield tmp_path
+    runs.forget_current()
 
 
 @pytest.mark.parametrize(

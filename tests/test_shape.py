@@ -70,17 +70,26 @@ def test_the_physics_never_imports_the_bookkeeping():
 
 
 def test_the_tool_sees_a_private_use(tmp_path, monkeypatch):
-    """The measure can fail: a file that reaches into another module's private name is listed."""
+    """The measure can fail: a file that reaches into another module's private name is listed, whether it
+    imports it absolutely or relatively, or reaches it through a chain of attributes."""
     monkeypatch.setattr(shape, "ROOT", tmp_path)
-    (tmp_path / "pkg").mkdir()
-    f = tmp_path / "pkg" / "user.py"
+    (tmp_path / "pkg" / "sub").mkdir(parents=True)
+    f = tmp_path / "pkg" / "sub" / "user.py"
     f.write_text(
-        "from drillcore.static import _hidden\nfrom drillcore import orbit\norbit._kernel()\nimport scipy._lib\n"
+        "from drillcore.static import _hidden\n"
+        "from drillcore import orbit, static\n"
+        "orbit._kernel()\n"
+        "import scipy._lib\n"
+        "from ..other import _secret\n"
+        "static.bending._solve()\n"
+        "from .mine import public\n"
     )
     assert shape.private_uses(f) == [
-        "pkg/user.py:1 drillcore.static._hidden",
-        "pkg/user.py:3 drillcore.orbit._kernel",
-        "pkg/user.py:4 scipy._lib",
+        "pkg/sub/user.py:1 drillcore.static._hidden",
+        "pkg/sub/user.py:3 drillcore.orbit._kernel",
+        "pkg/sub/user.py:4 scipy._lib",
+        "pkg/sub/user.py:5 pkg.other._secret",
+        "pkg/sub/user.py:6 drillcore.static.bending._solve",
     ]
 
 

@@ -221,7 +221,7 @@ def test_bad_curve_arguments_raise():
 
 
 def test_bvp_converges_from_a_zero_guess_and_under_tightening():
-    zero = static.bending._solve_bvp(D, 0.3, 1.0, guess="zero").sol(D.length)[0]
+    zero = static.bvp_solution(D, 0.3, 1.0, guess="zero").sol(D.length)[0]
     ref = static.tip_deflection(D, 0.3)
     assert zero == pytest.approx(ref, rel=1e-6, abs=0)
     errs = [abs(static.tip_deflection_bvp(D, 0.3, tol=t) / ref - 1) for t in (1e-4, 1e-6, 1e-8)]

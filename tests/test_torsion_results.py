@@ -210,7 +210,7 @@ def coupled():
 def test_coupled_result_notes_and_figures(coupled):
     assert set(torsion.COUPLED_LAYOUT) == {"trajectory", "locus", "uncoupled", "coupled", "overlap"}
     assert coupled.figure_note("trajectory").startswith("N = 100 rpm, F = 0.2 N, λ = 1; τ = 0–600 (0.5 revolutions)")
-    assert "radial deviation magnified x" in coupled.figure_note("locus")
+    assert "largest radial deviation" in coupled.figure_note("locus")
     assert coupled.figure_note("coupled") == "torque type A, half-sine stiffness, with coupling, N = 100 rpm"
     assert coupled.figure_note("overlap", "type B").endswith("; type B, half-sine stiffness")
     for kind, layout in torsion.COUPLED_LAYOUT.items():

@@ -232,7 +232,7 @@ def _key(number: str) -> tuple:
     return (number.startswith("B"),) + tuple(int(x) for x in number.lstrip("B").split("."))
 
 
-def _figure_refs(title: str) -> list[tuple[str, str]]:
+def figure_refs(title: str) -> list[tuple[str, str]]:
     """(first, last) figure numbers a heading is about: 'Figures 4.62–4.96 — ...' -> [('4.62', '4.96')],
     'Figures 6.4, 6.5 — ...' -> [('6.4', '6.4'), ('6.5', '6.5')]; only what follows 'Figure(s)' up
     to the heading's dash, so 'Section 2.2 — ...' is about no figure."""
@@ -288,9 +288,9 @@ def figure_sections(notebooks: Path | None = None) -> dict[str, dict]:
             cache[e.notebook] = notebook_sections(nbdir / f"{e.notebook}.ipynb")
         secs = [s for s in cache[e.notebook] if s["anchor"]]
         k = _key(e.number)
-        exact = [s for s in secs if any(a == e.number == b for a, b in _figure_refs(s["title"]))]
+        exact = [s for s in secs if any(a == e.number == b for a, b in figure_refs(s["title"]))]
         ranged = [
-            s for s in secs if any(_key(a)[0] == k[0] and _key(a) <= k <= _key(b) for a, b in _figure_refs(s["title"]))
+            s for s in secs if any(_key(a)[0] == k[0] and _key(a) <= k <= _key(b) for a, b in figure_refs(s["title"]))
         ]
         quoted = re.compile(rf"""["']{re.escape(e.number)}["']""")
         coded = [s for s in secs if s["level"] > 1 and quoted.search(s["code"])]

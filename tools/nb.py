@@ -176,7 +176,7 @@ def _write_manifest(path: Path, data: dict):
     write_json_atomic(path, keep)  # readers never see a half-written file
 
 
-def _swap_in(todo: list[str], everything: bool):
+def swap_in(todo: list[str], everything: bool):
     """Move the staged thesis outputs into figures/ and build/results/ (every notebook succeeded).
 
     A run of every notebook replaces both folders whole (nothing stale survives); a run of some
@@ -309,7 +309,7 @@ def cmd_run(names, inplace=False, jobs=None):
             f"(this run's outputs are in {STAGING.relative_to(ROOT)}/)"
         )
     del os.environ["DRILLCORE_FIGURES"], os.environ["DRILLCORE_RESULTS"]
-    _swap_in(todo, everything=set(todo) == set(stems(None)))
+    swap_in(todo, everything=set(todo) == set(stems(None)))
     print("thesis outputs swapped in: figures/, build/results/")
 
 

@@ -7,8 +7,9 @@ names across modules); tests/test_shape.py holds the targets.
 
 A notebook is measured on its text twin (notebooks/src/<stem>.py, read with jupytext): code lines are
 the non-blank lines of its code cells. A private name is one with a single leading underscore; it is
-used across modules when a file imports it (``from drillcore.static import _x``, ``import scipy._y``)
-or reaches it as an attribute of an imported module (``static._x``), unless the private module sits in
+used across modules when a file (of drillcore, the notebooks, benchmarks, tools or tests) imports it
+(``from drillcore.static import _x``, ``from ..orbit import _y``, ``import scipy._z``) or reaches it as an
+attribute of an imported module (``static._x``, ``static.bending._x``), unless the private module sits in
 the importer's own package.
 """
 
@@ -61,9 +62,18 @@ def private_uses(path: Path) -> list[str]:
     """``file:line name`` for each private name ``path`` takes from another module."""
     tree = _parse(path.read_text(encoding="utf-8"))
     rel = path.relative_to(ROOT)
-    own_package = ".".join(rel.with_suffix("").parts[:-1])
+    parts = rel.with_suffix("").parts
+    package = parts[:-1] if parts[-1] != "__init__" else parts[:-1]
+    own_package = ".".join(package)
     modules = {}  # local alias -> dotted module, for the attribute check
     found = []
+
+    def absolute(node: ast.ImportFrom) -> str:
+        """The dotted module of ``from <module> import`` (relative ones resolved against this file's package)."""
+        if not node.level:
+            return node.module or ""
+        base = package[: len(package) - node.level + 1]
+        return ".".join([*base, *([node.module] if node.module else [])])
 
     def other(module: str) -> bool:
         if "." not in module:  # a script's sibling (benchmarks/_timing.py) is in its own package
@@ -76,23 +86,27 @@ def private_uses(path: Path) -> list[str]:
                 if any(_private(p) for p in alias.name.split(".")) and other(alias.name):
                     found.append(f"{rel}:{node.lineno} {alias.name}")
                 modules[(alias.asname or alias.name).split(".")[0]] = alias.name
-        elif isinstance(node, ast.ImportFrom) and node.module and not node.level:
-            mod = node.module
+        elif isinstance(node, ast.ImportFrom):
+            mod = absolute(node)
             if any(_private(p) for p in mod.split(".")) and other(mod):
                 found.append(f"{rel}:{node.lineno} {mod}")
             for alias in node.names:
-                if _private(alias.name):
+                if _private(alias.name) and mod != own_package:
                     found.append(f"{rel}:{node.lineno} {mod}.{alias.name}")
                 modules[alias.asname or alias.name] = f"{mod}.{alias.name}"
     for node in ast.walk(tree):
+        if not (isinstance(node, ast.Attribute) and _private(node.attr)):
+            continue
+        chain, base = [node.attr], node.value  # static.bending._x: walk down to the name it starts from
+        while isinstance(base, ast.Attribute):
+            chain.append(base.attr)
+            base = base.value
         if (
-            isinstance(node, ast.Attribute)
-            and _private(node.attr)
-            and isinstance(node.value, ast.Name)
-            and node.value.id in modules
-            and modules[node.value.id].split(".")[0] in ("drillcore", "scipy", "numpy", "matplotlib")
+            isinstance(base, ast.Name)
+            and base.id in modules
+            and modules[base.id].split(".")[0] in ("drillcore", "scipy", "numpy", "matplotlib")
         ):
-            found.append(f"{rel}:{node.lineno} {modules[node.value.id]}.{node.attr}")
+            found.append(f"{rel}:{node.lineno} {modules[base.id]}.{'.'.join(reversed(chain))}")
     return sorted(set(found))
 
 
@@ -102,6 +116,7 @@ def measure() -> dict:
     notebooks = [notebook_shape(p) for p in sorted((ROOT / "notebooks" / "src").glob("*.py"))]
     files = package + sorted((ROOT / "notebooks" / "src").glob("*.py"))
     files += sorted((ROOT / "benchmarks").glob("*.py")) + sorted((ROOT / "tools").glob("*.py"))
+    files += sorted((ROOT / "tests").glob("*.py"))
     private = [use for f in files for use in private_uses(f)]
     chapters = [n for n in notebooks if n.stem.startswith(THESIS_CHAPTERS)]
     return {

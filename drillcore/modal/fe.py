@@ -242,8 +242,9 @@ class Modes:
         return ax.plot(x / MM, self.shapes[k], *([fmt] if fmt else []), **style)
 
     def plot_shapes(self, ax, styles=("-", "--", ":"), label="mode {k}: f = {f:.1f} Hz"):
-        """Draw every mode, one line style each, labelled from ``label`` (``{k}`` from 1, ``{f}`` in Hz)."""
-        for k, style in enumerate(styles[: self.n_modes]):
+        """Draw every mode, the line ``styles`` in turn, labelled from ``label`` (``{k}`` from 1, ``{f}`` in Hz)."""
+        for k in range(self.n_modes):
+            style = styles[k % len(styles)]
             self.plot_shape(ax, k, fmt=style, label=label.format(k=k + 1, f=self.frequencies_Hz[k]))
 
 

@@ -140,13 +140,15 @@ class OrbitResult:
         true_scale: bool = False,
         n: int = N_PLOT,
         threed: bool = False,
+        t0: float = 0.0,
     ) -> float:
-        """Both lips' outer corners over the whole orbit on ``ax`` in mm, at R + M (radial deviation) with the
-        magnification M chosen so the deviation spans a quarter of R (M = 1 with ``true_scale``); on a 3-D
-        axes against tau. ``radius`` R = D/2 [m], ``lip_angle`` from the force [rad]. Returns M."""
+        """Both lips' outer corners over the orbit from ``t0`` (default: the whole orbit) on ``ax`` in mm, at
+        R + M (radial deviation) with the magnification M chosen so the deviation spans a quarter of R (M = 1
+        with ``true_scale``); on a 3-D axes against tau. ``radius`` R = D/2 [m], ``lip_angle`` from the force
+        [rad]. Returns M."""
         from .hole import lip_locus  # hole.py imports this module
 
-        t = np.linspace(0.0, self.tau_stop, n)
+        t = np.linspace(t0, self.tau_stop, n)
         loc = lip_locus(self, t, radius=radius, lip_angle=lip_angle)
         dev = loc.deviation
         M = 1.0 if true_scale else nice_magnification(0.25 * radius / max(np.abs(dev).max(), 1e-30))

@@ -37,7 +37,7 @@ __all__ = [
     "TABLE_4_1",
 ]
 
-#: the thesis's Table 4.1 parameters (OrbitParams' defaults: lambda = 1, 100 rpm): sweep's default base
+#: the thesis's Table 4.1 parameters (OrbitParams' defaults: F = 1 N, lambda = 1, 100 rpm, as chapter 4's notebook): sweep's default base
 TABLE_4_1 = OrbitParams()
 CONTACT_CLASSES = ("free", "intermittent", "continuous", "unbounded", "failed")
 WHIRL_CLASSES = ("forward", "backward", "none", "")  # "" only for a failed orbit

@@ -119,6 +119,14 @@ class Record:
         """
         self.data["values"][key] = _plain(value)
 
+    def set_all(self, result) -> None:
+        """Store every entry of ``result.to_record()`` (a typed result) or of a mapping, key by key.
+
+        Returns None, as :meth:`set` does."""
+        entries = result.to_record() if hasattr(result, "to_record") else result
+        for key, value in entries.items():
+            self.set(key, value)
+
     def check(
         self,
         key: str,

@@ -52,6 +52,7 @@ __all__ = [
     "Run",
     "start",
     "current",
+    "forget_current",
     "project_root",
     "thesis_figures_dir",
     "thesis_results_dir",
@@ -252,6 +253,12 @@ _CURRENT: Run | None = None
 def current() -> Run | None:
     """The run started in this process by :func:`start` (None outside a notebook run)."""
     return _CURRENT
+
+
+def forget_current() -> None:
+    """Forget the run started in this process, as a fresh kernel would (:func:`current` is then None)."""
+    global _CURRENT
+    _CURRENT = None
 
 
 _IPYTHON_NAMES = {"In", "Out", "get_ipython", "exit", "quit", "open"}

@@ -53,6 +53,7 @@ __all__ = [
     "check_small_deflection",
     "tip_deflection_quadrature",
     "tip_deflection_bvp",
+    "bvp_solution",
     "tip_deflection_vs_phase",
     "DeflectionCurve",
     "deflection_curve",
@@ -183,7 +184,7 @@ def tip_deflection_bvp(drill: Drill, phase=0.0, force=1.0, tol=1e-8) -> float:
     """Tip deflection from scipy's solve_bvp on eq 2.16 with collocation tolerance ``tol``."""
     phase = require_finite("phase", phase)
     force = require_finite("force", force)
-    return float(_solve_bvp(drill, phase, force, require_positive("tol", tol)).sol(drill.length)[0])
+    return float(bvp_solution(drill, phase, force, require_positive("tol", tol)).sol(drill.length)[0])
 
 
 def tip_deflection_vs_phase(drill: Drill, phases, force=1.0) -> np.ndarray:
@@ -258,7 +259,7 @@ def deflection_curve(drill: Drill, phase=0.0, force=1.0, n=401, method="quad") -
     xs = np.linspace(0.0, L, n)
     kappa = curvature(drill, xs, phase, force)
     if method == "bvp":
-        sol = _solve_bvp(drill, phase, force).sol(xs)
+        sol = bvp_solution(drill, phase, force).sol(xs)
         return DeflectionCurve(xs, sol[0], sol[1], sol[2] / (drill.E * Izz_along(drill, xs, phase)))
     per = panel_count(drill, 0.0, L / (n - 1))
     t, w = gauss_legendre(0.0, 1.0, per)  # reference panel layout on [0, 1]
@@ -274,8 +275,10 @@ def deflection_curve(drill: Drill, phase=0.0, force=1.0, n=401, method="quad") -
     return DeflectionCurve(xs, y, slope, kappa)
 
 
-def _solve_bvp(drill: Drill, phase: float, force: float, tol: float = 1e-8, guess: str = "moment"):
-    """Solve eq 2.16 as a first-order BVP for (y, y', M, V) with scipy's solve_bvp."""
+def bvp_solution(drill: Drill, phase: float, force: float, tol: float = 1e-8, guess: str = "moment"):
+    """Eq 2.16 as a first-order boundary-value problem for (y, y', M, V), solved by :func:`scipy.integrate.solve_bvp`
+    to ``tol`` from the initial ``guess`` ("moment": the cantilever's M and V; "zero"); returns its solution
+    (``.sol(x)`` evaluates the state anywhere)."""
     L, E = drill.length, drill.E
 
     def rhs(x, u):

@@ -18,7 +18,7 @@ import numpy as np
 from scipy.interpolate import CubicSpline
 
 from ..numerics.magnus import ForcedOscillator
-from ..params import MM, THESIS_DRILL, require_nonnegative, require_positive, rpm_to_rad_s
+from ..params import THESIS_DRILL, require_nonnegative, require_positive, rpm_to_rad_s
 from .integrators import dense_windows, merge_windows, stiffness_fun, switch_times
 from .parameters import Solver, TorsionParams
 from .vibration import TorsionResult, simulate
@@ -157,7 +157,7 @@ class CoupledResult:
         p, R = self.inputs.orbit_params, self.inputs.radius
         tau_cut = TAU_TRANSIENT_DECAYS / p.xi
         loc = orbit.lip_locus(self.orbit, self.orbit.tau[self.orbit.tau > tau_cut], radius=R)
-        return tau_cut, loc, 0.25 * R / np.max(np.abs(loc.deviation))
+        return tau_cut, loc
 
     def figure_note(self, kind: str, torque: str = "torque type A") -> str:
         """The second title line of a :meth:`plot` figure (``torque`` names the torque type)."""
@@ -166,10 +166,10 @@ class CoupledResult:
             revs = self.inputs.t_end * p.rpm / 60.0
             return f"{self.case()}; τ = 0–{self.orbit.tau[-1]:.0f} ({revs:g} revolutions)"
         if kind == "locus":
-            tau_cut, loc, mag = self._locus()
+            tau_cut, loc = self._locus()
             return (
                 f"{self.case()}; t > {tau_cut / p.omega_n:.2f} s;\n"
-                f"radial deviation magnified x{mag:.0f} (max {1e6 * np.max(np.abs(loc.deviation)):.3f} µm)"
+                f"largest radial deviation {1e6 * np.max(np.abs(loc.deviation)):.3f} µm"
             )
         if kind in ("uncoupled", "coupled"):
             how = "no coupling" if kind == "uncoupled" else "with coupling"
@@ -195,42 +195,18 @@ class CoupledResult:
             raise ValueError(f"kind must be one of {tuple(COUPLED_LAYOUT)}, got {kind!r}")
 
     def plot_trajectory(self, ax) -> None:
-        """Figures 6.10, 6.15, 6.18: the sampled centre orbit (x, y) = (X, Y)/delta with the clearance circle."""
-        o = self.orbit
-        ax.plot(o.x, o.y, lw=0.7)
-        c = np.linspace(0, 2 * np.pi, 361)
-        ax.plot(np.cos(c), np.sin(c), color="0.6", ls="--", lw=0.8, label="clearance r = 1 (δ)")
-        ax.plot(0, 0, "k+")
-        ax.set_aspect("equal")
-        lim = max(1.1, 1.05 * np.max(np.hypot(o.x, o.y)))
-        ax.set_xlim(-lim, lim)
-        ax.set_ylim(-lim, lim)
-        ax.set_xlabel("x = X/δ")
-        ax.set_ylabel("y = Y/δ")
-        ax.legend(loc="upper right", fontsize=7.5)
+        """Figures 6.10, 6.15, 6.18: the centre orbit (x, y) = (X, Y)/delta with the wall, drawn as chapter 4
+        draws its orbits (:meth:`drillcore.orbit.OrbitResult.plot_trajectory`)."""
+        self.orbit.plot_trajectory(ax)
 
     def plot_lip_locus(self, ax) -> float:
         """Figures 6.11, 6.16, 6.19: both lips' radial deviation from R = D/2 after the start-up transient
-        (14 decay times 1/xi), magnified so it spans a quarter of R; returns the magnification."""
-        R = self.inputs.radius
-        _, loc, mag = self._locus()
-        c = np.linspace(0, 2 * np.pi, 361)
-        ax.plot(
-            R / MM * np.cos(c),
-            R / MM * np.sin(c),
-            color="0.6",
-            ls="--",
-            lw=0.8,
-            label=f"nominal circle R = {R / MM:g} mm",
-        )
-        for k, col in ((0, "tab:blue"), (1, "tab:orange")):
-            rr = (R + mag * loc.deviation[k]) / MM
-            ax.plot(rr * np.cos(loc.angle[k]), rr * np.sin(loc.angle[k]), lw=0.6, color=col, label=f"lip {k + 1}")
-        ax.set_aspect("equal")
-        ax.set_xlabel("x [mm] (deviation magnified)")
-        ax.set_ylabel("y [mm] (deviation magnified)")
-        ax.legend(loc="upper right", fontsize=7.5)
-        return float(mag)
+        (14 decay times 1/xi), drawn as chapter 4 draws its loci
+        (:meth:`drillcore.orbit.OrbitResult.plot_lip_locus`); returns the magnification."""
+        from .. import orbit
+
+        tau_cut = TAU_TRANSIENT_DECAYS / self.inputs.orbit_params.xi
+        return self.orbit.plot_lip_locus(ax, radius=self.inputs.radius, lip_angle=orbit.LIP_ANGLE, t0=tau_cut)
 
     def plot_overlap(self, a1, a2) -> None:
         """Figures 6.14, 6.17, 6.20, 6.21: theta with and without the coupling (top), their difference against

@@ -47,8 +47,7 @@ drill = run.drill()
 phase = math.radians(phase_deg)
 rec = report.Record(run.stem, run=run)
 geometry = schematics.drill_geometry(drill, section_inertias(diameter_mm, web_mm)[2])
-for key, value in geometry.to_record().items():
-    rec.set(key, value)
+rec.set_all(geometry)
 print(geometry.table())  # the thesis gives pitches, never helix angles: those of figs 2.18-2.24 as helix angles
 
 # %% [markdown]
@@ -63,8 +62,7 @@ print(geometry.table())  # the thesis gives pitches, never helix angles: those o
 outline = schematics.outline_check(drill, phase, run["n_stations"])
 assert outline.passed
 print(outline)
-for key, value in outline.to_record().items():
-    rec.set(key, value)
+rec.set_all(outline)
 
 # %% [markdown]
 # ## Figure 1.2 — Twist Drill Geometry

@@ -327,8 +327,7 @@ fig, ax = plotting.figure("2.27", note=f"P = {abs(drill.pitch) / MM:.6g} mm; the
 char.plot(ax, F)
 plotting.save(fig)
 print(char.summary())
-for key, value in char.to_record().items():
-    rec.set(key, value)
+rec.set_all(char)
 
 # %% [markdown]
 # ## What the single-plane model leaves out

@@ -157,8 +157,7 @@ plotting.save(fig)
 print(res.table())
 assert res.sweep.peaks_Hz.size >= 2 or sweep_max_Hz > 0, "the automatic sweep must reach f2"
 assert max(res.peak_errors) < 1e-4
-for key, value in res.to_record().items():
-    rec.set(key, value)
+rec.set_all(res)
 
 # %% [markdown]
 # ### The single-plane model and the coupled one

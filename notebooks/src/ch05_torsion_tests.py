@@ -144,8 +144,7 @@ print(f"at {torque_max_Nm:g} Nm the 13 mm drill twists {twist13:.3f} deg (cuttin
 # %%
 law = torsion.diameter_law(confidence)
 print(law.table())
-for key, value in law.to_record().items():  # fit_all, fit_per_drill
-    rec.set(key, value)
+rec.set_all(law)  # fit_all, fit_per_drill
 if own_drill:  # your drill beside the measured four (the figure below stays the measured drills)
     pred, band, inside = law.prediction(drill.diameter)
     print(
@@ -179,8 +178,7 @@ plotting.save(fig)
 strip = torsion.strip_comparison(drill, own, nu)  # beside this drill's K_t: measured (eq 5.4 here), fitted or given
 assert abs(strip.J_roark - strip.J_series) <= 2e-3 * strip.J_series  # two routes to the torsion constant
 print(strip.table())
-for key, value in strip.to_record().items():  # strip_stiffness_Nm_rad, equivalent_strip_thickness_mm, ...
-    rec.set(key, value)
+rec.set_all(strip)  # strip_stiffness_Nm_rad, equivalent_strip_thickness_mm, ...
 fig, ax = plotting.figure("B5.2", note=strip.note())
 strip.plot(ax)
 plotting.save(fig)

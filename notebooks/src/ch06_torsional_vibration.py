@@ -207,8 +207,7 @@ for number, typ, model in zip(("6.6", "6.7", "6.8", "6.9"), "AABB", ("linear", s
 
 # %%
 print(study.table())
-for key, value in study.to_record().items():  # section_6_4, phase_lag_rad, phase_lag_s
-    rec.set(key, value)
+rec.set_all(study)  # section_6_4, phase_lag_rad, phase_lag_s
 
 # %% [markdown]
 # ## Figure B6.1 — beyond the thesis: the bilinear stiffness rings at every switch

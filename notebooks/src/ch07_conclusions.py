@@ -127,8 +127,7 @@ print(conclusions.conclusion_v(evidence))
 # %% tags=["nbval-ignore-output"]
 score = conclusions.scorecard(evidence, figdir)
 print(score)
-for key, value in score.to_record().items():
-    rec.set(key, value)
+rec.set_all(score)
 
 # %% [markdown]
 # ## Results record

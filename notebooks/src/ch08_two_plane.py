@@ -67,7 +67,7 @@ run = runs.start("ch08_two_plane", globals())  # checks every parameter above; p
 # %%
 import numpy as np
 
-from drillcore import Drill, orbit, torsion
+from drillcore import orbit, torsion
 from drillcore import twisted as tw
 from drillcore.params import MM, section_inertias
 from drillcore.repro import plotting, report, thesis
@@ -82,12 +82,6 @@ m_strip = drill.mass_per_length(density_kg_m3)
 kt_drill = torsion.drill_torsional_stiffness(diameter_mm, kt_Nm_per_rad)  # measured, the chapter-5 fit, or given
 rec = report.Record(run.stem, run=run)
 thesis_label = "thesis" if run.compare else "thesis drill"  # thesis numbers beside another drill are the thesis drill's
-
-
-def record(result):
-    """Store every (key, value) of a result's ``to_record()`` in this notebook's record."""
-    for key, value in result.to_record().items():
-        rec.set(key, value)
 
 
 print(drill.describe())
@@ -119,7 +113,7 @@ print(f"Izz, Iyy: {section_inertias(diameter_mm, web_mm, Izz_m4, Iyy_m4)[2]};  {
 check = tw.verify_routes(drill, m_strip, phase, F, n_modes)
 print(check)
 assert check.ok, "the routes or the single-plane switch disagree (see the deviations printed above)"
-record(check)
+rec.set_all(check)
 
 # chapter 4's parameters of both models (section 4.5), printed below; here so that a drill whose K_w = K_t/r^2 - K_d
 # is not positive (no lumped model) stops before the figures, with the inputs to change
@@ -137,7 +131,7 @@ for fid, case in zip(FIGS, tips.cases):
     label = f"{fid} single-plane switch, Phi = {case.phase_deg:3d} deg"
     rec.check(f"{fid}-single-plane", -case.single[0], 1e-4, number_id=fid, label=label, unit="m")  # skipped elsewhere
     print(case.line())
-record(tips)
+rec.set_all(tips)
 
 # %% [markdown]
 # ## Figure B8.1 — tip deflection against phase for the pitches of figures 2.18–2.24, both models
@@ -163,7 +157,7 @@ fig, axes = plotting.figure("B8.1", note=note, nrows=4, ncols=2, figsize=(8.6, 1
 sweep.plot(axes.ravel(), pitches_fig)  # drawn in chapter 2's convention: a downward load, a negative deflection
 plotting.save(fig)
 print(sweep.table())
-record(sweep)
+rec.set_all(sweep)
 
 # %% [markdown]
 # ## Figure B8.2 — the drill bends out of the load plane
@@ -179,7 +173,7 @@ bend.plot_along(ax)
 bend.plot_end_view(ax2)
 plotting.save(fig)
 print(bend)
-record(bend)
+rec.set_all(bend)
 
 # %% [markdown]
 # ## Figure B8.3 — the characteristic end-deflection curve (figure 2.27) in both models
@@ -199,7 +193,7 @@ fig, ax = plotting.figure("B8.3", note=f"P = {drill.pitch / MM:.0f} mm; {shade_n
 char.plot(ax)
 plotting.save(fig)
 print(char)
-record(char)
+rec.set_all(char)
 
 # %% [markdown]
 # ## Figure B8.4 — natural frequencies against pitch, both models
@@ -216,10 +210,10 @@ fig, ax = plotting.figure("B8.4", note=f"L = {drill.length / MM:.0f} mm, m = {m_
 freqs.plot(ax, phase_deg)
 plotting.save(fig)
 print(freqs)
-record(freqs)
+rec.set_all(freqs)
 by_pitch = tw.pitch_frequencies(drill, m_strip, pitches_fig.values(), phase)
 print(by_pitch.table())
-record(by_pitch)
+rec.set_all(by_pitch)
 
 # %% [markdown]
 # ## Figure B8.5 — mode shapes in both planes
@@ -270,7 +264,7 @@ err.plot_map(ax)
 err.plot_anisotropy(ax2)
 plotting.save(fig)
 print(err.summary(check.tip_error, check.f1_error))
-record(err)
+rec.set_all(err)
 
 # %% [markdown]
 # ## K_d and ω_n for chapter 4, and one orbit rerun
@@ -297,7 +291,7 @@ print(f"(m L = {1e3 * m_strip * drill.length:.3f} g)")
 print(pair.table(refs, thesis_label))
 ranges = tw.phase_ranges(drill, m_strip, check.f_ritz[0])
 print(ranges)
-record(ranges)
+rec.set_all(ranges)
 print("the thesis's omega_n = 333 Hz (eq 4.45) used a mass it does not state (chapter 3);", end=" ")
 print("Table 4.1 rounds it to 2000 rad/s")
 
@@ -312,10 +306,11 @@ print("Table 4.1 rounds it to 2000 rad/s")
 # %%
 # the Table 4.1 set is the thesis drill's: beside another drill it is labelled so, and its hole is cut by the
 # thesis drill's lips (r = 6.5 mm); the two models' sets are this drill's (r = D/2)
-table41 = dict(alpha=200.0, k=129.9e3, omega_n=2000.0)
+t41 = orbit.OrbitParams()  # the Table 4.1 set: OrbitParams' defaults
+table41 = dict(alpha=t41.alpha, k=t41.k, omega_n=t41.omega_n)
 sets = [("thesis Table 4.1", "thesis Table 4.1" if run.compare else "thesis drill, Table 4.1", table41)]
 sets += [(name, name, pair.model(name).orbit_fields()) for name in tw.MODEL_NAMES]
-radius = {"thesis Table 4.1": Drill.from_thesis_units().diameter / 2.0, **{n: r_lip for n in tw.MODEL_NAMES}}
+radius = {"thesis Table 4.1": orbit.THESIS_LIP_RADIUS, **{n: r_lip for n in tw.MODEL_NAMES}}
 rerun = dict(rpm=orbit_rpm, force=orbit_force_N, lam=orbit_lambda)
 reruns = tw.orbit_reruns([(n, lab, orbit.OrbitParams(**rerun, **s), radius[n]) for n, lab, s in sets], orbit_revs)
 note = f"N = {orbit_rpm:g} rpm, F = {orbit_force_N:g} N, λ = {orbit_lambda:g}, "
@@ -324,7 +319,7 @@ fig, ax = plotting.figure("B8.8", note=note, figsize=(6.4, 6.6))
 reruns.plot(ax, model)
 plotting.save(fig)
 print(reruns.table())
-record(reruns)
+rec.set_all(reruns)
 
 # %% [markdown]
 # At the default case (100 rpm, F = 0.2 N) the drill is driven far below resonance (ρ = ω/ω_n ≈ 0.005), so the
@@ -349,7 +344,7 @@ rows = [*tips.differences([-thesis.value(fid) for fid in FIGS]), check.across_di
 rows += [*by_pitch.differences(), *check.frequency_differences(), *pair.differences(refs), *reruns.differences()]
 table = tw.DifferenceTable.of(rows)
 print(table.table(thesis_label))
-record(table)
+rec.set_all(table)
 
 # %% [markdown]
 # ## Summary and results record

@@ -95,8 +95,7 @@ for number, name, note in (
 # (the numbers read off the map depend on whether `make maps` ran)
 speed_claims = regimes.check_speed_claims(maps["rpm_force"].dataset)
 print(speed_claims.table())
-for key, value in speed_claims.to_record().items():
-    rec.set(key, value)
+rec.set_all(speed_claims)
 
 # %% [markdown]
 # ## Figure B9.5 — single-plane against two-plane stiffness

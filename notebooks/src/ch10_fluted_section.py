@@ -123,8 +123,7 @@ rec.set("web_sweep", sweep.to_record())
 # %%
 kt = fluted.compare_torsion_tests(spec, flutes, test_length_mm)
 print(kt.table())
-for key, value in kt.to_record().items():  # kt_table, kt_exponents, kt_strip_13mm
-    rec.set(key, value)
+rec.set_all(kt)  # kt_table, kt_exponents, kt_strip_13mm
 
 # %% [markdown]
 # ## B10.3 — predicted against measured K_t
