@@ -39,7 +39,8 @@ def test_untwisted_strip_is_the_uniform_cantilever(phase):
 
 def test_untwisted_mode_shapes_are_the_analytic_ones():
     strip = D100.replace(pitch=math.inf)
-    x, shapes = modal.mode_shapes(strip, M_STEEL, 3, n=301)
+    md = modal.mode_shapes(strip, M_STEEL, 3, n=301)
+    x, shapes = md.x, md.shapes
     for k, bl in enumerate(modal.cantilever_beta_L(3)):
         assert np.max(np.abs(shapes[k] - modal.uniform_cantilever_shape(bl, x / strip.length))) < 1e-6
 
@@ -105,7 +106,8 @@ def test_mesh_convergence_and_the_two_stiffness_forms():
 
 
 def test_mode_shapes_are_mass_orthogonal_and_normalised():
-    x, s = modal.mode_shapes(D100, M_STEEL, 3, n=2001)
+    md = modal.mode_shapes(D100, M_STEEL, 3, n=2001)
+    x, s = md.x, md.shapes
     assert (
         np.allclose(np.max(np.abs(s), axis=1), 1.0, rtol=1e-12, atol=0)
         and np.all(s[:, -1] > 0)
@@ -121,7 +123,8 @@ def test_mode_shapes_are_mass_orthogonal_and_normalised():
 
 def test_first_mode_resembles_the_static_deflection():
     """Section 3.3.2: 'the first mode shape is found to be similar to static compliance'."""
-    x, s = modal.mode_shapes(D100, M_STEEL, 1, n=201)
+    md = modal.mode_shapes(D100, M_STEEL, 1, n=201)
+    s = md.shapes
     c = static.deflection_curve(D100, 0.0, 1.0, n=201)
     st = c.deflection / c.deflection[-1]
     assert 1e-3 < np.max(np.abs(s[0] - st)) < 0.05
@@ -312,10 +315,9 @@ def test_recorded_frequencies_are_the_model(results):
 
 
 # --- result objects and the chapter-3 studies ----------------------------------------------------
-def test_mode_shapes_is_a_modes_result_that_unpacks_as_before():
+def test_mode_shapes_is_a_modes_result():
     md = modal.mode_shapes(D100, M_STEEL, 2, n=51)
-    x, shapes = md
-    assert isinstance(md, modal.Modes) and x is md.x and shapes is md.shapes
+    assert isinstance(md, modal.Modes) and md.shapes.shape == (2, md.x.size)
     assert md.n_modes == 2 and md.to_record()["f_Hz"] == pytest.approx(modal.natural_frequencies(D100, M_STEEL, 2))
     import matplotlib
 

@@ -114,7 +114,8 @@ def test_phase_extremes_match_a_brute_force_grid(pitch_mm):
     from scipy.integrate import quad
 
     d = D.replace(pitch=pitch_mm * MM)
-    pmax, pmin, dmax, dmin = static.phase_extremes(d)
+    e = static.phase_extremes(d)
+    pmax, pmin, dmax, dmin = e.phase_of_largest, e.phase_of_smallest, e.largest, e.smallest
     grid = np.radians(np.arange(0.0, 180.0, 0.5))
     b = d.beta
     mag = np.array(
@@ -138,7 +139,7 @@ def test_phase_extremes_match_a_brute_force_grid(pitch_mm):
 
 def test_thesis_phase_claim_is_ours_shifted_by_90_degrees():
     """The thesis's 72/112 deg (P = 80 mm) are not our extremes, but are near them shifted by 90 deg."""
-    pmax, pmin = np.degrees(static.phase_extremes(D.replace(pitch=80 * MM))[:2])
+    pmax, pmin = static.phase_extremes(D.replace(pitch=80 * MM)).phases_deg
     assert abs(pmax - thesis.value("2.5-phase", 0)) > 45 and abs(pmin - thesis.value("2.5-phase", 1)) > 45
     assert abs((pmax - 90) % 180 - thesis.value("2.5-phase", 0)) < 5
     assert abs((pmin + 90) % 180 - thesis.value("2.5-phase", 1)) < 5
@@ -189,7 +190,8 @@ def test_physical_reading_is_monotonic_thesis_reading_has_transition_zones():
     assert np.all(np.diff(phys) > 0)
     th = np.abs(static.characteristic_tip_deflection(D, Ls, "thesis"))
     xmx, _, xmn, _ = static.local_extrema(Ls, th)
-    pmx, _, pmn, _ = static.critical_lengths(D, Ls, "thesis")
+    cl = static.critical_lengths(D, Ls, "thesis")
+    pmx, pmn = cl.lengths_max, cl.lengths_min
     assert np.allclose(pmx, xmx, rtol=0, atol=Ls[1] - Ls[0]) and np.allclose(pmn, xmn, rtol=0, atol=Ls[1] - Ls[0])
     # one zone just below half a pitch and one just below a pitch, as section 2.6 describes
     assert len(xmx) == 2 and len(xmn) == 2

@@ -15,11 +15,9 @@ from drillcore.params import MM  # noqa: E402
 D = Drill()
 
 
-def test_phase_extremes_is_a_typed_result_that_unpacks_as_before():
+def test_phase_extremes_is_a_typed_result():
     e = static.phase_extremes(D.replace(pitch=80 * MM))
-    pmax, pmin, dmax, dmin = e
-    assert (pmax, pmin, dmax, dmin) == (e.phase_of_largest, e.phase_of_smallest, e.largest, e.smallest)
-    assert e[:2] == (pmax, pmin) and e[3] == dmin
+    pmax, pmin, dmax, dmin = e.phase_of_largest, e.phase_of_smallest, e.largest, e.smallest
     assert abs(dmax) > abs(dmin) and e.ratio == dmax / dmin
     assert e.phases_deg == pytest.approx((math.degrees(pmax), math.degrees(pmin)), rel=1e-15)
     assert e.to_record() == {"phases_deg": list(e.phases_deg), "deflections_m": [dmax, dmin]}
@@ -40,15 +38,15 @@ def test_phase_readings_shift_by_a_quarter_turn():
     assert [r[2] for r in readings] == [0, 1, 0, 1]
 
 
-def test_critical_lengths_unpack_record_and_none():
+def test_critical_lengths_record_and_none():
     Ls = np.linspace(0.2 * MM, 1.15 * D.pitch, 400)
     cl = static.critical_lengths(D, Ls, "thesis")
-    xmx, ymx, xmn, ymn = cl
-    assert xmx is cl.lengths_max and ymn is cl.deflection_min and cl[1] is ymx
+    xmx, xmn = cl.lengths_max, cl.lengths_min
     assert cl.to_record() == {"unfavourable": (xmx / MM).tolist(), "favourable": (xmn / MM).tolist()}
     assert "unfavourable L" in cl.table(D.pitch)
     empty = static.CriticalLengths.none()
-    assert all(a.size == 0 for a in empty) and empty.to_record() == {"unfavourable": [], "favourable": []}
+    fields = (empty.lengths_max, empty.deflection_max, empty.lengths_min, empty.deflection_min)
+    assert all(a.size == 0 for a in fields) and empty.to_record() == {"unfavourable": [], "favourable": []}
 
 
 def test_characteristic_study_reproduces_the_monotonic_flags():

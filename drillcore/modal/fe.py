@@ -210,10 +210,7 @@ def _cubic_stiffness(segments, counts, h, Lt, EI0, n_gauss=6):
 
 @dataclass(frozen=True)
 class Modes:
-    """Result of the eigen route: frequencies [Hz] and mode shapes on a grid (SI).
-
-    ``x, shapes = modal.mode_shapes(...)`` unpacks it as the pair it used to be.
-    """
+    """Result of the eigen route: frequencies [Hz] and mode shapes on a grid (SI)."""
 
     frequencies_Hz: np.ndarray
     x: np.ndarray  #: stations from the clamp [m]
@@ -227,10 +224,6 @@ class Modes:
     @property
     def n_modes(self) -> int:
         return int(self.shapes.shape[0])
-
-    def __iter__(self):
-        """Unpack as ``x, shapes`` (what :func:`mode_shapes` returned before it returned a result)."""
-        return iter((self.x, self.shapes))
 
     def to_record(self) -> dict:
         """Plain data for ``Record.set``: frequencies [Hz] and the mesh (the shapes are the figure's)."""

@@ -303,21 +303,12 @@ def bvp_solution(drill: Drill, phase: float, force: float, tol: float = 1e-8, gu
 @dataclass(frozen=True)
 class PhaseExtremes:
     """The phases [rad, in 0..pi) of the largest and smallest |tip deflection| and those deflections
-    (signed as :func:`tip_deflection` gives them) [m], section 2.5.
-
-    Unpacks (and indexes) as the tuple ``(phase_of_largest, phase_of_smallest, largest, smallest)``.
-    """
+    (signed as :func:`tip_deflection` gives them) [m], section 2.5."""
 
     phase_of_largest: float
     phase_of_smallest: float
     largest: float
     smallest: float
-
-    def __iter__(self):
-        return iter((self.phase_of_largest, self.phase_of_smallest, self.largest, self.smallest))
-
-    def __getitem__(self, i):
-        return tuple(self)[i]
 
     @property
     def phases_deg(self) -> tuple[float, float]:
@@ -457,21 +448,12 @@ def local_extrema(x, y):
 @dataclass(frozen=True)
 class CriticalLengths:
     """The "critical drill lengths" of section 2.6 [m] and their |tip deflection| [m]: local maxima
-    (locally least stiff, unfavourable) and minima (favourable).
-
-    Unpacks as the tuple ``(L_max, |d|_max, L_min, |d|_min)`` of arrays.
-    """
+    (locally least stiff, unfavourable) and minima (favourable)."""
 
     lengths_max: np.ndarray
     deflection_max: np.ndarray
     lengths_min: np.ndarray
     deflection_min: np.ndarray
-
-    def __iter__(self):
-        return iter((self.lengths_max, self.deflection_max, self.lengths_min, self.deflection_min))
-
-    def __getitem__(self, i):
-        return tuple(self)[i]
 
     @classmethod
     def none(cls) -> "CriticalLengths":
@@ -486,7 +468,7 @@ class CriticalLengths:
     def table(self, pitch: float) -> str:
         """One line per (unfavourable, favourable) pair, with the zone in units of P/2 (``pitch`` [m])."""
         rows = ["critical lengths under the thesis reading (local extrema of |tip deflection| vs L, polished):"]
-        for xa, ya, xb, yb in zip(*self):
+        for xa, ya, xb, yb in zip(self.lengths_max, self.deflection_max, self.lengths_min, self.deflection_min):
             rows.append(
                 f"  unfavourable L = {xa / MM:7.3f} mm (|d| = {ya / MM:.6f} mm), favourable L = {xb / MM:7.3f} mm "
                 f"(|d| = {yb / MM:.6f} mm); zone in units of P/2: {xa / (pitch / 2):.3f}-{xb / (pitch / 2):.3f}"
