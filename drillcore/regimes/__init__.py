@@ -52,6 +52,7 @@ from .steady import (
     SETTLE_TOL,
     THESIS_LIP_RADIUS,
     WHIRL_CLASSES,
+    ClassifyOptions,
     Regime,
     classify,
     settle_span,
@@ -61,6 +62,7 @@ from .sweeps import DEFAULT_CHUNK, sweep
 
 __all__ = [
     "Regime",
+    "ClassifyOptions",
     "classify",
     "sweep",
     "open_store",

@@ -20,7 +20,7 @@ __all__ = [
     "Regime",
     "classify",
     "settle_span",
-    "check_options",
+    "ClassifyOptions",
     "failed_regime",
     "FIELDS",
     "CONTACT_CLASSES",
@@ -137,36 +137,43 @@ def failed_regime(message: str) -> Regime:
     )
 
 
-def check_options(
-    radius=THESIS_LIP_RADIUS,
-    lip_angle=orbit.LIP_ANGLE,
-    tol=MAP_TOL,
-    settle_tol=SETTLE_TOL,
-    period_tol=PERIOD_TOL,
-    max_period=MAX_PERIOD,
-    max_tau=MAX_TAU,
-    n_theta=360,
-    sensitivity=True,
-    r_limit=50.0,
-) -> dict:
-    """The classification options, checked (ValueError naming the option)."""
-    out = {
-        "radius": require_positive("radius", radius),
-        "lip_angle": float(lip_angle),
-        "tol": require_positive("tol", tol),
-        "settle_tol": require_positive("settle_tol", settle_tol),
-        "period_tol": require_positive("period_tol", period_tol),
-        "max_period": require_int("max_period", max_period),
-        "max_tau": require_positive("max_tau", max_tau),
-        "n_theta": require_int("n_theta", n_theta, minimum=8),
-        "sensitivity": bool(sensitivity),
-        "r_limit": require_positive("r_limit", r_limit),
-    }
-    if not out["settle_tol"] < 1:
-        raise ValueError(f"settle_tol must be < 1, got {settle_tol!r}")
-    if not 1e-14 <= out["tol"] <= 1e-3:
-        raise ValueError(f"tol must satisfy 1e-14 <= tol <= 1e-3, got {tol!r}")
-    return out
+@dataclass(frozen=True)
+class ClassifyOptions:
+    """How :func:`classify` measures an orbit, checked on construction (ValueError naming the option):
+    ``radius`` lip radius D/2 [m], ``lip_angle`` [rad], ``tol`` (local error of the contact steps),
+    ``settle_tol``, ``period_tol``, ``max_period`` [revolutions], ``max_tau``, ``n_theta`` (hole profile
+    points), ``sensitivity`` (run the tol/10 test), ``r_limit`` [clearances]."""
+
+    radius: float = THESIS_LIP_RADIUS
+    lip_angle: float = orbit.LIP_ANGLE
+    tol: float = MAP_TOL
+    settle_tol: float = SETTLE_TOL
+    period_tol: float = PERIOD_TOL
+    max_period: int = MAX_PERIOD
+    max_tau: float = MAX_TAU
+    n_theta: int = 360
+    sensitivity: bool = True
+    r_limit: float = 50.0
+
+    def __post_init__(self):
+        checked = {
+            "radius": require_positive("radius", self.radius),
+            "lip_angle": float(self.lip_angle),
+            "tol": require_positive("tol", self.tol),
+            "settle_tol": require_positive("settle_tol", self.settle_tol),
+            "period_tol": require_positive("period_tol", self.period_tol),
+            "max_period": require_int("max_period", self.max_period),
+            "max_tau": require_positive("max_tau", self.max_tau),
+            "n_theta": require_int("n_theta", self.n_theta, minimum=8),
+            "sensitivity": bool(self.sensitivity),
+            "r_limit": require_positive("r_limit", self.r_limit),
+        }
+        if not checked["settle_tol"] < 1:
+            raise ValueError(f"settle_tol must be < 1, got {self.settle_tol!r}")
+        if not 1e-14 <= checked["tol"] <= 1e-3:
+            raise ValueError(f"tol must satisfy 1e-14 <= tol <= 1e-3, got {self.tol!r}")
+        for name, value in checked.items():
+            object.__setattr__(self, name, value)
 
 
 def settle_span(params: OrbitParams, settle_tol: float = SETTLE_TOL) -> float:
@@ -257,40 +264,37 @@ def classify(params: OrbitParams, **options) -> Regime:
     """
     if not isinstance(params, OrbitParams):
         raise ValueError(f"params must be an OrbitParams, got {type(params).__name__}")
-    o = check_options(**options)
-    return _classify(params, o)
+    return _classify(params, ClassifyOptions(**options))
 
 
-def _classify(p: OrbitParams, o: dict) -> Regime:
+def _classify(p: OrbitParams, o: ClassifyOptions) -> Regime:
     T = p.tau_per_rev
     third = T / 3.0
     wc = math.sqrt(p.a + p.b)
-    ts1 = settle_span(p, o["settle_tol"])
+    ts1 = settle_span(p, o.settle_tol)
     attempts = [(ts1, 3)]  # one revolution after the settle span: lag 1 (symmetric period 1)
     ts2 = max(2 * ts1, ts1 + T)
-    if ts2 + 2 * T <= o["max_tau"]:
+    if ts2 + 2 * T <= o.max_tau:
         attempts.append((ts2, 6))  # settle doubled, two revolutions: lags up to 3 (asymmetric period 1)
     ts3 = max(2 * ts2, ts2 + 2 * T)
-    m3 = min(6 * o["max_period"], int(math.floor((o["max_tau"] - ts3) / third)))
+    m3 = min(6 * o.max_period, int(math.floor((o.max_tau - ts3) / third)))
     if m3 >= 12:
         attempts.append((ts3, m3))  # settle doubled again, up to 2 max_period revolutions
-    orb = orbit.OrbitIntegrator(p, o["tol"], o["r_limit"])
+    orb = orbit.OrbitIntegrator(p, o.tol, o.r_limit)
     for t0, m in attempts:
         orb.advance(t0)
         start = (orb.t, orb.z, orb.v, orb.in_contact, orb.bounded)  # the state the window starts from
         res = orb.advance(t0 + m * third)
         if not res.bounded:
             return _unbounded(p, res, t0)
-        q = _repeat_lag(_poincare(res, t0, m, third, wc), m // 2, o["period_tol"])
+        q = _repeat_lag(_poincare(res, t0, m, third, wc), m // 2, o.period_tol)
         if q:
             break
     period = q // math.gcd(q, 3) if q else 0
     t1 = t0 + m * third
     sensitive = False
-    if not q and o["sensitivity"]:
-        fine = orbit.OrbitIntegrator(
-            p, o["tol"] / 10.0, o["r_limit"]
-        )  # the measured window again from its start, tol/10
+    if not q and o.sensitivity:
+        fine = orbit.OrbitIntegrator(p, o.tol / 10.0, o.r_limit)  # the measured window again from its start, tol/10
         fine.t, fine.z, fine.v, fine.in_contact, fine.bounded = start
         fine.advance(t1)
         if not fine.bounded:
@@ -306,10 +310,8 @@ def _classify(p: OrbitParams, o: dict) -> Regime:
     span = period * T if period else (t1 - t0)
     tw = _samples(p, t1 - span, t1)
     whirl, ratio = _whirl(p, res.evaluate(tw)[0], tw[1] - tw[0])
-    hm = orbit.hole_metrics(
-        orbit.hole_profile(res, t0, t1, n_theta=o["n_theta"], radius=o["radius"], lip_angle=o["lip_angle"])
-    )
-    lobes = hm.lobes if hm.lobe_amplitude > ROUND_FACTOR * o["settle_tol"] * p.delta else 0
+    hm = orbit.hole_metrics(orbit.hole_profile(res, t0, t1, n_theta=o.n_theta, radius=o.radius, lip_angle=o.lip_angle))
+    lobes = hm.lobes if hm.lobe_amplitude > ROUND_FACTOR * o.settle_tol * p.delta else 0
     return Regime(
         contact,
         int(lobes),

@@ -95,13 +95,14 @@ def cell_values(grid: dict, start: int, stop: int) -> list:
 
 # --- the store -----------------------------------------------------------------------------------------
 def describe(grid, base, chunk_size, o) -> dict:
+    """What a store holds (grid, base, chunking, the ClassifyOptions ``o``): a rerun resumes only the same sweep."""
     return {
         "version": 1,
         "dims": list(grid),
         "grid": {k: [float(x) for x in v] for k, v in grid.items()},
         "base": dataclasses.asdict(base),
         "chunk_size": int(chunk_size),
-        "options": o,
+        "options": dataclasses.asdict(o),
     }
 
 

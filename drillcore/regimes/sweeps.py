@@ -12,7 +12,7 @@ import numpy as np
 from ..orbit import OrbitParams
 from ..params import require_int
 from .backends import execute
-from .steady import FIELDS, TABLE_4_1, check_options, classify, failed_regime
+from .steady import FIELDS, TABLE_4_1, ClassifyOptions, classify, failed_regime
 from .store import DTYPES, cell_values, check_grid, describe, open_or_create, to_dataset
 
 __all__ = ["sweep", "DEFAULT_CHUNK"]
@@ -28,7 +28,7 @@ def _run_chunk(task):
     out = {f: [] for f in FIELDS}
     for vals in values:
         try:
-            r = classify(base.replace(**dict(zip(names, vals))), **o)
+            r = classify(base.replace(**dict(zip(names, vals))), **dataclasses.asdict(o))
         except Exception as e:  # noqa: BLE001 - recorded, the sweep goes on
             r = failed_regime(f"{type(e).__name__}: {e}")
         for f in FIELDS:
@@ -48,7 +48,7 @@ def _run_bisect(task):
             mid = 0.5 * (lo + hi)
             point[names[ax]] = mid
             try:
-                c = getattr(classify(base.replace(**point), **o), field)
+                c = getattr(classify(base.replace(**point), **dataclasses.asdict(o)), field)
             except Exception:  # noqa: BLE001
                 c = "failed" if field == "contact" else -1
             if c == c_lo:
@@ -117,7 +117,7 @@ def sweep(
     """
     t_start = time.perf_counter()
     grid = check_grid(grid, base)
-    o = check_options(**options)
+    o = ClassifyOptions(**options)
     bfields = tuple(boundaries or ())
     for f in bfields:
         if f not in ("contact", "lobes", "whirl", "period"):
@@ -198,10 +198,10 @@ def sweep(
     attrs = {
         "settle_criterion": "settle span: first multiple of T/3 after ln(1/settle_tol)/xi, verified by the "
         "reduced Poincare section (drillcore.regimes.classify)",
-        "settle_tol": o["settle_tol"],
-        "period_tol": o["period_tol"],
-        "tol": o["tol"],
-        "lip_radius_m": o["radius"],
+        "settle_tol": o.settle_tol,
+        "period_tol": o.period_tol,
+        "tol": o.tol,
+        "lip_radius_m": o.radius,
         "boundary_fields": ",".join(bfields),
         "boundary_steps": steps,
         "boundary_tolerance": f"cell spacing / 2**{steps}",
