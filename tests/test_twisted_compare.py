@@ -164,10 +164,22 @@ def test_phase_sweep(ax):
     assert s.single.shape == (2, 37, 2) and s.matches_chapter2()
     r = D.Iyy / D.Izz
     assert s.limit_ratio == pytest.approx(0.5 * (math.sqrt(r) + 1 / math.sqrt(r)))
-    v = s.summary()[56]
+    assert [v.pitch_mm for v in s.extremes] == [80, 56]
+    v = s.extremes[1]
     two = tw.tip_displacement_vs_phase(D.replace(pitch=56 * MM), ph)
-    assert v["two_max_m"] == two[:, 0].max() and 2.5 < v["ratio_min"] < v["ratio_max"] < 4.6
-    assert set(s.to_record()) == {"phase_sweep_by_pitch_mm", "many_turn_ratio_limit"}
+    assert v.two_max_m == two[:, 0].max() and 2.5 < v.ratio_min < v.ratio_max < 4.6
+    rec = s.to_record()
+    assert set(rec) == {"phase_sweep_by_pitch_mm", "many_turn_ratio_limit"}
+    assert list(rec["phase_sweep_by_pitch_mm"]) == ["80", "56"]
+    assert rec["phase_sweep_by_pitch_mm"]["56"] == {
+        "single_min_m": v.single_min_m,
+        "single_max_m": v.single_max_m,
+        "two_min_m": v.two_min_m,
+        "two_max_m": v.two_max_m,
+        "two_across_maxabs_m": v.two_across_maxabs_m,
+        "ratio_min": v.ratio_min,
+        "ratio_max": v.ratio_max,
+    }
     assert len(s.differences()) == 2 and s.table().count("\n") == 3
     fig, axes = plt.subplots(3)
     s.plot(axes, ("2.18", "2.21"))
@@ -178,6 +190,7 @@ def test_phase_sweep(ax):
 
 def test_out_of_plane(ax):
     b = tw.out_of_plane(D, 0.0, 1.0, n=41, n_bvp=5)
+    assert all(isinstance(c, tw.TwoPlaneDeflection) for c in (b.two, b.single, b.bvp))
     assert b.two.tip == pytest.approx(tw.tip_displacement(D), rel=1e-9)
     assert np.all(b.single.w == 0)
     assert b.tip_direction_deg == pytest.approx(math.degrees(math.atan2(b.two.tip[1], b.two.tip[0])))
@@ -192,9 +205,24 @@ def test_out_of_plane(ax):
 def test_characteristic_curves(ax):
     c = tw.characteristic_curves(D, 1.0, np.linspace(1 * MM, 60 * MM, 120))
     assert c.matches_chapter2()
+    assert [(k.reading, k.model) for k in c.curves] == [
+        ("thesis", "single"),
+        ("thesis", "two"),
+        ("physical", "single"),
+        ("physical", "two"),
+    ]
+    assert c.curve("physical", "two").tip_m.shape == (120, 2)
     z = c.zones()
-    assert set(z) == {"single_thesis", "two_thesis", "single_physical", "two_physical"}
-    assert z["single_physical"]["monotonic"] and not z["single_thesis"]["monotonic"]
+    assert [q.key for q in z] == ["single_thesis", "two_thesis", "single_physical", "two_physical"]
+    assert z[2].monotonic and not z[0].monotonic and z[0].unfavourable_mm and len(z[0].depth) >= 1
+    zones = c.to_record()["characteristic_zones"]
+    assert list(zones) == [q.key for q in z]
+    assert zones["single_thesis"] == {
+        "unfavourable_mm": list(z[0].unfavourable_mm),
+        "favourable_mm": list(z[0].favourable_mm),
+        "depth": list(z[0].depth),
+        "monotonic": False,
+    }
     assert len(str(c).splitlines()) == 4
     c.plot(ax)
     assert len(ax.lines) == 4
@@ -244,9 +272,19 @@ def test_single_plane_error_summaries(ax):
         np.array([1e-5, 0.02, 0.2, 0.9]),
     )
     h = e.holds_to
-    assert set(h) == {"static_1pct", "static_10pct", "f1_1pct", "f1_10pct"}
-    assert 1.1 < h["static_1pct"] < 2.0 and 1.0001 < h["f1_1pct"] < 1.1
-    assert e.untwisted_share == {"1pct": pytest.approx(2 / 3), "10pct": pytest.approx(2 / 3)}
+    assert 1.1 < h.static_1pct < 2.0 and 1.0001 < h.f1_1pct < 1.1
+    assert h.static_1pct < h.static_10pct and h.f1_1pct < h.f1_10pct
+    assert e.untwisted_share.within_1pct == pytest.approx(2 / 3) and e.untwisted_share.within_10pct == pytest.approx(
+        2 / 3
+    )
+    rec = e.to_record()
+    assert rec["single_plane_holds_to_anisotropy"] == {
+        "static_1pct": h.static_1pct,
+        "static_10pct": h.static_10pct,
+        "f1_1pct": h.f1_1pct,
+        "f1_10pct": h.f1_10pct,
+    }
+    assert rec["untwisted_phase_share_within"] == {"1pct": pytest.approx(2 / 3), "10pct": pytest.approx(2 / 3)}
     text = e.summary(-0.7, 0.96)
     assert "tip deflection -70.00 %, f1 +96.00 %" in text and "-70.00 % .. -40.00 %" in text
     e.plot_anisotropy(ax)

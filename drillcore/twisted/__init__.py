@@ -88,8 +88,10 @@ from .fe import ELEMENTS_PER_HALF_PITCH, FE_GAUSS, MIN_ELEMENTS, anisotropy, def
 from .frames import curvature, describe_twist, inertia_in_load_frame
 from .lumped import MODEL_NAMES, LumpedParameters, ModelPair, lumped_model, model_pair
 from .modal_sweeps import (
+    AnisotropyLimits,
     FrequencySweep,
     PhaseRanges,
+    PhaseShare,
     PitchFrequencies,
     Receptance,
     SinglePlaneError,
@@ -103,7 +105,7 @@ from .rerun import OrbitCase, OrbitMetrics, OrbitReruns, orbit_reruns
 from .spectral import ritz_eigenvalues, shooting_eigenvalues
 from .statics import (
     STATIC_METHODS,
-    DeflectionCurve2,
+    TwoPlaneDeflection,
     characteristic_tip_displacement,
     compliance_matrix,
     deflection_curve,
@@ -111,7 +113,17 @@ from .statics import (
     tip_displacement,
     tip_displacement_vs_phase,
 )
-from .sweeps import CharacteristicCurves, OutOfPlane, PhaseSweep, characteristic_curves, out_of_plane, phase_sweep
+from .sweeps import (
+    CharacteristicCurve,
+    CharacteristicCurves,
+    OutOfPlane,
+    PhaseSweep,
+    PitchExtremes,
+    TransitionZones,
+    characteristic_curves,
+    out_of_plane,
+    phase_sweep,
+)
 from .vibration import MODAL_METHODS, ModeShapes, mode_shapes, natural_frequencies, tip_receptance
 
 __all__ = [
@@ -126,7 +138,7 @@ __all__ = [
     "tip_displacement",
     "tip_displacement_vs_phase",
     "compliance_matrix",
-    "DeflectionCurve2",
+    "TwoPlaneDeflection",
     "deflection_curve",
     "characteristic_tip_displacement",
     "lateral_stiffness",
@@ -156,10 +168,13 @@ __all__ = [
     "tip_cases",
     "Difference",
     "DifferenceTable",
+    "PitchExtremes",
     "PhaseSweep",
     "phase_sweep",
     "OutOfPlane",
     "out_of_plane",
+    "CharacteristicCurve",
+    "TransitionZones",
     "CharacteristicCurves",
     "characteristic_curves",
     "FrequencySweep",
@@ -170,6 +185,8 @@ __all__ = [
     "phase_ranges",
     "Receptance",
     "receptance",
+    "AnisotropyLimits",
+    "PhaseShare",
     "SinglePlaneError",
     "single_plane_error",
     "OrbitMetrics",

@@ -26,6 +26,8 @@ __all__ = [
     "phase_ranges",
     "Receptance",
     "receptance",
+    "AnisotropyLimits",
+    "PhaseShare",
     "SinglePlaneError",
     "single_plane_error",
 ]
@@ -237,6 +239,36 @@ def receptance(drill: Drill, mass_per_length: float, phase=0.0, f2_single_Hz=0.0
 
 
 @dataclass(frozen=True)
+class AnisotropyLimits:
+    """The anisotropy Iyy/Izz (sqrt(Izz Iyy) fixed) up to which the single-plane model's error stays within 1 % /
+    10 %, for the tip deflection (``static_*``) and the first frequency (``f1_*``); nan where it never does."""
+
+    static_1pct: float
+    static_10pct: float
+    f1_1pct: float
+    f1_10pct: float
+
+    def to_record(self) -> dict:
+        return {
+            "static_1pct": self.static_1pct,
+            "static_10pct": self.static_10pct,
+            "f1_1pct": self.f1_1pct,
+            "f1_10pct": self.f1_10pct,
+        }
+
+
+@dataclass(frozen=True)
+class PhaseShare:
+    """Share of root phases [-] where the single-plane tip-deflection error stays within 1 % / 10 %."""
+
+    within_1pct: float
+    within_10pct: float
+
+    def to_record(self) -> dict:
+        return {"1pct": self.within_1pct, "10pct": self.within_10pct}
+
+
+@dataclass(frozen=True)
 class SinglePlaneError:
     """The single-plane model's relative error against the two-plane one.
 
@@ -292,39 +324,40 @@ class SinglePlaneError:
         ax.legend(fontsize=7.5)
 
     @property
-    def holds_to(self) -> dict:
-        """{'static_1pct', 'static_10pct', 'f1_1pct', 'f1_10pct': the anisotropy Iyy/Izz up to which the error stays
-        within 1 % / 10 %} (:func:`first_crossing`)."""
-        return {
-            f"{q}_{int(lev * 100)}pct": first_crossing(self.ratios - 1, e, lev) + 1
-            for q, e in (("static", self.err_static), ("f1", self.err_f1))
-            for lev in (0.01, 0.1)
-        }
+    def holds_to(self) -> AnisotropyLimits:
+        """The anisotropies up to which the error stays within 1 % / 10 % (:func:`first_crossing`)."""
+        x = self.ratios - 1
+        return AnisotropyLimits(
+            *(first_crossing(x, e, lev) + 1 for e in (self.err_static, self.err_f1) for lev in (0.01, 0.1))
+        )
 
     @property
-    def untwisted_share(self) -> dict:
-        """{'1pct', '10pct': share of root phases within 1 % / 10 % for P >= 1 m (nearly untwisted)}."""
+    def untwisted_share(self) -> PhaseShare:
+        """Share of root phases within 1 % / 10 % for P >= 1 m (nearly untwisted)."""
         nearly = np.abs(self.err_map[self.pitch_mm >= 1000.0])
-        return {f"{int(lev * 100)}pct": float(np.mean(nearly <= lev)) for lev in (0.01, 0.1)}
+        return PhaseShare(*(float(np.mean(nearly <= lev)) for lev in (0.01, 0.1)))
 
     def summary(self, tip_error: float, f1_error: float) -> str:
         """The printed summary, with the errors at this drill (:attr:`RouteCheck.tip_error`, ``f1_error``)."""
         lines = ["single-plane model within tolerance up to an anisotropy Iyy/Izz of (at this pitch and phase):"]
-        lines += [f"  {k:<14s} {v:9.4f}" for k, v in self.holds_to.items()]
+        lines += [f"  {k:<14s} {v:9.4f}" for k, v in self.holds_to.to_record().items()]
         frac = self.untwisted_share
         twisted = self.err_map[self.pitch_mm <= 2 * self.drill.length / MM]
         lines += [
             f"error at this drill (Iyy/Izz = {self.drill.Iyy / self.drill.Izz:.3f}): tip deflection {pct(tip_error)}, "
             f"f1 {pct(f1_error)}",
             f"share of root phases within 1 % / 10 % for P >= 1 m (nearly untwisted): "
-            f"{frac['1pct']:.3f} / {frac['10pct']:.3f}",
+            f"{frac.within_1pct:.3f} / {frac.within_10pct:.3f}",
             f"over the map's twisted part (P <= 2 L) the single-plane error lies in "
             f"{pct(twisted.min())} .. {pct(twisted.max())}",
         ]
         return "\n".join(lines)
 
     def to_record(self) -> dict:
-        return {"single_plane_holds_to_anisotropy": self.holds_to, "untwisted_phase_share_within": self.untwisted_share}
+        return {
+            "single_plane_holds_to_anisotropy": self.holds_to.to_record(),
+            "untwisted_phase_share_within": self.untwisted_share.to_record(),
+        }
 
 
 def single_plane_error(drill: Drill, mass_per_length: float, phase=0.0, force=1.0) -> SinglePlaneError:

@@ -23,7 +23,7 @@ __all__ = [
     "tip_displacement_vs_phase",
     "compliance_matrix",
     "moment_integral",
-    "DeflectionCurve2",
+    "TwoPlaneDeflection",
     "deflection_curve",
     "characteristic_tip_displacement",
     "lateral_stiffness",
@@ -202,8 +202,9 @@ def _solve_bvp_unit(drill: Drill, rel_phase: float, coupling: bool, tol: float =
 
 
 @dataclass(frozen=True)
-class DeflectionCurve2:
-    """Deflection (v along, w across the load), slopes and curvatures along the drill (SI)."""
+class TwoPlaneDeflection:
+    """The deflection curve in both planes (eq 2.16 in vector form): v along, w across the load, slopes and
+    curvatures along the drill (SI); :func:`deflection_curve`'s result for either model."""
 
     x: np.ndarray
     v: np.ndarray
@@ -223,7 +224,7 @@ class DeflectionCurve2:
 
 def deflection_curve(
     drill: Drill, phase=0.0, force=1.0, load_angle=0.0, coupling=True, n=401, method="quad"
-) -> DeflectionCurve2:
+) -> TwoPlaneDeflection:
     """Deflection, slope and curvature in both planes at ``n`` evenly spaced stations.
 
     ``method="quad"`` integrates the curvature interval by interval on
@@ -239,7 +240,7 @@ def deflection_curve(
     if method == "bvp":
         s = _solve_bvp_unit(drill, phase - load_angle, coupling).sol(xs / L)
         sc = force * displacement_scale(drill)
-        return DeflectionCurve2(xs, sc * s[0], sc * s[1], sc / L * s[2:4], kappa)
+        return TwoPlaneDeflection(xs, sc * s[0], sc * s[1], sc / L * s[2:4], kappa)
     per = panel_count(drill, 0.0, L / (n - 1))
     t, wq = gauss_legendre(0.0, 1.0, per)
     a, h = xs[:-1, None], np.diff(xs)[:, None]
@@ -251,7 +252,7 @@ def deflection_curve(
     u = np.zeros((2, n))
     for i in range(n - 1):
         u[:, i + 1] = u[:, i] + slope[:, i] * h[i, 0] + dmom[:, i]
-    return DeflectionCurve2(xs, u[0], u[1], slope, kappa)
+    return TwoPlaneDeflection(xs, u[0], u[1], slope, kappa)
 
 
 def characteristic_tip_displacement(drill: Drill, lengths, definition="thesis", force=1.0, coupling=True) -> np.ndarray:

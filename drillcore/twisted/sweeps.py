@@ -16,16 +16,46 @@ import numpy as np
 
 from ..params import MM, Drill, to_deg
 from ..static import characteristic_tip_deflection, local_extrema, tip_deflection_vs_phase
-from .statics import DeflectionCurve2, characteristic_tip_displacement, deflection_curve, tip_displacement_vs_phase
+from .statics import TwoPlaneDeflection, characteristic_tip_displacement, deflection_curve, tip_displacement_vs_phase
 
 __all__ = [
+    "PitchExtremes",
     "PhaseSweep",
     "phase_sweep",
     "OutOfPlane",
     "out_of_plane",
+    "CharacteristicCurve",
+    "TransitionZones",
     "CharacteristicCurves",
     "characteristic_curves",
 ]
+
+
+@dataclass(frozen=True)
+class PitchExtremes:
+    """Extremes over the root phase at one pitch: both models' along-load tip deflection [m], the two-plane
+    cross-load one, and the ratio two-plane / single-plane along the load."""
+
+    pitch_mm: int  # as given to phase_sweep (ch08's are whole mm: the record key "56")
+    single_min_m: float
+    single_max_m: float
+    two_min_m: float
+    two_max_m: float
+    two_across_maxabs_m: float
+    ratio_min: float
+    ratio_max: float
+
+    def to_record(self) -> dict:
+        """Every extreme by field name (the pitch is the key it is recorded under)."""
+        return {
+            "single_min_m": self.single_min_m,
+            "single_max_m": self.single_max_m,
+            "two_min_m": self.two_min_m,
+            "two_max_m": self.two_max_m,
+            "two_across_maxabs_m": self.two_across_maxabs_m,
+            "ratio_min": self.ratio_min,
+            "ratio_max": self.ratio_max,
+        }
 
 
 @dataclass(frozen=True)
@@ -55,21 +85,25 @@ class PhaseSweep:
             for p, one in zip(self.pitches_mm, self.single)
         )
 
-    def summary(self) -> dict:
-        """{pitch [mm]: extremes of both models [m] and of their ratio}."""
-        out = {}
+    @property
+    def extremes(self) -> tuple[PitchExtremes, ...]:
+        """:class:`PitchExtremes` at each pitch, in the order of ``pitches_mm``."""
+        out = []
         for p, one, two in zip(self.pitches_mm, self.single, self.two):
             ratio = two[:, 0] / one[:, 0]
-            out[p] = {
-                "single_min_m": one[:, 0].min(),
-                "single_max_m": one[:, 0].max(),
-                "two_min_m": two[:, 0].min(),
-                "two_max_m": two[:, 0].max(),
-                "two_across_maxabs_m": np.abs(two[:, 1]).max(),
-                "ratio_min": ratio.min(),
-                "ratio_max": ratio.max(),
-            }
-        return out
+            out.append(
+                PitchExtremes(
+                    p,
+                    float(one[:, 0].min()),
+                    float(one[:, 0].max()),
+                    float(two[:, 0].min()),
+                    float(two[:, 0].max()),
+                    float(np.abs(two[:, 1]).max()),
+                    float(ratio.min()),
+                    float(ratio.max()),
+                )
+            )
+        return tuple(out)
 
     def plot(self, axes, figure_numbers) -> None:
         """One panel per pitch (in chapter 2's sign: a downward load, a negative deflection), the last the ratio."""
@@ -98,25 +132,25 @@ class PhaseSweep:
             f"{'P [mm]':>6s} {'single min..max [mm]':>22s} {'two-plane min..max [mm]':>25s} "
             f"{'max|across| [mm]':>17s} {'ratio two/single':>17s}"
         ]
-        for p, v in self.summary().items():
+        for v in self.extremes:
             lines.append(
-                f"{p:6d} {v['single_min_m'] / MM:10.6f}..{v['single_max_m'] / MM:9.6f} "
-                f"{v['two_min_m'] / MM:12.6f}..{v['two_max_m'] / MM:10.6f}"
-                f" {v['two_across_maxabs_m'] / MM:17.6f} {v['ratio_min']:8.3f}..{v['ratio_max']:6.3f}"
+                f"{v.pitch_mm:6d} {v.single_min_m / MM:10.6f}..{v.single_max_m / MM:9.6f} "
+                f"{v.two_min_m / MM:12.6f}..{v.two_max_m / MM:10.6f}"
+                f" {v.two_across_maxabs_m / MM:17.6f} {v.ratio_min:8.3f}..{v.ratio_max:6.3f}"
             )
         lines.append(f"many-turn limit of the ratio, (sqrt(r) + 1/sqrt(r))/2 with r = Iyy/Izz: {self.limit_ratio:.4f}")
         return "\n".join(lines)
 
     def to_record(self) -> dict:
         return {
-            "phase_sweep_by_pitch_mm": {str(p): v for p, v in self.summary().items()},
+            "phase_sweep_by_pitch_mm": {str(v.pitch_mm): v.to_record() for v in self.extremes},
             "many_turn_ratio_limit": self.limit_ratio,
         }
 
     def differences(self) -> list[tuple]:
         return [
-            (f"largest tip deflection over Phi, P = {p} mm", v["single_max_m"], v["two_max_m"], None, "m")
-            for p, v in self.summary().items()
+            (f"largest tip deflection over Phi, P = {v.pitch_mm} mm", v.single_max_m, v.two_max_m, None, "m")
+            for v in self.extremes
         ]
 
 
@@ -134,9 +168,9 @@ def phase_sweep(drill: Drill, pitches_mm, phases, force=1.0) -> PhaseSweep:
 class OutOfPlane:
     """Deflection curves of both models at one phase, and the two-plane one by solve_bvp (markers)."""
 
-    two: DeflectionCurve2
-    single: DeflectionCurve2
-    bvp: DeflectionCurve2
+    two: TwoPlaneDeflection
+    single: TwoPlaneDeflection
+    bvp: TwoPlaneDeflection
 
     @property
     def tip_direction_deg(self) -> float:
@@ -195,7 +229,7 @@ def out_of_plane(drill: Drill, phase=0.0, force=1.0, n=241, n_bvp=25) -> OutOfPl
     )
 
 
-#: the four curves of :class:`CharacteristicCurves`: (definition, model) and their line style
+#: line style (style, colour) of each curve of :class:`CharacteristicCurves`, by (reading, model)
 CHARACTERISTIC_STYLE = {
     ("thesis", "single"): ("--", "tab:blue"),
     ("thesis", "two"): ("-", "tab:red"),
@@ -205,62 +239,107 @@ CHARACTERISTIC_STYLE = {
 
 
 @dataclass(frozen=True)
-class CharacteristicCurves:
-    """Tip displacement [m] at the characteristic phase of each length (fig 2.27), both readings, both models.
+class CharacteristicCurve:
+    """Tip displacement (along, across the load) [m] at the characteristic phase of each length, shape
+    (lengths, 2), under one reading of that phase ('thesis' or 'physical') in one model ('single' or 'two')."""
 
-    ``curves[(definition, model)]`` has shape (lengths, 2); definition 'thesis' or 'physical'
-    (:func:`drillcore.static.characteristic_phase`), model 'single' or 'two'.
-    """
+    reading: str
+    model: str
+    tip_m: np.ndarray
+
+    @property
+    def label(self) -> str:
+        """The legend entry, e.g. 'two-plane, thesis reading'."""
+        return f"{self.model}-plane, {self.reading} reading"
+
+
+@dataclass(frozen=True)
+class TransitionZones:
+    """The transition zones of one characteristic curve (section 2.6, fig 2.27): the lengths [mm] of the local
+    maxima (unfavourable) and minima (favourable) of |end deflection|, the dip depth (y_max - y_min) / y_max of
+    each maximum-minimum pair, and whether |end deflection| rises monotonically with the length."""
+
+    reading: str
+    model: str
+    unfavourable_mm: tuple[float, ...]
+    favourable_mm: tuple[float, ...]
+    depth: tuple[float, ...]
+    monotonic: bool
+
+    @property
+    def key(self) -> str:
+        """The record key, '<model>_<reading>'."""
+        return f"{self.model}_{self.reading}"
+
+    def line(self) -> str:
+        """One printed line: the lengths of the maxima and minima [mm], the dips [%], monotonic or not."""
+        mx = ", ".join(f"{v:6.2f}" for v in self.unfavourable_mm) or "-"
+        mn = ", ".join(f"{v:6.2f}" for v in self.favourable_mm) or "-"
+        dip = ", ".join(f"{100 * d:5.1f} %" for d in self.depth) or "-"
+        return (
+            f"{self.model:>6s}-plane, {self.reading:<8s}: local max at L = {mx:<16s} mm, local min at {mn:<16s} mm, "
+            f"dip {dip:<16s} monotonic: {self.monotonic}"
+        )
+
+    def to_record(self) -> dict:
+        return {
+            "unfavourable_mm": list(self.unfavourable_mm),
+            "favourable_mm": list(self.favourable_mm),
+            "depth": list(self.depth),
+            "monotonic": self.monotonic,
+        }
+
+
+@dataclass(frozen=True)
+class CharacteristicCurves:
+    """The characteristic end-deflection curves (fig 2.27) over ``lengths`` [m]: one
+    :class:`CharacteristicCurve` per reading and model, in the order thesis single, thesis two, physical single,
+    physical two."""
 
     drill: Drill
     force: float
     lengths: np.ndarray
-    curves: dict
+    curves: tuple[CharacteristicCurve, ...]
+
+    def curve(self, reading: str, model: str) -> CharacteristicCurve:
+        """The curve of one reading ('thesis', 'physical') and model ('single', 'two')."""
+        return next(c for c in self.curves if (c.reading, c.model) == (reading, model))
 
     def matches_chapter2(self) -> bool:
         """The single-plane switch under the thesis reading equals chapter 2's (rtol 1e-12)."""
         ch2 = characteristic_tip_deflection(self.drill, self.lengths, "thesis", self.force)
-        return bool(np.allclose(self.curves[("thesis", "single")][:, 0], -ch2, rtol=1e-12))
+        return bool(np.allclose(self.curve("thesis", "single").tip_m[:, 0], -ch2, rtol=1e-12))
 
     def plot(self, ax) -> None:
         """|end deflection| [mm] against L [mm], one pitch shaded."""
-        for key, u in self.curves.items():
-            ls, col = CHARACTERISTIC_STYLE[key]
-            ax.semilogy(
-                self.lengths / MM, np.abs(u[:, 0]) / MM, ls, color=col, label=f"{key[1]}-plane, {key[0]} reading"
-            )
+        for c in self.curves:
+            ls, col = CHARACTERISTIC_STYLE[(c.reading, c.model)]
+            ax.semilogy(self.lengths / MM, np.abs(c.tip_m[:, 0]) / MM, ls, color=col, label=c.label)
         ax.axvspan(0, abs(self.drill.pitch) / MM if self.drill.twisted else 0, color="0.9", zorder=0)
         ax.set_xlabel("drill length L [mm]")
         ax.set_ylabel("|end deflection| at Φ_c [mm]")
         ax.legend(fontsize=7, loc="lower right")
 
-    def zones(self) -> dict:
-        """{'<model>_<definition>': local maxima and minima [mm] of |end deflection|, dip depths, monotonic}."""
-        out = {}
-        for key, u in self.curves.items():
-            xmx, ymx, xmn, ymn = local_extrema(self.lengths, np.abs(u[:, 0]))
-            out[f"{key[1]}_{key[0]}"] = {
-                "unfavourable_mm": (xmx / MM).tolist(),
-                "favourable_mm": (xmn / MM).tolist(),
-                "depth": [(ya - yb) / ya for ya, yb in zip(ymx, ymn)],
-                "monotonic": bool(np.all(np.diff(np.abs(u[:, 0])) > 0)),
-            }
-        return out
+    def zones(self) -> tuple[TransitionZones, ...]:
+        """:class:`TransitionZones` of each curve, in the order of ``curves``."""
+        out = []
+        for c in self.curves:
+            y = np.abs(c.tip_m[:, 0])
+            xmx, ymx, xmn, ymn = local_extrema(self.lengths, y)
+            depth = tuple(float((ya - yb) / ya) for ya, yb in zip(ymx, ymn))
+            monotonic = bool(np.all(np.diff(y) > 0))
+            out.append(
+                TransitionZones(
+                    c.reading, c.model, tuple((xmx / MM).tolist()), tuple((xmn / MM).tolist()), depth, monotonic
+                )
+            )
+        return tuple(out)
 
     def __str__(self) -> str:
-        lines = []
-        for (dfn, name), z in zip(self.curves, self.zones().values()):
-            mx, mn = z["unfavourable_mm"], z["favourable_mm"]
-            lines.append(
-                f"{name:>6s}-plane, {dfn:<8s}: local max at L = {', '.join(f'{v:6.2f}' for v in mx) or '-':<16s} mm, "
-                f"local min at {', '.join(f'{v:6.2f}' for v in mn) or '-':<16s} mm, "
-                f"dip {', '.join(f'{100 * d:5.1f} %' for d in z['depth']) or '-':<16s}"
-                f" monotonic: {z['monotonic']}"
-            )
-        return "\n".join(lines)
+        return "\n".join(z.line() for z in self.zones())
 
     def to_record(self) -> dict:
-        return {"characteristic_zones": self.zones()}
+        return {"characteristic_zones": {z.key: z.to_record() for z in self.zones()}}
 
 
 def characteristic_curves(drill: Drill, force=1.0, lengths=None) -> CharacteristicCurves:
@@ -270,8 +349,9 @@ def characteristic_curves(drill: Drill, force=1.0, lengths=None) -> Characterist
             lengths = np.linspace(0.2 * MM, 1.15 * abs(drill.pitch), 500)
         else:
             lengths = np.linspace(1 * MM, drill.length, 200)
-    curves = {}
-    for dfn in ("thesis", "physical"):
-        for coupling, name in ((False, "single"), (True, "two")):
-            curves[(dfn, name)] = characteristic_tip_displacement(drill, lengths, dfn, force, coupling)
+    curves = tuple(
+        CharacteristicCurve(reading, model, characteristic_tip_displacement(drill, lengths, reading, force, coupling))
+        for reading in ("thesis", "physical")  # drillcore.static.characteristic_phase's two readings
+        for model, coupling in (("single", False), ("two", True))
+    )
     return CharacteristicCurves(drill, force, lengths, curves)
