@@ -220,10 +220,14 @@ def test_drill_from_section(circ, lip):
 
 
 def test_section_drill_takes_a_section_params():
-    own = fluted.SectionParams(10.0, 1.5, 80.0, 45.0)
+    own = fluted.SectionParams.from_thesis_units(10.0, 1.5, 80.0, 45.0)
     sd = fluted.section_drill("circular", own)
     assert sd.drill.diameter == pytest.approx(10e-3) and sd.drill.pitch == pytest.approx(45e-3)
     assert own.drill("circular").drill == sd.drill
+    # SI inside, the same drills as the thesis-unit constructors give
+    assert fluted.section_drill("strip", own).drill == Drill.from_thesis_units(80.0, 45.0, 10.0, 1.5)
+    lip = fluted.drill_from_section(10.0, 1.5, 80.0, 45.0, flute="straight-lip", point_angle=math.radians(118.0))
+    assert own.drill("straight-lip").drill == lip
     with pytest.raises(ValueError, match="params must be a SectionParams"):
         fluted.section_drill("circular", 13.0)
 

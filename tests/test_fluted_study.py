@@ -36,18 +36,47 @@ def c4(sections):
 
 def test_section_params_validate_and_derive():
     p = SectionParams()
+    assert (p.diameter, p.web, p.length, p.pitch) == (13.0 * MM, 2.0 * MM, 96.0 * MM, 56.0 * MM)
+    assert (p.E, p.nu, p.density) == (210.0e9, 0.3, 7850.0) and p.point_angle == math.radians(118.0)
     assert p.helix_angle == pytest.approx(fluted.THESIS_HELIX_ANGLE, rel=1e-12)
-    assert p.point_angle == pytest.approx(math.radians(118.0)) and p.web_ratio == pytest.approx(2.0 / 13.0)
+    assert p.web_ratio == 2.0 / 13.0  # the mm ratio, to the last bit
     assert p.G == pytest.approx(210e9 / 2.6, rel=1e-12)
-    assert SectionParams(pitch_mm=math.inf).helix_angle == 0.0
+    assert SectionParams(pitch=math.inf).helix_angle == 0.0
+    assert isinstance(SectionParams(diameter=13, web=2e-3).diameter, float)
     for kw, match in (
-        (dict(web_mm=13.0), "web_mm must be < diameter_mm"),
-        (dict(diameter_mm=-1.0), "diameter_mm"),
-        (dict(pitch_mm=0.0), "pitch_mm must be non-zero"),
+        (dict(web=13.0 * MM), "web must be < diameter"),
+        (dict(diameter=-1.0), "diameter"),
+        (dict(length=0.0), "length"),
+        (dict(E=math.nan), "E must"),
+        (dict(pitch=0.0), "pitch must be a non-zero"),
+        (dict(pitch="56"), "pitch must be a non-zero"),
         (dict(nu=0.6), "nu must satisfy"),
+        (dict(point_angle=math.pi), "point_angle must be below pi"),
+        (dict(density=0.0), "density"),
     ):
         with pytest.raises(ValueError, match=match):
             SectionParams(**kw)
+
+
+def test_section_params_from_thesis_units():
+    assert SectionParams.from_thesis_units() == SectionParams() == fluted.THESIS_SECTION
+    p = SectionParams.from_thesis_units(10.0, 1.5, 80.0, -45.0, 200.0, 0.28, 130.0, 8000.0)
+    assert (p.diameter, p.web, p.length, p.pitch) == (10.0 * MM, 1.5 * MM, 80.0 * MM, -45.0 * MM)
+    assert (p.E, p.nu, p.point_angle, p.density) == (200.0e9, 0.28, math.radians(130.0), 8000.0)
+    assert p.web_ratio == 1.5 / 10.0
+    assert SectionParams.from_thesis_units(pitch_mm=math.inf).pitch == math.inf
+    for kw, match in (
+        (dict(web_mm=13.0), "web_mm must be < diameter_mm"),
+        (dict(diameter_mm=-1.0), "diameter_mm"),
+        (dict(length_mm=0.0), "length_mm"),
+        (dict(pitch_mm=0.0), "pitch_mm must be a non-zero"),
+        (dict(E_GPa=-210.0), "E_GPa"),
+        (dict(nu=0.5), "nu must satisfy"),
+        (dict(point_angle_deg=180.0), "point_angle_deg must be below 180"),
+        (dict(density_kg_m3=-1.0), "density_kg_m3"),
+    ):
+        with pytest.raises(ValueError, match=match):
+            SectionParams.from_thesis_units(**kw)
 
 
 def test_compare_sections_is_section_drill(sections):
@@ -59,7 +88,9 @@ def test_compare_sections_is_section_drill(sections):
     assert rec["strip"]["J_m4"] == torsion.rect_torsion_constant(13e-3, 2e-3)
     assert rec["straight-lip"]["principal_angle_deg"] == pytest.approx(24.8, abs=0.1)
     assert sections.run_flags() == {s: fluted.section_drill(s).run_flags() for s in fluted.FLUTES}
-    other = fluted.compare_sections(SectionParams(diameter_mm=10.0, web_mm=1.5, pitch_mm=45.0), ("circular",))
+    other = fluted.compare_sections(
+        SectionParams.from_thesis_units(diameter_mm=10.0, web_mm=1.5, pitch_mm=45.0), ("circular",)
+    )
     assert other.run_flags()["circular"].startswith("-p diameter_mm 10 -p web_mm 1.5 -p pitch_mm 45 -p Izz_m4")
     lines = sections.table().splitlines()
     assert lines[1].startswith("helix angle psi = 36.10 deg, point angle 118.0 deg, G = 80.769 GPa")

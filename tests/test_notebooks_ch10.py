@@ -65,7 +65,7 @@ def test_run_at_the_10_mm_drill(own_drill_runs):
     assert rec["checks"] and all(c["skipped"] for c in rec["checks"].values())
     assert "claims" not in v
     assert set(v["sections"]) == {"strip", "circular", "straight-lip"}
-    sd = fluted.section_drill("circular", fluted.SectionParams(10.0, 1.5, 80.0, 45.0))
+    sd = fluted.section_drill("circular", fluted.SectionParams.from_thesis_units(10.0, 1.5, 80.0, 45.0))
     assert v["sections"]["circular"]["I_min_m4"] == pytest.approx(sd.drill.Izz, rel=1e-9)
     assert v["sections"]["strip"]["I_min_m4"] == pytest.approx(10e-3 * 1.5e-3**3 / 12, rel=1e-12)
     c4 = v["chapter4_parameters"]["circular"]["single-plane"]

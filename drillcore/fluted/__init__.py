@@ -15,7 +15,7 @@ notebook): :func:`section_drill` (a drill of the strip or a flute form, with its
 flags that run any chapter notebook on it), :func:`chapter4_parameters` (section 4.5's K_d, omega_n, K_w, alpha,
 k in the single-plane or two-plane model), :func:`orbit_hole` (one chapter-4 orbit and its hole metrics),
 :func:`web_sweep` (properties against web / D) and :func:`speed_regimes`. The ch10 study
-(:mod:`~drillcore.fluted.study`, :mod:`~drillcore.fluted.claims`): one :class:`SectionParams` -> the sections
+(:mod:`~drillcore.fluted.study`, :mod:`~drillcore.fluted.claims`): one :class:`SectionParams` (SI) -> the sections
 compared, the torsion tests predicted, chapter 4 redone, the orbits and holes, the speed regimes and the thesis
 claims that survive, each a result that prints, records and draws itself.
 """

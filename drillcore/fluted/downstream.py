@@ -9,11 +9,10 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from ..params import MM, Drill, require_positive
+from ..params import MM, THESIS_SECTION_MM, Drill, require_positive
 from .fe import SectionProperties, section_properties
 from .geometry import DEFAULT_MESH_SIZE, DEFAULT_POINT_ANGLE, FLUTES, THESIS_HELIX_ANGLE
 from .spec import THESIS_SECTION, SectionParams
-from .stiffness import drill_from_section
 
 __all__ = [
     "SECTIONS",
@@ -70,33 +69,35 @@ class SectionDrill:
 def section_drill(
     section: str, params: SectionParams = THESIS_SECTION, mesh_size: float = DEFAULT_MESH_SIZE
 ) -> SectionDrill:
-    """The drill of ``params`` (:class:`SectionParams`, thesis units) with the ``section`` of :data:`SECTIONS`
+    """The drill of ``params`` (:class:`SectionParams`, SI) with the ``section`` of :data:`SECTIONS`
     (see :class:`SectionDrill`).
 
     The straight-lip flute takes the helix angle of the pitch, tan psi = pi D / |P| (0 untwisted), and
-    ``params.point_angle_deg``.
+    ``params.point_angle``.
     """
     if section not in SECTIONS:
         raise ValueError(f"section must be one of {SECTIONS}, got {section!r}")
     if not isinstance(params, SectionParams):
         raise ValueError(f"params must be a SectionParams, got {type(params).__name__}")
-    p, rho = params, params.density_kg_m3
+    p, rho = params, params.density
     if section == "strip":
-        d = Drill.from_thesis_units(p.length_mm, p.pitch_mm, p.diameter_mm, p.web_mm, p.E_GPa)
+        d = _strip_drill(p)
         return SectionDrill(section, d, None, rho, rho * d.area)
-    geom = {"mesh_size": mesh_size}
+    geom = {}
     if section == "straight-lip":
-        geom["point_angle"] = math.radians(p.point_angle_deg)
-    d = drill_from_section(p.diameter_mm, p.web_mm, p.length_mm, p.pitch_mm, p.E_GPa, section, **geom)
-    geom.pop("mesh_size")
-    if section == "straight-lip":
-        geom["helix_angle"] = _helix(d)
-    s = section_properties(d.diameter, d.web, section, mesh_size=mesh_size, **geom)
+        helix = 0.0 if math.isinf(p.pitch) else math.atan(math.pi * p.diameter / abs(p.pitch))
+        geom = {"point_angle": p.point_angle, "helix_angle": helix}
+    s = section_properties(p.diameter, p.web, section, mesh_size=mesh_size, **geom)
+    d = Drill(diameter=p.diameter, length=p.length, pitch=p.pitch, web=s.web, E=p.E, Izz=s.I_min, Iyy=s.I_max)
     return SectionDrill(section, d, s, rho, rho * s.area)
 
 
-def _helix(drill: Drill) -> float:
-    return 0.0 if math.isinf(drill.pitch) else math.atan(math.pi * drill.diameter / abs(drill.pitch))
+def _strip_drill(p: SectionParams) -> Drill:
+    """The D x b strip of ``p``: the thesis's stated I_zz, I_yy (section 2.3) at 13 x 2 mm, else D b^3/12, b D^3/12
+    (as :func:`drillcore.params.section_inertias`)."""
+    d = Drill(diameter=p.diameter, length=p.length, pitch=p.pitch, web=p.web, E=p.E)
+    at_thesis = all(math.isclose(v, mm * MM) for v, mm in zip((p.diameter, p.web), THESIS_SECTION_MM))
+    return d if at_thesis else d.replace(**dict(zip(("Izz", "Iyy"), d.strip_inertias())))
 
 
 def chapter4_parameters(sd: SectionDrill, kt: float, model: str = "single-plane", phase: float = 0.0):

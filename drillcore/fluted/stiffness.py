@@ -154,7 +154,7 @@ def predict_torsion_tests(
     if not isinstance(params, SectionParams):
         raise ValueError(f"params must be a SectionParams, got {type(params).__name__}")
     br, helix_angle, point_angle, nu = params.web_ratio, params.helix_angle, params.point_angle, params.nu
-    E = params.E_GPa * GPA
+    E = params.E
     G = shear_modulus(E, nu)
     rows = []
     for t in (t for t in TORSION_TESTS if t.direction == "cutting"):

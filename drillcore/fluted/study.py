@@ -66,7 +66,7 @@ class SectionComparison:
         p, strip = self.params, self.strip
         lines = [
             strip.describe(),
-            f"helix angle psi = {math.degrees(p.helix_angle):.2f} deg, point angle {p.point_angle_deg:.1f} deg, "
+            f"helix angle psi = {math.degrees(p.helix_angle):.2f} deg, point angle {math.degrees(p.point_angle):.1f} deg, "
             f"G = {p.G / GPA:.3f} GPa",
             f"{'section':<13s} {'A [mm^2]':>9s} {'I_min [m^4]':>12s} {'I_max [m^4]':>12s} {'J [m^4]':>11s} "
             f"{'axis [deg]':>10s} {'I_min/strip':>11s} {'I_max/strip':>11s} {'J/strip':>8s} {'m [kg/m]':>9s}",
@@ -90,17 +90,18 @@ class SectionComparison:
         """{flute: the papermill flags that run any chapter notebook on that section}, with the geometry flags when
         the drill is not the thesis's 13 x 2 mm, P = 56 mm."""
         p = self.params
+        D, b, P = p.diameter / MM, p.web / MM, p.pitch / MM
         geo = (
             ""
-            if (p.diameter_mm, p.web_mm, p.pitch_mm) == (13.0, 2.0, 56.0)
-            else f"-p diameter_mm {p.diameter_mm:g} -p web_mm {p.web_mm:g} -p pitch_mm {p.pitch_mm:g} "
+            if (p.diameter, p.web, p.pitch) == (13.0 * MM, 2.0 * MM, 56.0 * MM)
+            else f"-p diameter_mm {D:g} -p web_mm {b:g} -p pitch_mm {P:g} "
         )
         return {s: geo + self.drill(s).run_flags() for s in self.flutes}
 
     def plot_sections(self, axs):
         """One panel per section [mm]: the strip (its axes and the drill's circle) and each flute form
         (:meth:`SectionProperties.plot`), titled with I_min, I_max and J."""
-        R, w = self.params.diameter_mm / 2, self.params.web_mm / 2
+        R, w = self.params.diameter / MM / 2, self.params.web / MM / 2
         for ax, s in zip(axs, self.names):
             if s == "strip":
                 ax.fill([-R, R, R, -R], [-w, -w, w, w], color="0.75", ec="k", lw=0.8)

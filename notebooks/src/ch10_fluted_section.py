@@ -68,7 +68,9 @@ rec = report.Record(run.stem, run=run)
 thesis_label = "thesis" if run.compare else "thesis drill"
 rename = {} if run.compare else {"Table 4.1": "thesis drill, T4.1"}  # how the Table 4.1 set is printed
 flutes = fluted.FLUTES if flute == "both" else (flute,)
-spec = fluted.SectionParams(diameter_mm, web_mm, length_mm, pitch_mm, E_GPa, nu, point_angle_deg, density_kg_m3)
+spec = fluted.SectionParams.from_thesis_units(
+    diameter_mm, web_mm, length_mm, pitch_mm, E_GPa, nu, point_angle_deg, density_kg_m3
+)
 sections = fluted.compare_sections(spec, flutes)
 print(sections.table())
 rec.set("sections", sections.to_record())
