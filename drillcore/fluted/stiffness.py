@@ -7,6 +7,7 @@ import math
 from dataclasses import dataclass
 
 from ..params import GPA, MM, Drill, require_positive
+from ..torsion.stiffness import PRETWIST_MODELS  # the pre-twist models of the strip, applied to the real section
 from .fe import SectionProperties, section_properties
 from .geometry import (
     DEFAULT_MESH_SIZE,
@@ -16,8 +17,6 @@ from .geometry import (
 from .spec import THESIS_SECTION, SectionParams
 
 __all__ = ["PRETWIST_MODELS", "pretwist_stiffening", "drill_from_section", "KtRow", "KtTable", "predict_torsion_tests"]
-
-PRETWIST_MODELS = ("none", "small-twist", "helical-fibre")
 
 
 def pretwist_stiffening(section: SectionProperties, pitch: float, E: float, model: str = "small-twist") -> float:
