@@ -13,7 +13,8 @@ __all__ = ["SectionParams", "THESIS_SECTION"]
 
 @dataclass(frozen=True)
 class SectionParams:
-    """A drill and its section (section 2.3), all in SI; defaults are the thesis drill. Validated on construction.
+    """A drill and its section (section 2.3), all in SI; defaults are the thesis drill. Validated on construction;
+    :meth:`from_thesis_units` builds one from the thesis's mm, GPa and degrees.
 
     Parameters
     ----------
@@ -28,9 +29,7 @@ class SectionParams:
     point_angle : float
         Point angle of the straight-lip flute [rad] (118 deg), 0 < point_angle < pi.
     density : float
-        [kg/m^3] (7850, steel).
-
-    :meth:`from_thesis_units` builds one from the thesis's mm, GPa and degrees.
+        Density [kg/m^3] (7850, steel).
     """
 
     diameter: float = 13.0 * MM
