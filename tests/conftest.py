@@ -22,6 +22,13 @@ from drillcore.repro import report, runs
 def pytest_sessionstart(session):
     """Hash the thesis run's outputs before any test (tests/test_zz_thesis_run_untouched.py compares)."""
     session.config.thesis_outputs_at_start = thesis_outputs()
+    session.config.project_runs_at_start = project_runs()
+
+
+def project_runs() -> set[str]:
+    """The run folders in the project's build/runs/ (tests put their runs in tmp_path, never here)."""
+    folder = runs.project_root() / "build" / "runs"
+    return {p.name for p in folder.iterdir()} if folder.is_dir() else set()
 
 
 @pytest.fixture

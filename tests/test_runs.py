@@ -164,7 +164,7 @@ def test_failed_state(isolated):
     assert run.status()["error"] == "ValueError: tau must lie in [0, 18.15]"
 
 
-def test_unknown_names_from_a_notebook_namespace():
+def test_unknown_names_from_a_notebook_namespace(isolated):
     import types
 
     ns = {
