@@ -1,5 +1,4 @@
-"""drillcore.orbit's typed results: the dataclasses, their records, their plot methods and the compatibility
-paths kept for callers not yet converted."""
+"""drillcore.orbit's typed results: the dataclasses, their records and their plot methods."""
 
 import dataclasses
 import math
@@ -76,13 +75,13 @@ def test_orbit_result_is_frozen_and_keeps_its_pieces(res100):
     assert 0.0 <= res100.contact_fraction(1200.0, 2400.0) <= 1.0
 
 
-def test_region_model_public_name_and_old_alias():
+def test_region_model_particular_solution_is_the_free_steady_state():
     p = OrbitParams()
     z, _ = orbit.RegionModel(p).particular(np.array([0.0, 1.0]))
     assert np.allclose(z, orbit.free_steady_state(p, [0.0, 1.0]), rtol=0, atol=0)
 
 
-def test_hole_metrics_result_and_compatibility(res100):
+def test_hole_metrics_result(res100):
     prof = orbit.hole_profile(res100, *orbit.revolutions(res100)[-1], radius=R13)
     m = orbit.hole_metrics(prof)
     assert isinstance(m, orbit.HoleMetrics) and m.lobes == 3 and m.a3 == m.harmonics[3]
