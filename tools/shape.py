@@ -62,8 +62,7 @@ def private_uses(path: Path) -> list[str]:
     """``file:line name`` for each private name ``path`` takes from another module."""
     tree = _parse(path.read_text(encoding="utf-8"))
     rel = path.relative_to(ROOT)
-    parts = rel.with_suffix("").parts
-    package = parts[:-1] if parts[-1] != "__init__" else parts[:-1]
+    package = rel.with_suffix("").parts[:-1]  # the folder: a module's package, or the package of an __init__
     own_package = ".".join(package)
     modules = {}  # local alias -> dotted module, for the attribute check
     found = []
