@@ -178,10 +178,10 @@ def test_bad_grid(grid, match):
 def test_failing_orbit_recorded(monkeypatch):
     real = regimes.classify
 
-    def flaky(params, **kw):
+    def flaky(params, *options, **kw):
         if params.rpm == 6000.0:
             raise RuntimeError("integrator gave up")
-        return real(params, **kw)
+        return real(params, *options, **kw)
 
     monkeypatch.setattr(sweeps, "classify", flaky)  # the classify the chunks call
     ds = regimes.sweep(
@@ -269,3 +269,13 @@ def test_regime_record_is_its_fields():
     r = regimes.classify(BASE.replace(rpm=1000.0, force=0.2))
     rec = r.to_record()
     assert list(rec) == list(regimes.steady.FIELDS) and rec["contact"] == "free" and rec["lobes"] == 3
+
+
+def test_classify_takes_the_options_or_their_fields():
+    p = BASE.replace(rpm=20000.0, force=1.0)
+    opts = regimes.ClassifyOptions(n_theta=90, sensitivity=False)
+    assert regimes.classify(p, opts) == regimes.classify(p, n_theta=90, sensitivity=False)
+    with pytest.raises(ValueError, match="not both"):
+        regimes.classify(p, opts, n_theta=90)
+    with pytest.raises(ValueError, match="n_theta"):
+        regimes.ClassifyOptions(n_theta=4)

@@ -237,7 +237,7 @@ def _whirl(params: OrbitParams, z: np.ndarray, dt: float):
     return ("forward" if w > 0 else "backward"), abs(w) / params.rho
 
 
-def classify(params: OrbitParams, **options) -> Regime:
+def classify(params: OrbitParams, options: ClassifyOptions | None = None, **fields) -> Regime:
     """Classify the steady state of one orbit of eqs 4.40/4.41 (see :class:`Regime` for the fields).
 
     **Settle criterion** (stated, then verified). The orbit starts from rest at the hole centre. The span
@@ -257,14 +257,17 @@ def classify(params: OrbitParams, **options) -> Regime:
     ``n_theta`` bins); ``whirl``/``frequency_ratio`` come from the Fourier transform of z over the last whole
     period (the whole measured span when non-periodic).
 
-    Options: ``radius`` lip radius D/2 [m] (default the thesis drill's 6.5 mm, whose Table 4.1 parameters
-    are OrbitParams' defaults - give your drill's), ``lip_angle`` [rad], ``tol`` (contact steps, default
+    ``options`` is a :class:`ClassifyOptions`, or give its fields as keywords: ``radius`` lip radius D/2 [m]
+    (default the thesis drill's 6.5 mm, whose Table 4.1 parameters are OrbitParams' defaults - give your
+    drill's), ``lip_angle`` [rad], ``tol`` (contact steps, default
     1e-9), ``settle_tol``, ``period_tol``, ``max_period`` [revolutions], ``max_tau``, ``n_theta``,
     ``sensitivity`` (run the tol/10 test), ``r_limit`` [clearances].
     """
     if not isinstance(params, OrbitParams):
         raise ValueError(f"params must be an OrbitParams, got {type(params).__name__}")
-    return _classify(params, ClassifyOptions(**options))
+    if options is not None and fields:
+        raise ValueError(f"give a ClassifyOptions or its fields ({', '.join(fields)}), not both")
+    return _classify(params, ClassifyOptions(**fields) if options is None else options)
 
 
 def _classify(p: OrbitParams, o: ClassifyOptions) -> Regime:

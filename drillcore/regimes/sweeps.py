@@ -28,7 +28,7 @@ def _run_chunk(task):
     out = {f: [] for f in FIELDS}
     for vals in values:
         try:
-            r = classify(base.replace(**dict(zip(names, vals))), **dataclasses.asdict(o))
+            r = classify(base.replace(**dict(zip(names, vals))), o)
         except Exception as e:  # noqa: BLE001 - recorded, the sweep goes on
             r = failed_regime(f"{type(e).__name__}: {e}")
         for f in FIELDS:
@@ -48,7 +48,7 @@ def _run_bisect(task):
             mid = 0.5 * (lo + hi)
             point[names[ax]] = mid
             try:
-                c = getattr(classify(base.replace(**point), **dataclasses.asdict(o)), field)
+                c = getattr(classify(base.replace(**point), o), field)
             except Exception:  # noqa: BLE001
                 c = "failed" if field == "contact" else -1
             if c == c_lo:
