@@ -49,15 +49,19 @@ def results():
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def _nb_tool():
-    spec = importlib.util.spec_from_file_location("nb_tool", ROOT / "tools" / "nb.py")
+def load_tool(name: str):
+    """tools/<name>.py as a fresh module (the tools are scripts, not a package), e.g. load_tool("nb")."""
+    import sys
+
+    spec = importlib.util.spec_from_file_location(f"{name}_tool", ROOT / "tools" / f"{name}.py")
     mod = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = mod  # dataclasses look their module up
     spec.loader.exec_module(mod)
     return mod
 
 
 #: tools/nb.py, whose kernel-start retry the papermill runs here share
-NB_TOOL = _nb_tool()
+NB_TOOL = load_tool("nb")
 #: Debian's headless chromium for the browser tests (gallery, docs site); .ci/run installs it
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 #: flags for a root, offline machine (no sandbox, no background network)
@@ -80,7 +84,8 @@ def execute(stem, out_dir, **parameters):
 
 
 def execute_in_process(stem, out_dir, **parameters):
-    """:func:`execute` in a separate papermill process (the parameters as YAML); raises on failure."""
+    """:func:`execute` in a separate Python process (the parameters as YAML): each run has its own event
+    loop and kernel, and the kernel-start retry of tools/nb.py is the same one. Raises on failure."""
     import subprocess
     import sys
 
@@ -89,26 +94,14 @@ def execute_in_process(stem, out_dir, **parameters):
     out_dir.mkdir(parents=True, exist_ok=True)
     params = out_dir / f"{stem}.parameters.yaml"
     params.write_text(yaml.safe_dump(parameters), encoding="utf-8")
-    cmd = [
-        sys.executable,
-        "-m",
-        "papermill",
-        "-k",
-        "python3",
-        "--cwd",
-        str(ROOT / "notebooks"),
-        "--no-progress-bar",
-        "-f",
-        str(params),
-        str(ROOT / "notebooks" / f"{stem}.ipynb"),
-        str(out_dir / f"{stem}.out.ipynb"),
-    ]
-    for attempt in range(1, NB_TOOL.KERNEL_START_ATTEMPTS + 1):
-        out = subprocess.run(cmd, capture_output=True, text=True)
-        # two papermill processes at a time can race for a kernel port (see tools/nb.py): start it again
-        failed_to_start = out.returncode and NB_TOOL.KERNEL_START_FAILED in out.stderr
-        if not failed_to_start or attempt == NB_TOOL.KERNEL_START_ATTEMPTS:
-            break
+    run = (
+        "import sys, yaml; from pathlib import Path; sys.path.insert(0, sys.argv[1]); import nb; "
+        "nb.execute(Path(sys.argv[2]), Path(sys.argv[3]), progress=False, "
+        "parameters=yaml.safe_load(Path(sys.argv[4]).read_text(encoding='utf-8')))"
+    )
+    src, dst = ROOT / "notebooks" / f"{stem}.ipynb", out_dir / f"{stem}.out.ipynb"
+    cmd = [sys.executable, "-c", run, str(ROOT / "tools"), str(src), str(dst), str(params)]
+    out = subprocess.run(cmd, capture_output=True, text=True)
     if out.returncode:
         raise RuntimeError(f"papermill {stem} {parameters} failed:\n{out.stderr[-4000:]}")
 

@@ -1,21 +1,19 @@
 """tools/nb.py: the thesis run is staged and swapped in whole only when every notebook succeeded."""
 
-import importlib.util
 import json
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+from conftest import load_tool
 
 ROOT = Path(__file__).resolve().parent.parent
 
 
 @pytest.fixture
 def nb(tmp_path, monkeypatch):
-    spec = importlib.util.spec_from_file_location("nb_tool", ROOT / "tools" / "nb.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
+    mod = load_tool("nb")
     monkeypatch.setattr(mod, "STAGING", tmp_path / "staging")
     monkeypatch.setenv("DRILLCORE_FIGURES", str(tmp_path / "figures"))
     monkeypatch.setenv("DRILLCORE_RESULTS", str(tmp_path / "results"))

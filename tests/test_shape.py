@@ -1,17 +1,13 @@
 """The code's shape (issue 11), measured by tools/shape.py: thin notebooks, modules of one concern, no private
 names across modules. Raising a limit here is a decision to write down, not a fix."""
 
-import importlib.util
-import sys
 from pathlib import Path
 
 import pytest
+from conftest import load_tool
 
 ROOT = Path(__file__).resolve().parent.parent
-spec = importlib.util.spec_from_file_location("shape_tool", ROOT / "tools" / "shape.py")
-shape = importlib.util.module_from_spec(spec)
-sys.modules["shape_tool"] = shape  # dataclasses look their module up
-spec.loader.exec_module(shape)
+shape = load_tool("shape")
 
 #: the eight chapter notebooks of the thesis run, together
 CHAPTERS_CODE_LINES, CHAPTERS_DEFS = 1300, 10
