@@ -14,9 +14,21 @@ import shutil
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+import matplotlib
 import pytest
 
 from drillcore.repro import report, runs
+
+matplotlib.use("Agg")  # every test draws off screen, whatever backend the machine would pick
+
+
+@pytest.fixture(autouse=True, scope="module")
+def _close_figures():
+    """Close the figures a test module drew (they would pile up over the session)."""
+    yield
+    import matplotlib.pyplot as plt
+
+    plt.close("all")
 
 
 def pytest_sessionstart(session):

@@ -2,15 +2,12 @@
 
 import math
 
-import matplotlib
+import matplotlib.pyplot as plt
 import pytest
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-from drillcore import Drill, explore, orbit, regimes, static  # noqa: E402
-from drillcore.orbit import OrbitParams  # noqa: E402
-from drillcore.params import MM  # noqa: E402
+from drillcore import Drill, explore, orbit, regimes, static
+from drillcore.orbit import OrbitParams
+from drillcore.params import MM
 
 
 def test_drill_view_is_the_static_model():

@@ -167,9 +167,6 @@ def test_bad_geometry(kwargs, name):
 
 
 def test_plot(circ, lip):
-    import matplotlib
-
-    matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     fig, axs = plt.subplots(1, 2)

@@ -4,7 +4,7 @@ its record, its table, its figure), the claims on hand-built cases."""
 
 import math
 
-import matplotlib
+import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
@@ -19,9 +19,6 @@ from drillcore.fluted import (
     SpeedRegimeTable,
 )
 from drillcore.params import MM
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
 
 
 @pytest.fixture(scope="module")

@@ -93,9 +93,6 @@ def shown(tab) -> list[str]:
 
 
 def _write_png(path: Path):
-    import matplotlib
-
-    matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(2, 1.5))
@@ -128,9 +125,6 @@ def test_page_lists_every_catalogued_figure(tmp_path, monkeypatch):
 
 def test_thumbnails_are_small_and_deterministic(tmp_path, monkeypatch):
     monkeypatch.setenv("DRILLCORE_FIGURES", str(tmp_path))
-    import matplotlib
-
-    matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(8, 6))

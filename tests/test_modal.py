@@ -319,9 +319,7 @@ def test_mode_shapes_is_a_modes_result():
     md = modal.mode_shapes(D100, M_STEEL, 2, n=51)
     assert isinstance(md, modal.Modes) and md.shapes.shape == (2, md.x.size)
     assert md.n_modes == 2 and md.to_record()["f_Hz"] == pytest.approx(modal.natural_frequencies(D100, M_STEEL, 2))
-    import matplotlib
 
-    matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots()

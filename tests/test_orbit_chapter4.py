@@ -20,16 +20,6 @@ from drillcore.repro.report import Claim
 R13 = orbit.THESIS_LIP_RADIUS
 
 
-@pytest.fixture(autouse=True, scope="module")
-def _agg():
-    """Draw off screen (the Agg backend) whatever the session uses."""
-    backend = plt.get_backend()
-    plt.switch_backend("Agg")
-    yield
-    plt.close("all")
-    plt.switch_backend(backend)
-
-
 # --- the claims --------------------------------------------------------------------------------------
 def _row(rpm=100.0, **kw):
     base = {

@@ -15,16 +15,6 @@ from drillcore.params import Drill
 R13 = orbit.THESIS_LIP_RADIUS
 
 
-@pytest.fixture(autouse=True, scope="module")
-def _agg():
-    """Draw off screen (the Agg backend) whatever the session uses."""
-    backend = plt.get_backend()
-    plt.switch_backend("Agg")
-    yield
-    plt.close("all")
-    plt.switch_backend(backend)
-
-
 @pytest.fixture(scope="module")
 def res100():
     return simulate(OrbitParams(rpm=100.0, force=1.0, lam=1.0), 2400.0, n_out=2)

@@ -220,9 +220,6 @@ def test_map_row_reads_the_class_between_boundaries(serial):
 
 
 def test_plot_panels_draw_every_kind(serial):
-    import matplotlib
-
-    matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     fig, axs = plt.subplots(2, 2)

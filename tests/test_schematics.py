@@ -2,14 +2,11 @@
 
 import math
 
-import matplotlib
+import matplotlib.pyplot as plt
+import pytest
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import pytest  # noqa: E402
-
-from drillcore import Drill, schematics  # noqa: E402
-from drillcore.params import MM  # noqa: E402
+from drillcore import Drill, schematics
+from drillcore.params import MM
 
 D = Drill()
 

@@ -2,15 +2,12 @@
 
 import math
 
-import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pytest  # noqa: E402
-
-from drillcore import Drill, static  # noqa: E402
-from drillcore.params import MM  # noqa: E402
+from drillcore import Drill, static
+from drillcore.params import MM
 
 D = Drill()
 

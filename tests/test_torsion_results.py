@@ -2,15 +2,12 @@
 
 import math
 
-import matplotlib
+import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-from drillcore import THESIS_DRILL, Drill, orbit, torsion  # noqa: E402
-from drillcore.params import MM, rpm_to_rad_s  # noqa: E402
+from drillcore import THESIS_DRILL, Drill, orbit, torsion
+from drillcore.params import MM, rpm_to_rad_s
 
 W = float(rpm_to_rad_s(100.0))
 

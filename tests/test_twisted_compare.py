@@ -3,16 +3,13 @@ objects the ch08 notebook prints and draws, tested as objects (numbers, records,
 
 import math
 
-import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pytest  # noqa: E402
-
-from drillcore import Drill, modal, orbit, static  # noqa: E402
-from drillcore import twisted as tw  # noqa: E402
-from drillcore.params import MM  # noqa: E402
+from drillcore import Drill, modal, orbit, static
+from drillcore import twisted as tw
+from drillcore.params import MM
 
 D = Drill()
 M = D.mass_per_length()
