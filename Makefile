@@ -49,6 +49,7 @@ notebooks: $(STAMP)  ## rebuild notebooks from notebooks/src and re-execute them
 test: figures  ## lint, unit tests, checks on the figures and results, the docs site in a browser, nbval (rounding downward) on the committed notebooks
 	$(VENV)/bin/ruff check
 	$(VENV)/bin/ruff format --check
+	$(VENV)/bin/lint-imports  # the layers of docs/architecture.md (pyproject.toml [tool.importlinter])
 	$(PY) tools/nb.py check
 	$(PY) tools/docs.py
 	DRILLCORE_REQUIRE_RESULTS=1 $(PY) -m pytest tests -n $(JOBS) --dist loadgroup

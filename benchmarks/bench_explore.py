@@ -48,7 +48,7 @@ def main():
         (
             f"orbit {rpm:g} rpm, F = {F:g} N, lambda = {lam:g}, delta = {d:g} mm",
             lambda rpm=rpm, F=F, lam=lam, d=d: redraw_orbit(
-                OrbitParams.from_thesis_units(rpm=rpm, force_N=F, lam=lam, delta_mm=d)
+                OrbitParams.from_thesis_units(rpm=rpm, imbalance_N=F, lam=lam, delta_mm=d)
             ),
         )
         for rpm, F, lam, d in (

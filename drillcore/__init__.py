@@ -5,15 +5,17 @@ Subjected to Cutting Loads", one package per physical model, in SI units.
     static    static bending of the twisted cantilever (ch. 2; package: the two routes, the studies)
     modal     natural frequencies, mode shapes, harmonic response (ch. 3; package: closed form, FE, harmonic, studies)
     schematics  the drill and its sections drawn from the model's geometry (figs 1.2, 2.1-2.3, 2.25)
+    lumped    chapter 4's lumped drill (section 4.5): K_d, K_w, alpha, k, omega_n of a drill, one chain
     orbit     lumped-mass orbit in an oversize hole, hole metrics (ch. 4)
-    torsion   torsional stiffness data and vibration, coupling (ch. 5, 6)
+    torsion   torsional stiffness data and vibration (ch. 5, 6)
+    coupling  the bending-torsion coupling: the chapter-4 orbit fed to the torsional model (ch. 6.5-6.7)
     twisted   the coupled two-plane model of the pre-twisted drill (beyond the thesis)
     fluted    the real two-flute section by finite elements, K_t predicted (beyond the thesis)
     regimes   every orbit classified, swept over parameter grids, boundaries located (beyond the thesis)
     explore   the explorer's views and sliders (notebooks/explore.ipynb)
     numerics  shared numerics: Gauss-Legendre quadrature, the DOP853 table, the Magnus step, printing at precision
     delay     stability of delay-differential equations by semi-discretization (beyond the thesis)
-    params    the Drill, units and validation
+    params    the Drill with its Material and Section, units and validation
     repro     the reproduction bookkeeping, above the physics (which never imports it): the thesis's
               data, every notebook's parameters and run, results records and claims, the figure
               style and save path, the catalogue, chapters 4 and 7's bookkeeping
@@ -21,7 +23,7 @@ Subjected to Cutting Loads", one package per physical model, in SI units.
 
 from importlib import import_module
 
-from .params import THESIS_DRILL, Drill  # noqa: F401
+from .params import STEEL, THESIS_DRILL, Drill, Material, Section  # noqa: F401
 
 __version__ = "0.1.0"
 
@@ -30,8 +32,10 @@ _SUBMODULES = (
     "static",
     "modal",
     "schematics",
+    "lumped",
     "orbit",
     "torsion",
+    "coupling",
     "twisted",
     "fluted",
     "regimes",
@@ -41,7 +45,7 @@ _SUBMODULES = (
     "params",
     "repro",
 )
-__all__ = ["Drill", "THESIS_DRILL", *_SUBMODULES]
+__all__ = ["Drill", "Material", "Section", "STEEL", "THESIS_DRILL", *_SUBMODULES]
 
 
 def __getattr__(name):

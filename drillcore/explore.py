@@ -25,6 +25,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from . import orbit, regimes, static
+from .numerics.records import fields_record
 from .orbit import OrbitParams
 from .params import MM, Drill
 from .repro import plotting
@@ -58,6 +59,9 @@ class DrillView:
     force: float
     tip: float
     curve: static.DeflectionCurve
+
+    def to_record(self) -> dict:
+        return fields_record(self)
 
 
 def drill_view(drill: Drill, phase: float = 0.0, force: float = 1.0) -> DrillView:
@@ -94,6 +98,9 @@ class OrbitView:
     profile: orbit.HoleProfile | None
     metrics: orbit.HoleMetrics | None
     regime: regimes.Regime
+
+    def to_record(self) -> dict:
+        return fields_record(self)
 
 
 def orbit_view(params: OrbitParams, radius: float = orbit.THESIS_LIP_RADIUS) -> OrbitView:
@@ -167,7 +174,7 @@ def _slider(widgets, description, value, lo, hi, step):
     )
 
 
-def drill_explorer(drill: Drill | None = None, phase_deg: float = 0.0, force_N: float = 1.0):
+def drill_explorer(drill: Drill | None = None, phase_deg: float = 0.0, load_N: float = 1.0):
     """Sliders for pitch [mm], phase [deg] and length [mm] -> tip deflection and deflection curve.
 
     Returns the ipywidgets box (display it in a notebook); needs ipywidgets."""
@@ -185,7 +192,7 @@ def drill_explorer(drill: Drill | None = None, phase_deg: float = 0.0, force_N: 
         with out:
             out.clear_output(wait=True)
             fig, ax = _figure(1, 6.4)
-            draw_drill(drill_view(d, math.radians(s_phase.value), force_N), ax)
+            draw_drill(drill_view(d, math.radians(s_phase.value), load_N), ax)
             display(fig)
             plt.close(fig)
 
@@ -201,7 +208,7 @@ def orbit_explorer(params: OrbitParams | None = None, radius: float = orbit.THES
     import ipywidgets as widgets
     from IPython.display import display
 
-    p0 = params or OrbitParams.from_thesis_units(force_N=1.0)
+    p0 = params or OrbitParams.from_thesis_units(imbalance_N=1.0)
     s_rpm = _slider(widgets, "speed [rpm]", p0.rpm, 100.0, 25000.0, 100.0)
     s_force = _slider(widgets, "force [N]", p0.force, 0.05, 10.0, 0.05)
     s_lam = _slider(widgets, "lambda", p0.lam, 0.2, 5.0, 0.1)

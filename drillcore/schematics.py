@@ -104,6 +104,9 @@ class OutlineCheck:
         return self.moment_error < 1e-12 and self.angle_error < 1e-12
 
     def __str__(self) -> str:
+        return self.table()
+
+    def table(self) -> str:
         return (
             f"{self.n_stations} stations: max |polygon moment - rotated strip moment| / Iyy < 1e-12 and "
             f"max principal-angle error < 1e-12 rad (round-off level; exact values in the results record)"

@@ -226,7 +226,7 @@ def own_drill_runs(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("own_drill")
     before = thesis_outputs()
     jobs = [(stem, "own10mm", {**OWN_DRILL, **EXTRA.get(stem, {})}) for stem in CHAPTERS]
-    jobs.append(("ch04_orbit", "force2N", dict(force_N=2.0, check_convergence=False)))
+    jobs.append(("ch04_orbit", "force2N", dict(imbalance_N=2.0, check_convergence=False)))
     with pytest.MonkeyPatch.context() as mp:
         mp.setenv("DRILLCORE_RUNS", str(tmp / "runs"))
 

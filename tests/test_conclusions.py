@@ -36,7 +36,7 @@ def chapter6_record(always=True):
         "step_linear": {"max_mrad": 2.0, "peak_suppression": 0.0, "peak_suppression_quasi_static": 0.0},
         "step_nonlinear": {"max_mrad": 1.5, "peak_suppression": 0.25, "peak_suppression_quasi_static": 0.2},
     }
-    c = dict(rpm=100.0, force_N=1.0, lam_orbit=1.0, always_smaller=always, mean_shift_relative=0.1, diff_min_mrad=-0.3)
+    c = dict(rpm=100.0, force_N=1.0, lam=1.0, always_smaller=always, mean_shift_relative=0.1, diff_min_mrad=-0.3)
     values = {"section_6_4": claims, "coupling": {"6.20": c, "6.3": c}}
     return {"notebook": "ch06_torsional_vibration", "parameters": {}, "checks": {}, "values": values}
 
@@ -112,8 +112,8 @@ def test_conclusion_i_at_other_parameters_gives_no_verdict(tmp_path):
 
 
 def test_conclusion_ii_verdict_follows_the_spindle_speed(tmp_path):
-    values = {"f1_Hz": 406.43, "f2_Hz": 2428.49, "length_mm": 100.0, "mass_per_length_kg_m": 0.2041}
-    values |= {"mass_source": "strip", "chapter4": {"length_mm": 96.0, "f1_Hz": 440.22, "omega_n_rad_s": 2766.0}}
+    values = {"f1_Hz": 406.43, "f2_Hz": 2428.49, "length_mm": 100.0, "mass_per_length_kg_per_m": 0.2041}
+    values |= {"mass_source": "strip", "chapter4": {"length_mm": 96.0, "f1_Hz": 440.22, "omega_n_rad_per_s": 2766.0}}
     ev = evidence(tmp_path, {"notebook": "ch03_modal", "parameters": {}, "checks": {}, "values": values})
     c = conclusions.conclusion_ii(ev)
     assert c.verdict.startswith("verdict: QUALIFIED — f1 (26413 rpm) is within reach")  # 4 f2/4 < 40000 rpm

@@ -8,6 +8,7 @@ import shapely
 import shapely.affinity
 
 from drillcore import Drill, fluted, torsion
+from drillcore import twisted as tw
 from drillcore.params import MM, THESIS_DRILL
 
 D, B = 13.0e-3, 2.0e-3
@@ -43,14 +44,16 @@ def test_rectangle_inertias_and_torsion_constant(rect):
 
 
 def test_pretwist_on_the_rectangle_is_the_strips(rect):
+    """One pre-twist stiffening (drillcore.torsion.pretwist_stiffening): the FE rectangle's mesh moments give the
+    D x b strip's closed form (small-twist) and its Gauss quadrature (helical-fibre)."""
     for model in ("small-twist", "helical-fibre"):
-        assert fluted.pretwist_stiffening(rect, THESIS_DRILL.pitch, THESIS_DRILL.E, model) == pytest.approx(
+        assert torsion.pretwist_stiffening(THESIS_DRILL, model, moments=rect.moments) == pytest.approx(
             torsion.pretwist_stiffening(THESIS_DRILL, model), rel=1e-8
         )
-    assert fluted.pretwist_stiffening(rect, math.inf, 210e9) == 0.0
-    assert fluted.pretwist_stiffening(rect, 56e-3, 210e9, "none") == 0.0
+    assert torsion.pretwist_stiffening(THESIS_DRILL.replace(pitch=math.inf), moments=rect.moments) == 0.0
+    assert torsion.pretwist_stiffening(THESIS_DRILL, "none", moments=rect.moments) == 0.0
     with pytest.raises(ValueError, match="model"):
-        fluted.pretwist_stiffening(rect, 56e-3, 210e9, "exact")
+        torsion.pretwist_stiffening(THESIS_DRILL, "exact", moments=rect.moments)
 
 
 def test_disc_torsion_constant():
@@ -216,20 +219,21 @@ def test_drill_from_section(circ, lip):
 # --- downstream: a section as the drill of chapters 2-4 --------------------------------------------
 
 
-def test_section_drill_takes_a_section_params():
-    own = fluted.SectionParams.from_thesis_units(10.0, 1.5, 80.0, 45.0)
+def test_section_drill_takes_a_drill():
+    own = Drill.from_thesis_units(80.0, 45.0, 10.0, 1.5)
     sd = fluted.section_drill("circular", own)
     assert sd.drill.diameter == pytest.approx(10e-3) and sd.drill.pitch == pytest.approx(45e-3)
-    assert own.drill("circular").drill == sd.drill
+    assert sd.drill.section.kind == "circular" and sd.drill.section.J == sd.properties.J
+    assert sd.drill.section.area == sd.properties.area and sd.drill.material == own.material
     # SI inside, the same drills as the thesis-unit constructors give
-    assert fluted.section_drill("strip", own).drill == Drill.from_thesis_units(80.0, 45.0, 10.0, 1.5)
-    lip = fluted.drill_from_section(10.0, 1.5, 80.0, 45.0, flute="straight-lip", point_angle=math.radians(118.0))
-    assert own.drill("straight-lip").drill == lip
-    with pytest.raises(ValueError, match="params must be a SectionParams"):
+    assert fluted.section_drill("strip", own).drill == own
+    lip = fluted.drill_from_section(10.0, 1.5, 80.0, 45.0, flute="straight-lip")
+    assert fluted.section_drill("straight-lip", own).drill == lip
+    with pytest.raises(ValueError, match="drill must be a drillcore.Drill"):
         fluted.section_drill("circular", 13.0)
 
 
-def test_section_drill_and_run_flags():
+def test_section_drill_and_its_mass():
     strip = fluted.section_drill("strip")
     assert strip.drill.is_close(Drill()) and strip.properties is None
     assert strip.mass_per_length == pytest.approx(Drill().mass_per_length(), rel=1e-12)
@@ -237,11 +241,9 @@ def test_section_drill_and_run_flags():
         sd = fluted.section_drill(s)
         assert sd.drill.Izz == sd.properties.I_min and sd.drill.Iyy == sd.properties.I_max
         assert sd.mass_per_length == pytest.approx(7850.0 * sd.properties.area, rel=1e-12)
-        # the chapters' mass per length density D b with the printed density is rho A
-        assert sd.drill.mass_per_length(sd.equivalent_density) == pytest.approx(sd.mass_per_length, rel=1e-12)
-        flags = sd.run_flags().split()
-        assert flags[0::3] == ["-p"] * 3 and flags[1::3] == ["Izz_m4", "Iyy_m4", "density_kg_m3"]
-        assert float(flags[2]) == pytest.approx(sd.drill.Izz, rel=1e-6)
+        # a strip drill with this section's inertias and the equivalent density has this mass per length
+        as_strip = Drill(E=sd.drill.E, Izz=sd.drill.Izz, Iyy=sd.drill.Iyy).replace(density=sd.equivalent_density)
+        assert as_strip.mass_per_length() == pytest.approx(sd.mass_per_length, rel=1e-12)
     lip = fluted.section_drill("straight-lip")
     assert lip.properties.geometry == (
         ("helix_angle", pytest.approx(fluted.THESIS_HELIX_ANGLE, rel=1e-12)),
@@ -252,23 +254,20 @@ def test_section_drill_and_run_flags():
 
 
 def test_chapter4_parameters():
-    from drillcore import orbit
-    from drillcore import twisted as tw
-
     strip = fluted.section_drill("strip")
     one = fluted.chapter4_parameters(strip, 326.54)
-    der = orbit.derived_parameters(Drill(), kt=326.54)
-    assert one.Kd_N_per_m == pytest.approx(der.Kd, rel=1e-12) and one.alpha == pytest.approx(der.alpha, rel=1e-12)
-    assert one.omega_n_rad_s == pytest.approx(der.omega_n, rel=1e-12)
-    assert one.Kd_N_per_m / 1e3 == pytest.approx(37.1457, rel=1e-4)  # eq 4.43
+    assert one.Kd / 1e3 == pytest.approx(37.1457, rel=1e-4)  # eq 4.43
+    assert one.alpha == pytest.approx(207.06, rel=1e-4)  # eq 4.46
     two = fluted.chapter4_parameters(strip, 326.54, "two-plane")
-    assert two.Kd_N_per_m == pytest.approx(tw.lateral_stiffness(Drill()), rel=1e-12)
+    assert two.Kd == pytest.approx(1.0 / tw.tip_displacement(Drill(), method="closed")[0], rel=1e-6)
     circ = fluted.section_drill("circular")
     c1 = fluted.chapter4_parameters(circ, 326.54)
     # K_w = K_t/r^2 - K_d, alpha = K_w/K_d (eqs 4.6, 4.26); the fluted drill is ~10 x stiffer laterally
-    assert c1.Kw_N_per_m == pytest.approx(326.54 / 6.5e-3**2 - c1.Kd_N_per_m, rel=1e-12)
-    assert c1.alpha == pytest.approx(c1.Kw_N_per_m / c1.Kd_N_per_m, rel=1e-12)
-    assert 8 < c1.Kd_N_per_m / one.Kd_N_per_m < 12 and c1.alpha < 25
+    assert c1.Kw == pytest.approx(326.54 / 6.5e-3**2 - c1.Kd, rel=1e-12)
+    assert c1.alpha == pytest.approx(c1.Kw / c1.Kd, rel=1e-12)
+    assert 8 < c1.Kd / one.Kd < 12 and c1.alpha < 25
+    # the mass is the fluted area's (7850 kg/m^3 x A = 0.5088 kg/m, not the strip's 0.2041)
+    assert c1.omega_n_source.endswith("m = 0.50882 kg/m") and one.omega_n_source.endswith("m = 0.2041 kg/m")
     with pytest.raises(ValueError, match="model must be one of"):
         fluted.chapter4_parameters(circ, 326.54, "three-plane")
     with pytest.raises(ValueError, match="K_w"):

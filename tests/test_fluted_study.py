@@ -1,4 +1,4 @@
-"""drillcore.fluted's ch10 study: SectionParams -> the sections compared, the torsion tests predicted, chapter 4
+"""drillcore.fluted's ch10 study: a Drill -> the sections compared, the torsion tests predicted, chapter 4
 redone, the orbits and holes, the speed regimes and the surviving claims, each tested as a result (its fields,
 its record, its table, its figure), the claims on hand-built cases."""
 
@@ -14,17 +14,18 @@ from drillcore.fluted import (
     LumpedColumn,
     OrbitHoles,
     OrbitSet,
-    SectionParams,
     SpeedEdge,
     SpeedRegimes,
     SpeedRegimeTable,
 )
-from drillcore.params import MM
+from drillcore.lumped import LumpedParameters
+from drillcore.params import MM, THESIS_DRILL, Drill
+from drillcore.repro import ch10_claims
 
 
 @pytest.fixture(scope="module")
 def sections():
-    return fluted.compare_sections(SectionParams(), fluted.FLUTES)
+    return fluted.compare_sections(THESIS_DRILL, fluted.FLUTES)
 
 
 @pytest.fixture(scope="module")
@@ -32,49 +33,22 @@ def c4(sections):
     return fluted.chapter4_table(sections, torsion.measured_kt(13.0), 0.0, 0.2, 0.04e-3)
 
 
-def test_section_params_validate_and_derive():
-    p = SectionParams()
-    assert (p.diameter, p.web, p.length, p.pitch) == (13.0 * MM, 2.0 * MM, 96.0 * MM, 56.0 * MM)
-    assert (p.E, p.nu, p.density) == (210.0e9, 0.3, 7850.0) and p.point_angle == math.radians(118.0)
-    assert p.helix_angle == pytest.approx(fluted.THESIS_HELIX_ANGLE, rel=1e-12)
-    assert p.web_ratio == 2.0 / 13.0  # the mm ratio, to the last bit
-    assert p.G == pytest.approx(210e9 / 2.6, rel=1e-12)
-    assert SectionParams(pitch=math.inf).helix_angle == 0.0
-    assert isinstance(SectionParams(diameter=13, web=2e-3).diameter, float)
-    for kw, match in (
-        (dict(web=13.0 * MM), "web must be < diameter"),
-        (dict(diameter=-1.0), "diameter"),
-        (dict(length=0.0), "length"),
-        (dict(E=math.nan), "E must"),
-        (dict(pitch=0.0), "pitch must be a non-zero"),
-        (dict(pitch="56"), "pitch must be a non-zero"),
-        (dict(nu=0.6), "nu must satisfy"),
-        (dict(point_angle=math.pi), "point_angle must be below pi"),
-        (dict(density=0.0), "density"),
-    ):
-        with pytest.raises(ValueError, match=match):
-            SectionParams(**kw)
-
-
-def test_section_params_from_thesis_units():
-    assert SectionParams.from_thesis_units() == SectionParams() == fluted.THESIS_SECTION
-    p = SectionParams.from_thesis_units(10.0, 1.5, 80.0, -45.0, 200.0, 0.28, 130.0, 8000.0)
-    assert (p.diameter, p.web, p.length, p.pitch) == (10.0 * MM, 1.5 * MM, 80.0 * MM, -45.0 * MM)
-    assert (p.E, p.nu, p.point_angle, p.density) == (200.0e9, 0.28, math.radians(130.0), 8000.0)
-    assert p.web_ratio == 1.5 / 10.0
-    assert SectionParams.from_thesis_units(pitch_mm=math.inf).pitch == math.inf
-    for kw, match in (
-        (dict(web_mm=13.0), "web_mm must be < diameter_mm"),
-        (dict(diameter_mm=-1.0), "diameter_mm"),
-        (dict(length_mm=0.0), "length_mm"),
-        (dict(pitch_mm=0.0), "pitch_mm must be a non-zero"),
-        (dict(E_GPa=-210.0), "E_GPa"),
-        (dict(nu=0.5), "nu must satisfy"),
-        (dict(point_angle_deg=180.0), "point_angle_deg must be below 180"),
-        (dict(density_kg_m3=-1.0), "density_kg_m3"),
-    ):
-        with pytest.raises(ValueError, match=match):
-            SectionParams.from_thesis_units(**kw)
+def test_the_study_takes_a_drill_with_its_material():
+    """The ch10 study reads geometry, material (E, nu, density) and point angle off one Drill."""
+    d = Drill.from_thesis_units(80.0, -45.0, 10.0, 1.5, 200.0, nu=0.28, density_kg_per_m3=8000.0, point_angle_deg=130.0)
+    s = fluted.compare_sections(d, ("straight-lip",))
+    assert s.base is d and s.strip.section.kind == "strip" and s.strip.material == d.material
+    lip = s.drill("straight-lip")
+    assert lip.drill.section.kind == "straight-lip" and lip.drill.material == d.material
+    assert lip.mass_per_length == pytest.approx(8000.0 * lip.properties.area, rel=1e-15)
+    assert lip.equivalent_density == pytest.approx(8000.0 * lip.properties.area / (10e-3 * 1.5e-3), rel=1e-15)
+    geom = dict(lip.properties.geometry)
+    assert geom["point_angle"] == pytest.approx(math.radians(130.0), rel=1e-12) and geom[
+        "helix_angle"
+    ] == pytest.approx(math.atan(math.pi * 10.0 / 45.0), rel=1e-12)
+    assert "G = 78.125 GPa" in s.table().splitlines()[1]  # 200 / 2.56
+    with pytest.raises(ValueError, match="drill must be a drillcore.Drill"):
+        fluted.compare_sections("13 mm")
 
 
 def test_compare_sections_is_section_drill(sections):
@@ -85,11 +59,13 @@ def test_compare_sections_is_section_drill(sections):
     assert rec["circular"]["J_m4"] == circ.properties.J and rec["strip"]["principal_angle_deg"] == 0.0
     assert rec["strip"]["J_m4"] == torsion.rect_torsion_constant(13e-3, 2e-3)
     assert rec["straight-lip"]["principal_angle_deg"] == pytest.approx(24.8, abs=0.1)
-    assert sections.run_flags() == {s: fluted.section_drill(s).run_flags() for s in fluted.FLUTES}
-    other = fluted.compare_sections(
-        SectionParams.from_thesis_units(diameter_mm=10.0, web_mm=1.5, pitch_mm=45.0), ("circular",)
+    flags = ch10_claims.run_flags(sections)
+    assert flags == {s: ch10_claims.section_flags(fluted.section_drill(s)) for s in fluted.FLUTES}
+    assert flags["circular"].startswith("-p Izz_m4 2.5") and "-p density_kg_per_m3 19570" in flags["circular"]
+    other = fluted.compare_sections(Drill.from_thesis_units(pitch_mm=45.0, diameter_mm=10.0, web_mm=1.5), ("circular",))
+    assert ch10_claims.run_flags(other)["circular"].startswith(
+        "-p diameter_mm 10 -p web_mm 1.5 -p pitch_mm 45 -p Izz_m4"
     )
-    assert other.run_flags()["circular"].startswith("-p diameter_mm 10 -p web_mm 1.5 -p pitch_mm 45 -p Izz_m4")
     lines = sections.table().splitlines()
     assert lines[1].startswith("helix angle psi = 36.10 deg, point angle 118.0 deg, G = 80.769 GPa")
     assert lines[3].startswith("strip ") and lines[4].startswith("circular ") and "quadratic triangles" in lines[-1]
@@ -104,7 +80,7 @@ def test_plot_sections_one_panel_each(sections):
 
 
 def test_compare_torsion_tests_brackets_the_prediction():
-    kt = fluted.compare_torsion_tests(SectionParams(), fluted.FLUTES)
+    kt = fluted.compare_torsion_tests(THESIS_DRILL, fluted.FLUTES)
     ref = fluted.predict_torsion_tests()
     assert [r.kt_predicted for r in kt.small_twist.rows] == [r.kt_predicted for r in ref.rows]
     for hi, lo, sv in zip(kt.small_twist.rows, kt.helical.rows, kt.none.rows):
@@ -116,7 +92,7 @@ def test_compare_torsion_tests_brackets_the_prediction():
     assert kt.test_length_13mm == 101.0 and len(kt.ratios()) == 16 and len(kt.strip_ratios()) == 3
     assert kt.strip_13mm() == pytest.approx(133.078, rel=1e-5)
     assert kt.table().splitlines()[-1].startswith("the 13 x 2 mm strip at L = 101 mm")
-    assert fluted.compare_torsion_tests(SectionParams(), ("circular",), 120.0).test_length_13mm == 120.0
+    assert fluted.compare_torsion_tests(THESIS_DRILL, ("circular",), 120.0).test_length_13mm == 120.0
     fig, axs = plt.subplots(1, 2)
     kt.plot(axs)
     assert axs[1].get_ylabel() == "predicted / measured (small-twist)" and len(axs[0].get_legend().texts) == 5
@@ -127,11 +103,12 @@ def test_chapter4_table_is_chapter4_parameters(sections, c4):
     assert [(c.section, c.model) for c in c4.columns] == [(s, m) for s in sections.names for m in fluted.MODELS]
     ref = fluted.chapter4_parameters(sections.drill("circular"), torsion.measured_kt(13.0), "two-plane")
     got = c4.get("circular", "two-plane")
+    assert got.lumped == ref and got.model == "two-plane" and got.name == "circular, two-plane"
     assert got.to_record() == {
-        **ref.to_record(),
-        "Kt_Nm_per_rad": torsion.measured_kt(13.0),
-        "f0": 0.2 / (ref.k_N_per_m * 0.04e-3),
+        **{k: v for k, v in ref.to_record().items() if k != "model"},
+        "f0": 0.2 / (ref.k * 0.04e-3),
     }
+    assert got.to_record()["Kt_Nm_per_rad"] == torsion.measured_kt(13.0)
     assert c4.to_record()["strip"]["single-plane"]["alpha"] == pytest.approx(207.07, abs=0.01)
     lines = c4.table("thesis", {"4.43": 37.1, "4.44": 7.6e6, "4.45": 2000.0, "4.46": 200.0, "4.47": 130.0})
     assert lines.splitlines()[3].split()[:5] == ["K_w", "[N/mm]", "7600.0000", "(4.44)", "7691.6"]
@@ -217,7 +194,8 @@ def test_speed_regime_table_runs_speed_regimes():
 
 
 def _column(section, model, Kd, alpha):
-    return LumpedColumn(section, model, Kd, 2000.0, 318.0, alpha * Kd, alpha, 1e5, 1e-3, 326.5, 0.05)
+    lp = LumpedParameters(model, 326.5, Kd, alpha * Kd, alpha, 1e5, 2000.0, 6.5e-3)
+    return LumpedColumn(section, lp, 0.05)
 
 
 def test_surviving_claims_count_the_real_section_cases():
@@ -256,7 +234,7 @@ def test_surviving_claims_count_the_real_section_cases():
         def strip_ratios(self):
             return [0.08, 0.2, 0.41]
 
-    claims = fluted.surviving_claims(holes, regimes, c4, Kt())
+    claims = ch10_claims.surviving_claims(holes, regimes, c4, Kt())
     got = {c.text: (c.thesis_parameters, c.real_section_cases, c.n_cases) for c in claims.claims}
     assert got == {
         "three-lobed hole at the fig 4.6 case (sections 4.6.1, 4.6.4)": (True, 1, 2),
@@ -268,10 +246,15 @@ def test_surviving_claims_count_the_real_section_cases():
         "(implied) the bending section explains the measured K_t (0.5-2)": (False, 2, 4),
     }
     assert claims.lobe_amplitude_ratio == pytest.approx((0.05, 0.2))
-    rec = claims.to_record()
-    assert rec["K_d = 37.1 N/mm within 10 % (eq 4.43)"] == {"thesis_parameters": True, "real_section_cases": 1}
-    assert claims.table().splitlines()[-1].endswith("False        2 of 4")
-    assert claims.summary().splitlines()[1].endswith("the 13 mm strip: 0.080 (G J/L) to 0.410 (small-twist)")
+    rec = claims.to_record()["claim_counts"]
+    assert rec["10-Kd-within-10-percent"] == {"thesis_parameters": True, "real_section_cases": 1, "n_cases": 2}
+    records = {c.key: c for c in claims.records()}
+    assert len(records) == 7 and not records["10-Kd-within-10-percent"].holds
+    assert (
+        records["10-section-explains-Kt"].evidence
+        == "with Table 4.1 / the strip fails; on the real section 2 of 4 cases"
+    )
+    assert claims.table().splitlines()[1].endswith("the 13 mm strip: 0.080 (G J/L) to 0.410 (small-twist)")
 
 
 def test_web_sweep_figure():

@@ -292,11 +292,11 @@ def test_every_chapter3_number_is_checked(results, thesis_checks):
 
 def test_recorded_frequencies_are_the_model(results):
     v = results(STEM)["values"]
-    m = v["mass_per_length_kg_m"]
+    m = v["mass_per_length_kg_per_m"]
     assert m == pytest.approx(D100.mass_per_length(), rel=1e-12, abs=0)
     f = modal.natural_frequencies(D100, m, 2)
     assert v["f1_Hz"] == pytest.approx(f[0], rel=1e-12, abs=0) and v["f2_Hz"] == pytest.approx(f[1], rel=1e-12, abs=0)
-    assert v["omega_n_rad_s"] == pytest.approx(2 * math.pi * f[0], rel=1e-12, abs=0)
+    assert v["omega_n_rad_per_s"] == pytest.approx(2 * math.pi * f[0], rel=1e-12, abs=0)
     assert v["sweep_peaks_Hz"][:2] == pytest.approx(f, rel=1e-4, abs=0)
     # the coupled two-plane model beside the single-plane one (discrepancy 3.7)
     from drillcore import twisted
@@ -305,7 +305,7 @@ def test_recorded_frequencies_are_the_model(results):
     assert v["f_two_plane_Hz"][0] < 0.55 * v["f1_Hz"]
     ch4 = v["chapter4"]
     assert ch4["length_mm"] == 96.0
-    assert ch4["omega_n_rad_s"] == pytest.approx(modal.first_natural_frequency_rad_s(Drill(), m), rel=1e-12, abs=0)
+    assert ch4["omega_n_rad_per_s"] == pytest.approx(modal.first_natural_frequency_rad_s(Drill(), m), rel=1e-12, abs=0)
     # the mass table: (a) the strip, (b) the mass that gives 333 Hz, at L = 96 and 100 mm
     rows = {(r["mass"], r["length_mm"]): r for r in v["mass_table"]}
     assert set(rows) == {("strip", 96.0), ("strip", 100.0), ("f1=333Hz", 96.0), ("f1=333Hz", 100.0)}
@@ -335,7 +335,7 @@ def test_mode_shapes_is_a_modes_result():
 def test_strip_mass_and_lengths():
     m, src = modal.strip_mass(D100, 7850.0)
     assert m == D100.mass_per_length(7850.0) and src.startswith("strip: 7850 kg/m^3 x 13.00 mm x 2.00 mm")
-    assert modal.strip_mass(D100, 7850.0, 0.3) == (0.3, "given (mass_per_length_kg_m)")
+    assert modal.strip_mass(D100, 7850.0, 0.3) == (0.3, "given (mass_per_length_kg_per_m)")
     assert modal.thesis_lengths_mm(D100) == [96.0, 100.0]
     assert modal.thesis_lengths_mm(D100.replace(length=80 * MM)) == [80.0, 96.0, 100.0]
 
@@ -382,4 +382,4 @@ def test_mode_comparison_and_mass_table():
     ]
     assert rows[1].f1_Hz == pytest.approx(333.0, rel=1e-9)
     assert set(rows[0].to_record()) == {"mass", "length_mm", "m_kg_m", "f1_Hz", "f2_Hz", "f2_over_f1"}
-    assert "uniform cantilever" in modal.mass_table_text(rows, 7850.0)
+    assert "uniform cantilever" in modal.mass_table_text(rows, 7850.0, (333.0, 1950.0))

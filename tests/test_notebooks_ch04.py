@@ -20,11 +20,22 @@ def test_every_chapter4_number_is_checked(results, thesis_checks):
     thesis_checks(results(STEM), chapter_ids("4."), KNOWN_DIFFERENCES, "ch04.md")
 
 
+#: the lumped parameters' attributes and their record keys (SI, the unit in the key)
+RECORD_KEYS = {
+    "Kt": "Kt_Nm_per_rad",
+    "Kd": "Kd_N_per_m",
+    "Kw": "Kw_N_per_m",
+    "alpha": "alpha",
+    "k": "k_N_per_m",
+    "omega_n": "omega_n_rad_per_s",
+}
+
+
 def test_derived_parameters_are_the_model(results):
     rec = results(STEM)
     d = orbit.derived_parameters()
-    for k in ("Kt", "Kd", "Kw", "alpha", "k"):
-        assert rec["values"]["derived"][k] == pytest.approx(getattr(d, k), rel=1e-12)
+    for k, key in RECORD_KEYS.items():
+        assert rec["values"]["derived"][key] == pytest.approx(getattr(d, k), rel=1e-12)
     # F/(k delta) from Table 4.1's own k and delta: 0.0385 and 0.577, not 0.035 and 0.8956
     assert rec["values"]["F_over_k_delta"] == pytest.approx([0.2 / 5.196, 3.0 / 5.196], rel=1e-12)
 
@@ -124,8 +135,8 @@ def test_renamed_parameters_and_drill_following_defaults():
     """(tests/test_own_drill.py checks that the notebook's parameters cell states exactly runs.SPECS.)"""
     spec = {p.name: p.default for p in runs.SPECS[STEM]}
     # the renamed parameters, and the None defaults that follow the drill
-    assert {"kt_Nm_per_rad", "omega_n_rad_s"} <= set(spec) and not {"kt_slope_Nm_per_deg", "omega_n"} & set(spec)
-    assert spec["alpha"] is spec["k_N_mm"] is spec["omega_n_rad_s"] is spec["kt_Nm_per_rad"] is None
+    assert {"kt_Nm_per_rad", "omega_n_rad_per_s"} <= set(spec) and not {"kt_slope_Nm_per_deg", "omega_n"} & set(spec)
+    assert spec["alpha"] is spec["k_N_per_mm"] is spec["omega_n_rad_per_s"] is spec["kt_Nm_per_rad"] is None
 
 
 @pytest.mark.parametrize(
@@ -149,9 +160,9 @@ def test_single_case_with_derived_parameters_at_the_thesis_drill(run_notebook):
     rec = run_notebook(STEM, cases="single", use_derived=True, tau_end=600.0, rpm=3000.0, lip_angle_deg=0.0)
     d = orbit.derived_parameters()
     single = rec["values"]["single"]
-    assert single["source"] == {"alpha": "derived", "k_N_mm": "derived", "omega_n_rad_s": "derived"}
+    assert single["source"] == {"alpha": "derived", "k_N_per_mm": "derived", "omega_n_rad_per_s": "derived"}
     assert single["alpha"] == pytest.approx(d.alpha, rel=1e-12)
-    assert single["omega_n_rad_s"] == pytest.approx(d.omega_n, rel=1e-12)
+    assert single["omega_n_rad_per_s"] == pytest.approx(d.omega_n, rel=1e-12)
     a = (1 + math.sqrt(d.alpha)) ** 2 / (4 * d.alpha)
     assert rec["values"]["model_frequencies"]["free_rad_s"] == pytest.approx(math.sqrt(a) * d.omega_n, rel=1e-12)
     assert single["rpm"] == 3000.0 and single["lip_radius_mm"] == 6.5 and single["revolutions"] >= 1
@@ -170,14 +181,14 @@ def test_single_case_at_your_drill(own_drill_runs):
     kt = torsion.drill_torsional_stiffness(10.0)
     assert kt.source == "fit"
     d = orbit.derived_parameters(drill, kt=kt.kt)
-    assert d == orbit.derived_parameters(drill)
-    for k in ("Kt", "Kd", "Kw", "alpha", "k", "omega_n"):
-        assert rec["values"]["derived"][k] == pytest.approx(getattr(d, k), rel=1e-12), k
+    assert d.Kt == orbit.derived_parameters(drill).Kt
+    for k, key in RECORD_KEYS.items():
+        assert rec["values"]["derived"][key] == pytest.approx(getattr(d, k), rel=1e-12), k
     single = rec["values"]["single"]
-    assert single["source"] == {"alpha": "derived", "k_N_mm": "derived", "omega_n_rad_s": "derived"}
+    assert single["source"] == {"alpha": "derived", "k_N_per_mm": "derived", "omega_n_rad_per_s": "derived"}
     assert single["alpha"] == pytest.approx(d.alpha, rel=1e-12)
-    assert single["k_N_mm"] == pytest.approx(d.k / 1e3, rel=1e-12)
-    assert single["omega_n_rad_s"] == pytest.approx(d.omega_n, rel=1e-12)
+    assert single["k_N_per_mm"] == pytest.approx(d.k / 1e3, rel=1e-12)
+    assert single["omega_n_rad_per_s"] == pytest.approx(d.omega_n, rel=1e-12)
     assert single["lip_radius_mm"] == pytest.approx(5.0, rel=1e-12)
     assert (single["rpm"], single["force_N"], single["lam"]) == (100.0, 1.0, 1.0)
     assert rec["checks"] and all(c["skipped"] for c in rec["checks"].values())

@@ -76,7 +76,7 @@ def test_orbit_rerun_recorded(results):
     assert set(orb) == {"thesis Table 4.1", "single-plane", "two-plane"}
     p = v["chapter4_parameters"]["two-plane"]
     assert orb["two-plane"]["params"]["alpha"] == pytest.approx(p["alpha"], rel=1e-12)
-    assert orb["two-plane"]["params"]["omega_n"] == pytest.approx(p["omega_n_rad_s"], rel=1e-12)
+    assert orb["two-plane"]["params"]["omega_n"] == pytest.approx(p["omega_n_rad_per_s"], rel=1e-12)
     for case in orb.values():
         assert np.isfinite(case["metrics"]["max_r"])
 
@@ -88,7 +88,7 @@ def test_papermill_single_plane_switch_and_other_pitch(run_notebook):
     d = Drill(pitch=64 * MM)
     assert v["adopted_model"] == "single-plane"
     assert v["adopted_Kd_N_per_m"] == pytest.approx(tw.lateral_stiffness(d, coupling=False), rel=1e-12)
-    assert v["adopted_omega_n_rad_s"] == pytest.approx(
+    assert v["adopted_omega_n_rad_per_s"] == pytest.approx(
         2 * math.pi * modal.natural_frequencies(d, M_STRIP, 1)[0], rel=1e-9
     )
     assert all(c["skipped"] for c in rec["checks"].values())
@@ -104,7 +104,7 @@ def test_papermill_isotropic_section_makes_the_models_agree(run_notebook):
     assert np.allclose(v["tip_two_plane_m"], v["tip_single_plane_m"], rtol=1e-12, atol=1e-18)
     p4 = v["chapter4_parameters"]
     assert p4["two-plane"]["Kd_N_per_m"] == pytest.approx(p4["single-plane"]["Kd_N_per_m"], rel=1e-12)
-    assert p4["two-plane"]["omega_n_rad_s"] == pytest.approx(p4["single-plane"]["omega_n_rad_s"], rel=1e-6)
+    assert p4["two-plane"]["omega_n_rad_per_s"] == pytest.approx(p4["single-plane"]["omega_n_rad_per_s"], rel=1e-6)
 
 
 def test_bad_model_switch_and_zero_force_are_refused():
@@ -112,8 +112,8 @@ def test_bad_model_switch_and_zero_force_are_refused():
     runs that bad input in a kernel)."""
     with pytest.raises(ValueError, match="^model must be one of 'two-plane', 'single-plane', got 'three-plane'$"):
         runs.check_parameters(STEM, {"model": "three-plane"})
-    with pytest.raises(ValueError, match="^force_N must be > 0, got 0$"):
-        runs.check_parameters(STEM, {"force_N": 0})
+    with pytest.raises(ValueError, match="^load_N must be > 0, got 0$"):
+        runs.check_parameters(STEM, {"load_N": 0})
 
 
 @pytest.mark.notebook

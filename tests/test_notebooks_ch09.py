@@ -36,8 +36,10 @@ def test_bad_input_stops_the_notebook(notebook_error):
 def test_chapter4_claims_agree_on_the_map_and_in_single_runs(results):
     rec = results(STEM)
     v = rec["values"]
-    for claim, c in v["claims"].items():
+    for claim, c in v["speed_claims"].items():
         assert c["map"] and c["single_runs"], claim
+    assert set(rec["claims"]) == {"9-three-lobes-100-1000", "9-unbounded-window-7000-9000", "9-no-contact-above-18000"}
+    assert all(c["holds"] for c in rec["claims"].values())
     lo, hi = v["unbounded_window_rpm"]
     assert 5000 < lo < 8000 < hi < 12000
     assert v["single_runs"]["9000.0"] == {"contact": "unbounded", "lobes": -1, "whirl": "backward"}

@@ -31,7 +31,7 @@ def test_defaults_are_table_4_1():
     # eqs 4.37/4.38 are K_d/k and K_w/k written with alpha
     Kd = 1.0
     Kw = p.alpha * Kd
-    k = orbit.equivalent_stiffness(Kd, Kw)
+    k = 4.0 * Kd * Kw / (math.sqrt(Kd) + math.sqrt(Kw)) ** 2  # eq 4.27, written out
     assert p.a == pytest.approx(Kd / k, rel=1e-14)
     assert p.b == pytest.approx(Kw / k, rel=1e-14)
     assert p.rho == pytest.approx(2 * math.pi * 100 / 60 / 2000, rel=1e-14)
@@ -81,10 +81,16 @@ def test_bad_simulate_arguments():
 
 
 def test_thesis_units_constructor():
-    p = OrbitParams.from_thesis_units(rpm=14000, force_N=1.0, delta_mm=0.04, k_N_mm=129.9)
+    p = OrbitParams.from_thesis_units(rpm=14000, imbalance_N=1.0, delta_mm=0.04, k_N_per_mm=129.9)
     assert p.k == pytest.approx(129.9e3) and p.delta == pytest.approx(40e-6) and p.rpm == 14000
-    with pytest.raises(ValueError, match="k_N_mm"):
-        OrbitParams.from_thesis_units(k_N_mm=0)
+    with pytest.raises(ValueError, match="k_N_per_mm"):
+        OrbitParams.from_thesis_units(k_N_per_mm=0)
+    # the old keyword names work for one release, with a DeprecationWarning
+    with pytest.warns(DeprecationWarning, match="is now called") as seen:
+        old = OrbitParams.from_thesis_units(rpm=14000, force_N=1.0, k_N_mm=129.9)
+    assert old == p and len(seen) == 2
+    with pytest.raises(TypeError, match="forse_N"):
+        OrbitParams.from_thesis_units(forse_N=1.0)
 
 
 # --- derived parameters (section 4.5) ------------------------------------------------------------
@@ -106,7 +112,9 @@ def test_derived_parameters_kt_routes():
 
     ref = orbit.derived_parameters(Drill())
     for d in (orbit.derived_parameters(Drill(), 5.6992), orbit.derived_parameters(Drill(), kt=5.6992 * 180 / math.pi)):
-        assert d == ref
+        assert (d.Kt, d.Kd, d.Kw, d.alpha, d.k, d.omega_n) == pytest.approx(
+            (ref.Kt, ref.Kd, ref.Kw, ref.alpha, ref.k, ref.omega_n), rel=1e-15
+        )
     small = Drill.from_thesis_units(diameter_mm=10.0, pitch_mm=45.0, length_mm=80.0, web_mm=1.5)
     d10 = orbit.derived_parameters(small)
     assert d10.Kt == torsion.drill_torsional_stiffness(10.0).kt
@@ -117,7 +125,7 @@ def test_derived_parameters_kt_routes():
     with pytest.raises(ValueError, match="kt"):
         orbit.derived_parameters(Drill(), kt=-1.0)
     # a torsional stiffness too small for eq 4.6 (K_t / r^2 < K_d): no work stiffness, and the error says what to do
-    with pytest.raises(ValueError, match="K_w .* not positive.*alpha, k_N_mm"):
+    with pytest.raises(ValueError, match="K_w = K_t/r\\^2 - K_d = .* <= 0 .*give kt_Nm_per_rad > K_d r\\^2"):
         orbit.derived_parameters(Drill(), kt=1.0)
 
 
@@ -367,10 +375,3 @@ def test_compiled_kernel_agrees_with_python_loop(rpm, force, lam):
     assert a.bounded == b.bounded and a.events.size == b.events.size
     n = min(a.tau.size, b.tau.size)
     assert np.max(np.abs(a.x[:n] - b.x[:n])) < 1e-8 and np.max(np.abs(a.y[:n] - b.y[:n])) < 1e-8
-
-
-def test_compiled_flag_without_numba():
-    if orbit.compiled_available():
-        pytest.skip("numba is installed")
-    with pytest.raises(ValueError, match="compiled"):
-        simulate(OrbitParams(), 10.0, compiled=True)

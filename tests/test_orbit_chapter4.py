@@ -13,7 +13,7 @@ from drillcore import orbit
 from drillcore.orbit import OrbitParams
 from drillcore.params import Drill
 from drillcore.repro import ch04_cases as ch4
-from drillcore.repro import ch04_claims, thesis
+from drillcore.repro import ch04_claims, runs, thesis
 from drillcore.repro import ch04_figures as ch4f
 from drillcore.repro.report import Claim
 
@@ -107,16 +107,16 @@ def test_a_case_that_left_the_hole_fails_its_claims():
 
 # --- parameters ---------------------------------------------------------------------------------------
 def test_simulation_values_sources():
-    given = {"alpha": None, "k_N_mm": None, "omega_n_rad_s": None}
+    given = {"alpha": None, "k_N_per_mm": None, "omega_n_rad_per_s": None}
     der = orbit.derived_parameters()
     sim, source, said, word = ch4.simulation_values(given, der, False, True)
-    assert sim == {"alpha": 200.0, "k_N_mm": 129.9, "omega_n_rad_s": 2000.0} and word == "Table 4.1"
+    assert sim == {"alpha": 200.0, "k_N_per_mm": 129.9, "omega_n_rad_per_s": 2000.0} and word == "Table 4.1"
     assert said == "alpha, k, omega_n: Table 4.1 (the thesis drill)"
     sim, source, said, word = ch4.simulation_values(given, der, True, True)
-    assert sim["alpha"] == der.alpha and sim["k_N_mm"] == der.k / 1e3 and word == "derived"
+    assert sim["alpha"] == der.alpha and sim["k_N_per_mm"] == der.k / 1e3 and word == "derived"
     assert said == "alpha, k, omega_n: derived from the thesis drill (use_derived)"
     sim, source, said, word = ch4.simulation_values({**given, "alpha": 150.0}, der, False, True)
-    assert source == {"alpha": "given", "k_N_mm": "Table 4.1", "omega_n_rad_s": "Table 4.1"}
+    assert source == {"alpha": "given", "k_N_per_mm": "Table 4.1", "omega_n_rad_per_s": "Table 4.1"}
     assert said.endswith("; the others Table 4.1 at the thesis drill")
 
 
@@ -127,12 +127,12 @@ def test_warn_outside_table_and_thesis_drill():
         warnings.simplefilter("error")
         ch4.warn_outside_table(100.0, 1.0, 1.0)
 
-    class Run:
-        differs = (("force_N", 2.0, 1.0),)
+    def run(*differs):
+        return runs.Run("ch04_orbit", {}, "x", differs)
 
-    assert ch4.is_thesis_drill(Run())
-    Run.differs = (("diameter_mm", 10.0, 13.0),)
-    assert not ch4.is_thesis_drill(Run())
+    assert ch4.is_thesis_drill(run(("imbalance_N", 2.0, 1.0)))
+    assert not ch4.is_thesis_drill(run(("diameter_mm", 10.0, 13.0)))
+    assert not ch4.is_thesis_drill(run(("density_kg_per_m3", 8000.0, 7850.0)))
 
 
 def test_derived_table_and_frequencies_text():

@@ -38,8 +38,9 @@ def test_omega_n_is_modal_first_frequency():
     d = orbit.derived_parameters()
     drill = Drill()
     assert d.omega_n == modal.first_natural_frequency_rad_s(drill, drill.mass_per_length(), 0.0)
-    assert d.omega_n_note == "drillcore.modal, first mode"
-    assert d.to_record() == dataclasses.asdict(d)
+    assert d.omega_n_source == "chapter 3's eigenproblem, m = 0.2041 kg/m"
+    rec = d.to_record()
+    assert rec["omega_n_rad_per_s"] == d.omega_n and rec["Kd_N_per_m"] == d.Kd and rec["model"] == "single-plane"
 
 
 def test_model_frequencies_result():

@@ -49,8 +49,8 @@ def test_chapter4_at_2N_completes_every_figure_case(own_drill_runs):
     [
         ("ch02_static_bending", dict(length_mm="abc"), "ValueError: length_mm must be a number, got 'abc'"),
         ("ch03_modal", dict(length_mm=-80), "ValueError: length_mm must be > 0, got -80"),
-        ("ch04_orbit", dict(force_N=0.0), "ValueError: force_N must be > 0, got 0"),
-        ("ch08_two_plane", dict(force_N=0), "ValueError: force_N must be > 0, got 0"),
+        ("ch04_orbit", dict(imbalance_N=0.0), "ValueError: imbalance_N must be > 0, got 0"),
+        ("ch08_two_plane", dict(load_N=0), "ValueError: load_N must be > 0, got 0"),
         ("ch06_torsional_vibration", dict(rpm="fast"), "ValueError: rpm must be a number, got 'fast'"),
         ("ch05_torsion_tests", dict(diamter_mm=10), "ValueError: unknown parameter diamter_mm for ch05_torsion_tests"),
     ],

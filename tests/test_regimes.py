@@ -10,6 +10,7 @@ import pytest
 from drillcore import orbit, regimes
 from drillcore.orbit import OrbitParams
 from drillcore.regimes import sweeps
+from drillcore.repro import ch09_claims
 
 BASE = OrbitParams()  # Table 4.1, lambda = 1
 GRID = {"rpm": np.array([300.0, 6000.0, 9000.0, 20000.0]), "force": np.array([0.2, 1.0])}
@@ -201,7 +202,7 @@ def test_regime_map_record_and_summary(serial):
     assert rec["shape"] == [4, 2] and rec["source"] == "computed here"
     assert sum(rec["classes"].values()) == 8 and rec["classes"]["unbounded"] >= 1
     assert m.note == "4 x 2 orbits (computed here); "
-    assert m.summary().startswith("rpm_force            4 x 2 orbits,") and m.summary().endswith("   rpm x force")
+    assert m.line().startswith("rpm_force            4 x 2 orbits,") and m.line().endswith("   rpm x force")
     s = m.force_summary()
     assert s.unbounded_rpm_at_1N == (9000.0, 9000.0) and s.least_contact_force_at_100rpm_N == 1.0
     assert sum(s.shares) == pytest.approx(1.0)
@@ -246,7 +247,7 @@ def test_load_map_reads_a_complete_store_else_sweeps(tmp_path, serial):
 
 
 def test_speed_claims_on_a_small_map(serial):
-    c = regimes.check_speed_claims(serial)
+    c = ch09_claims.check_speed_claims(serial)
     assert [s.text for s in c.claims] == [
         "three-lobed holes at 100-1000 rpm",
         "unbounded window near 7000-9000 rpm",
@@ -256,12 +257,15 @@ def test_speed_claims_on_a_small_map(serial):
     assert c.claims[1].on_map and c.claims[2].on_map  # 9000 rpm unbounded, 20000 free on the 4-speed row
     assert c.regime(9000.0).contact == "unbounded" and c.regime(100.0).lobes == 3
     rec = c.to_record()
-    assert rec["claims"]["no contact at >= 18000 rpm"] == {"map": True, "single_runs": True}
+    assert rec["speed_claims"]["9-no-contact-above-18000"] == {"map": True, "single_runs": True}
+    claims = {k.key: k for k in c.records()}
+    assert claims["9-no-contact-above-18000"].holds and claims["9-no-contact-above-18000"].section == "4.6.6.3"
     assert rec["single_runs"]["9000.0"] == {"contact": "unbounded", "lobes": -1, "whirl": "backward"}
     assert rec["unbounded_window_rpm"] == list(c.window)
-    assert "-> agree" in c.table() and c.table().startswith("F = 1 N, lambda = 1 row: unbounded ")
+    assert c.table().startswith("F = 1 N, lambda = 1 row: unbounded ")
     assert "sensitive zone" in c.table().splitlines()[0]
-    assert regimes.SpeedClaim("t", True, False).line().endswith("-> DISAGREE")
+    assert ch09_claims.SpeedClaim("k", "4.6", "t", True, False).line().endswith("-> DISAGREE")
+    assert not ch09_claims.SpeedClaim("k", "4.6", "t", True, False).claim().holds
 
 
 def test_regime_record_is_its_fields():

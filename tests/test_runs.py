@@ -2,6 +2,7 @@
 
 import json
 import math
+import re
 
 import pytest
 
@@ -31,7 +32,8 @@ def isolated(tmp_path, monkeypatch):
         (dict(length_mm=0.0), "length_mm must be > 0, got 0"),
         (dict(length_mm=math.nan), "length_mm must be a number > 0, got nan"),
         (dict(length_mm=math.inf), "length_mm must be finite, got inf"),
-        (dict(force_N=0), "force_N must be > 0, got 0"),
+        (dict(load_N=0), "load_N must be > 0, got 0"),
+        (dict(force_N=0), "force_N must be > 0, got 0"),  # the old name: the error names what was typed
         (dict(pitch_mm=0), "pitch_mm must be non-zero, got 0"),
         (dict(pitch_mm=True), "pitch_mm must be a number, got True"),
         (dict(web_mm=13), "web_mm must be < diameter_mm (13), got 13"),
@@ -44,6 +46,24 @@ def test_bad_parameters_are_named_in_the_units_typed(given, message):
     with pytest.raises(ValueError) as e:
         runs.check_parameters(STEM, given)
     assert str(e.value).startswith(message), str(e.value)
+
+
+def test_renamed_parameters_keep_their_old_names_for_one_release(isolated):
+    """An old name (ch02's force_N, now load_N) is taken with a DeprecationWarning; both names at once, differently,
+    is an error; in a notebook's namespace the value lands under the new name, the one the code reads."""
+    assert runs.aliases(STEM) == {"force_N": "load_N"}
+    with pytest.warns(DeprecationWarning, match="force_N is now called load_N"):
+        assert runs.check_parameters(STEM, {"force_N": 2.0})["load_N"] == 2.0
+    with pytest.warns(DeprecationWarning):
+        assert runs.check_parameters(STEM, {"force_N": 2.0, "load_N": 1.0})["load_N"] == 2.0  # load_N: its default
+    with pytest.raises(ValueError, match="force_N is the old name of load_N: give one of them"):
+        runs.check_parameters(STEM, {"force_N": 2.0, "load_N": 3.0})
+    ns = {"run_name": "", "load_N": 1.0, "force_N": 2.5}  # papermill injected the old name after the defaults
+    with pytest.warns(DeprecationWarning):
+        run = runs.start(STEM, ns)
+    assert run.values["load_N"] == 2.5 and ns["load_N"] == 2.5 and "force_N" not in ns
+    every = {old: new for stem in runs.SPECS for old, new in runs.aliases(stem).items()}
+    assert every["orbit_lambda"] == "lam" and every["k_N_mm"] == "k_N_per_mm" and every["Kc_Nm_rad"] == "kc_Nm_per_rad"
 
 
 def test_other_kinds_of_parameter():
@@ -148,17 +168,17 @@ def test_neutral_parameters_do_not_make_a_run_yours(isolated):
 
 
 def test_a_rerun_clears_what_the_previous_run_of_the_notebook_wrote(isolated):
-    run = runs.start(STEM, run_name="again", force_N=2.0)
+    run = runs.start(STEM, run_name="again", load_N=2.0)
     fig, _ = plotting.figure("2.6")
     plotting.save(fig)
     report.Record(STEM, run=run).write()
-    runs.start(STEM, run_name="again", force_N=3.0)
+    runs.start(STEM, run_name="again", load_N=3.0)
     assert not (isolated / "runs" / "again" / "figures" / "figure_2.6.png").exists()
     assert not (isolated / "runs" / "again" / "results" / f"{STEM}.json").exists()
 
 
 def test_failed_state(isolated):
-    run = runs.start(STEM, run_name="broken", force_N=2.0)
+    run = runs.start(STEM, run_name="broken", load_N=2.0)
     run.failed(ValueError("tau must lie in [0, 18.15]"))
     assert run.status()["state"] == "failed"
     assert run.status()["error"] == "ValueError: tau must lie in [0, 18.15]"
@@ -201,7 +221,7 @@ def test_a_failing_cell_marks_the_run_failed_and_writes_no_record(tmp_path, monk
     nb = nbformat.v4.new_notebook()
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
     nb.metadata["language_info"] = {"name": "python"}
-    params = nbformat.v4.new_code_cell('run_name = ""\nforce_N = 1.0')
+    params = nbformat.v4.new_code_cell('run_name = ""\nload_N = 1.0')
     params.metadata["tags"] = ["parameters"]
     nb.cells = [
         params,
@@ -219,7 +239,7 @@ def test_a_failing_cell_marks_the_run_failed_and_writes_no_record(tmp_path, monk
         pm.execute_notebook(
             str(src),
             str(tmp_path / "out.ipynb"),
-            parameters={"run_name": "doomed", "force_N": 2.0},
+            parameters={"run_name": "doomed", "load_N": 2.0},
             kernel_name="python3",
             progress_bar=False,
         )
@@ -235,3 +255,72 @@ def test_project_root_is_the_checkout():
 
     root = runs.project_root()
     assert (root / "pyproject.toml").is_file() and root == Path(__file__).resolve().parent.parent
+
+
+# The naming rule of notebook parameters: a quantity with a unit ends in its unit, SI-style symbols
+# joined by "_" for a product (kg_m2, Nm) and "_per_" for a quotient (kg_per_m3, N_per_mm); a
+# dimensionless quantity is named by its symbol alone. One symbol, one name in every notebook.
+UNITS = (
+    "mm",
+    "m4",
+    "GPa",
+    "N",
+    "Nm",
+    "deg",
+    "rad",
+    "Hz",
+    "kg_m2",
+    "kg_per_m3",
+    "kg_per_m",
+    "N_per_mm",
+    "N_per_mm2",
+    "Nm_per_rad",
+    "rad_per_s",
+    "mm_per_rev",
+    "K",
+)
+DIMENSIONLESS = {
+    "lam",
+    "lam_A",
+    "lam_B",
+    "alpha",
+    "mu",
+    "nu",
+    "xi",
+    "zeta",
+    "mc",
+    "tol",
+    "confidence",
+    "revolutions",
+    "tau_end",
+    "rpm",
+}  # rpm: the unit is the name
+OLD_SPELLINGS = {
+    "lam_orbit",
+    "orbit_lambda",
+    "Kc_Nm_rad",
+    "k_N_mm",
+    "omega_n_rad_s",
+    "density_kg_m3",
+    "force_N",
+    "orbit_force_N",
+    "orbit_rpm",
+    "feed_mm_rev",
+    "kc1_N_mm2",
+    "mass_per_length_kg_m",
+}
+
+
+def test_every_notebook_parameter_follows_the_naming_rule():
+    for stem, spec in runs.SPECS.items():
+        for p in spec:
+            assert p.name not in OLD_SPELLINGS, (stem, p.name)
+            assert not set(p.aliases) - OLD_SPELLINGS - {"orbit_revs"}, (stem, p.aliases)  # aliases are old names
+            if p.kind != "number":
+                continue
+            with_unit = any(p.name.endswith("_" + u) for u in UNITS)
+            assert with_unit or p.name in DIMENSIONLESS, f"{stem}: {p.name} carries no unit"
+    # the same symbol has one name: the torsional stiffness, lambda, the imbalance, the natural frequency
+    names = {p.name for spec in runs.SPECS.values() for p in spec}
+    assert {"kt_Nm_per_rad", "lam", "imbalance_N", "omega_n_rad_per_s", "k_N_per_mm"} <= names
+    assert not {n for n in names if re.fullmatch(r".*_(mm|N|rad)_(mm|s|rev)\d?", n)}  # no "N_mm" quotients

@@ -1,6 +1,10 @@
 """The code's shape (issue 11), measured by tools/shape.py: thin notebooks, modules of one concern, no private
 names across modules. Raising a limit here is a decision to write down, not a fix."""
 
+import os
+import shutil
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -43,26 +47,39 @@ def test_no_private_name_crosses_a_module(measured):
     assert measured["private_cross_module_uses"] == []
 
 
-#: the explorer is a front end (the notebooks' layer): it may use the figure style of drillcore.repro.plotting
-FRONT_ENDS = {"drillcore/explore.py"}
+def _lint_imports(root: Path) -> subprocess.CompletedProcess:
+    """import-linter's contracts of pyproject.toml (the layers of docs/architecture.md) on the drillcore in ``root``."""
+    env = {**os.environ, "PYTHONPATH": str(root)}
+    cmd = [
+        sys.executable,
+        "-c",
+        "import sys; from importlinter.cli import lint_imports_command; sys.exit(lint_imports_command())",
+    ]
+    return subprocess.run(
+        [*cmd, "--config", str(root / "pyproject.toml"), "--no-cache"],
+        cwd=root,
+        env=env,
+        capture_output=True,
+        text=True,
+    )
 
 
-def test_the_physics_never_imports_the_bookkeeping():
-    """Layers: drillcore.repro (thesis data, runs, records, figures) sits above the physics and numerics."""
-    import ast
+def test_the_layers_hold():
+    """No package imports one above it (import-linter's layers contract, function-level imports included): the
+    physics never imports drillcore.repro, and there is no cycle."""
+    done = _lint_imports(ROOT)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "1 kept, 0 broken" in done.stdout
 
-    for path in sorted((ROOT / "drillcore").rglob("*.py")):
-        rel = path.relative_to(ROOT).as_posix()
-        if rel.startswith("drillcore/repro/") or rel in FRONT_ENDS:
-            continue
-        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
-            if isinstance(node, ast.ImportFrom):
-                mods = [node.module or ""] + [f"{node.module or ''}.{a.name}" for a in node.names]
-            elif isinstance(node, ast.Import):
-                mods = [a.name for a in node.names]
-            else:
-                continue
-            assert not any("repro" in m.split(".") for m in mods), f"{rel}:{node.lineno} imports the bookkeeping"
+
+def test_the_layers_contract_sees_an_upward_import(tmp_path):
+    """The contract can fail: a copy of drillcore whose torsion imports orbit inside a function is refused."""
+    shutil.copytree(ROOT / "drillcore", tmp_path / "drillcore", ignore=shutil.ignore_patterns("__pycache__"))
+    shutil.copy(ROOT / "pyproject.toml", tmp_path / "pyproject.toml")
+    f = tmp_path / "drillcore" / "torsion" / "stiffness.py"
+    f.write_text(f.read_text(encoding="utf-8") + "\n\ndef _upward():\n    from .. import orbit\n\n    return orbit\n")
+    done = _lint_imports(tmp_path)
+    assert done.returncode != 0 and "drillcore.torsion.stiffness -> drillcore.orbit" in done.stdout, done.stdout
 
 
 def test_the_tool_sees_a_private_use(tmp_path, monkeypatch):

@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from drillcore import Drill, torsion
+from drillcore import Drill, coupling, orbit, torsion
 from drillcore.params import MM, STEEL_DENSITY, rpm_to_rad_s
 from drillcore.repro import thesis
 from drillcore.torsion.integrators import hermite_extreme
@@ -497,15 +497,14 @@ def test_simulate_rejects_bad_input():
 
 
 def test_coupled_model_with_the_orbit():
-    orbit = pytest.importorskip("drillcore.orbit")
     p = orbit.OrbitParams(rpm=100.0, force=0.2, lam=1.0)
     t_end = 0.6
-    cr = torsion.simulate_coupled(P(), p, t_end)
+    cr = coupling.simulate_coupled(P(), p, t_end)
     assert cr.bounded
     assert cr.inputs.params == P() and cr.inputs.t_end == t_end and cr.inputs.radius == 6.5e-3
     assert cr.inputs.orbit_params is p and cr.inputs.to_record()["rpm"] == 100.0
     # theta_c = S / R from the dimensional orbit
-    t_c, th_c = torsion.coupling_twist(cr.orbit, p, Drill().diameter / 2)
+    t_c, th_c = coupling.coupling_twist(cr.orbit, p, Drill().diameter / 2)
     assert np.allclose(t_c, cr.orbit.tau / p.omega_n, rtol=1e-14, atol=0)
     assert np.allclose(th_c, p.delta * np.hypot(cr.orbit.x, cr.orbit.y) / 6.5e-3, rtol=1e-14, atol=0)
     # the interpolated theta_c the integrator saw matches the orbit's own evaluation
@@ -516,7 +515,7 @@ def test_coupled_model_with_the_orbit():
     assert np.max(np.abs(diff + cr.coupled.theta_c)[late]) < 1e-3 * np.max(th_c)  # smaller by theta_c ...
     # ... but not strictly: resolved at 1 us near the centre passages, the inertial term (J thc'' + C thc')/K_s
     # exceeds theta_c there (reviewer: +9.6e-10 rad at t = 49.0 ms, theta_c = 9.9e-9 rad)
-    cd = torsion.coupling_difference(cr, t_from=0.02)
+    cd = coupling.coupling_difference(cr, t_from=0.02)
     assert cd.bound < 1e-3 * np.max(th_c)
     assert 5e-10 < cd.excursion < 2e-9 and not cd.always_smaller
     assert cd.t_excursion == pytest.approx(0.0490, rel=0, abs=5e-4)
@@ -526,7 +525,7 @@ def test_coupled_model_with_the_orbit():
     d = torsion.simulate(
         cr.inputs.params.replace(mean_torque=0.0, lam=0.0),
         t_end,
-        coupling=torsion.coupling_callable(cr.orbit, p),
+        coupling=coupling.coupling_callable(cr.orbit, p),
         n_out=cr.coupled.t.size,
     )
     assert np.max(np.abs(d.theta - diff)) < 1e-12 * np.max(cr.uncoupled.theta)
@@ -539,18 +538,17 @@ def test_coupled_model_with_the_orbit():
 
 
 def test_unbounded_orbit_gives_no_coupled_response_and_one_warning():
-    orbit = pytest.importorskip("drillcore.orbit")
     p = orbit.OrbitParams(rpm=2000.0, force=3.0, lam=5.0)
     with pytest.warns(RuntimeWarning) as rec:
-        cr = torsion.simulate_coupled(P(), p, 0.09)
+        cr = coupling.simulate_coupled(P(), p, 0.09)
     assert len(rec) == 1 and "unbounded" in str(rec[0].message)
     assert not cr.bounded and cr.coupled is None and cr.uncoupled is not None
     import warnings
 
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        cr2 = torsion.simulate_coupled(P(), p, 0.09, warn=False)
+        cr2 = coupling.simulate_coupled(P(), p, 0.09, warn=False)
     assert not cr2.bounded
     with pytest.raises(ValueError, match="unbounded"):
-        torsion.coupling_difference(cr2)
-    assert cr2.summary().to_record() == {"rpm": 2000.0, "force_N": 3.0, "lam_orbit": 5.0, "bounded": False}
+        coupling.coupling_difference(cr2)
+    assert cr2.summary().to_record() == {"rpm": 2000.0, "force_N": 3.0, "lam": 5.0, "bounded": False}

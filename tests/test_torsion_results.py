@@ -6,7 +6,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
-from drillcore import THESIS_DRILL, Drill, orbit, torsion
+from drillcore import THESIS_DRILL, Drill, coupling, orbit, torsion
 from drillcore.params import MM, rpm_to_rad_s
 
 W = float(rpm_to_rad_s(100.0))
@@ -104,7 +104,7 @@ def test_cutting_conditions_are_the_two_formulas():
 
 
 def test_drill_torsion_derives_j_cd_and_t_in_the_open():
-    s = torsion.DrillTorsion()
+    s = coupling.DrillTorsion()
     p = s.params(0.2, "bilinear")
     assert p == torsion.TorsionParams(lam=0.2, model="bilinear")  # the defaults are the thesis case
     assert s.J == torsion.tip_inertia() and s.J_other == torsion.tip_inertia(section="cylinder")
@@ -125,24 +125,24 @@ def test_drill_torsion_derives_j_cd_and_t_in_the_open():
         "t_end_s",
     }
     assert rec["omega_t_over_omega"] == p.natural_frequency / W and rec["torque_Nm"] == rec["torque_sandvik_Nm"]
-    given = torsion.DrillTorsion(J_given=2e-7, torque_given=15.0, zeta=0.05)
+    given = coupling.DrillTorsion(J_given=2e-7, torque_given=15.0, zeta=0.05)
     assert given.J == 2e-7 and given.mean_torque == 15.0 and given.params().zeta == 0.05
-    table = s.table({"A": 0.5, "B": 0.2}, torsion.chapter4_orbit(THESIS_DRILL, s.kt))
+    table = s.table({"A": 0.5, "B": 0.2}, coupling.chapter4_orbit(THESIS_DRILL, s.kt))
     for row in ("K_t", "K_c", "J", "zeta", "C_d", "omega_t", "T (cross-check)", "lambda, type B", "R", "orbit"):
         assert f"\n{row} " in table
     assert "Table 4.1" in table and "parameter" in given.table({"A": 0.5})
     with pytest.raises(ValueError, match="inertia_section"):
-        torsion.DrillTorsion(inertia_section="hollow")
+        coupling.DrillTorsion(inertia_section="hollow")
 
 
 def test_chapter4_orbit_table_4_1_or_derived():
-    assert torsion.chapter4_orbit(THESIS_DRILL, 326.54).params == orbit.OrbitParams()
+    assert coupling.chapter4_orbit(THESIS_DRILL, 326.54).params == orbit.OrbitParams()
     small = Drill.from_thesis_units(diameter_mm=10.0, pitch_mm=45.0, length_mm=80.0, web_mm=1.5)
     kt = torsion.drill_torsional_stiffness(10.0).kt
-    ch = torsion.chapter4_orbit(small, kt, derived=True)
+    ch = coupling.chapter4_orbit(small, kt, derived=True)
     der = orbit.derived_parameters(small, kt=kt)
     assert ch.name == "derived" and (ch.params.alpha, ch.params.k, ch.params.omega_n) == (der.alpha, der.k, der.omega_n)
-    rec = torsion.DrillTorsion(small, torsion.drill_torsional_stiffness(10.0)).drill_record(ch)
+    rec = coupling.DrillTorsion(small, torsion.drill_torsional_stiffness(10.0)).drill_record(ch)
     assert rec["kt_source"] == "fit" and rec["lip_radius_m"] == small.diameter / 2 and rec["orbit"] == "derived"
 
 
@@ -189,9 +189,9 @@ def test_ringing_study_resolves_the_bilinear_switch():
     r = torsion.ringing_study(p, 2 * math.pi / W, p.decay_time, n_out=1001)
     assert r.params.model == "bilinear" and r.t_switch == math.pi / W
     assert r.span.max > r.params.static_twist  # the overshoot after the switch back to K_t
-    assert "kHz (K_t + K_c)" in r.note() and "quasi-static jump" in r.summary()
+    assert "kHz (K_t + K_c)" in r.note() and "quasi-static jump" in r.table()
     fig, (a1, a2) = plt.subplots(1, 2)
-    r.plot(a1, a2)
+    r.plot((a1, a2))
     assert len(a1.get_lines()) == 3 and len(a2.get_lines()) == 2
     plt.close(fig)
 
@@ -201,18 +201,18 @@ def test_ringing_study_resolves_the_bilinear_switch():
 
 @pytest.fixture(scope="module")
 def coupled():
-    return torsion.simulate_coupled(torsion.TorsionParams(), orbit.OrbitParams(force=0.2), 0.3, n_out=1001)
+    return coupling.simulate_coupled(torsion.TorsionParams(), orbit.OrbitParams(force=0.2), 0.3, n_out=1001)
 
 
 def test_coupled_result_notes_and_figures(coupled):
-    assert set(torsion.COUPLED_LAYOUT) == {"trajectory", "locus", "uncoupled", "coupled", "overlap"}
+    assert set(coupling.COUPLED_LAYOUT) == {"trajectory", "locus", "uncoupled", "coupled", "overlap"}
     assert coupled.figure_note("trajectory").startswith("N = 100 rpm, F = 0.2 N, λ = 1; τ = 0–600 (0.5 revolutions)")
     assert "largest radial deviation" in coupled.figure_note("locus")
     assert coupled.figure_note("coupled") == "torque type A, half-sine stiffness, with coupling, N = 100 rpm"
     assert coupled.figure_note("overlap", "type B").endswith("; type B, half-sine stiffness")
-    for kind, layout in torsion.COUPLED_LAYOUT.items():
+    for kind, layout in coupling.COUPLED_LAYOUT.items():
         fig, ax = plt.subplots(**{k: v for k, v in layout.items() if k != "figsize"})
-        coupled.plot(kind, ax)
+        coupled.plot(ax, kind)
         plt.close(fig)
     fig, ax = plt.subplots()
     mag = coupled.plot_lip_locus(ax)
@@ -227,13 +227,13 @@ def test_coupling_summaries_and_the_table(coupled):
     rec = s.to_record()
     assert rec["verdict"] == s.verdict and rec["always_smaller"] == (rec["excursion_rad"] < 0)
     assert rec["diff_min_mrad"] == pytest.approx(-rec["max_theta_c_mrad"], rel=1e-3)
-    unb = torsion.CouplingSummary(2000.0, 3.0, 5.0, False)
-    table = torsion.coupling_table({"6.14": s, "6.21": unb})
+    unb = coupling.CouplingSummary(2000.0, 3.0, 5.0, False)
+    table = coupling.coupling_table({"6.14": s, "6.21": unb})
     assert "unbounded orbit: no coupled response" in table and f"fig 6.14: {s.verdict}" in table
     assert "strictly smaller at every instant in" in table.splitlines()[-1]
-    assert torsion.round_up_2sf(1.234e-7) == pytest.approx(1.3e-7, rel=1e-12)
-    assert torsion.round_up_2sf(-9.61e-10) == pytest.approx(-9.7e-10, rel=1e-12)
-    assert torsion.round_up_2sf(2.0e-6) == pytest.approx(2.0e-6, rel=1e-12) and torsion.round_up_2sf(0) == 0.0
+    assert coupling.round_up_2sf(1.234e-7) == pytest.approx(1.3e-7, rel=1e-12)
+    assert coupling.round_up_2sf(-9.61e-10) == pytest.approx(-9.7e-10, rel=1e-12)
+    assert coupling.round_up_2sf(2.0e-6) == pytest.approx(2.0e-6, rel=1e-12) and coupling.round_up_2sf(0) == 0.0
 
 
 def test_schematics(coupled):
@@ -243,7 +243,7 @@ def test_schematics(coupled):
     torsion.plot_spring_schematic(ax, 326.54, 100.0)
     assert len(ax.patches) == 3 and any("K_c = 100.0" in t.get_text() for t in ax.texts)
     plt.close(fig)
-    sk = torsion.coupling_sketch(coupled)
+    sk = coupling.coupling_sketch(coupled)
     k = int(np.argmax(np.hypot(coupled.orbit.x, coupled.orbit.y)))
     assert sk.S == orbit.OrbitParams().delta * math.hypot(coupled.orbit.x[k], coupled.orbit.y[k])
     assert sk.magnification * sk.S == pytest.approx(0.25 * 6.5e-3, rel=1e-15) and "θ_c = S/R" in sk.note()
@@ -259,10 +259,10 @@ def test_results_write_plain_records(coupled):
     rec = coupled.to_record()
     assert rec["bounded"] and rec["inputs"]["model"] == "half-sine" and rec["coupled"]["coupled"]
     assert rec["uncoupled"]["max_rad"] == float(coupled.uncoupled.theta.max())
-    d = torsion.coupling_difference(coupled).to_record()
+    d = coupling.coupling_difference(coupled).to_record()
     assert d["always_smaller"] == (d["excursion"] < 0)
     assert torsion.drill_torsional_stiffness(13.0).to_record()["source"] == "measured"
     assert torsion.TORSION_TESTS[6].to_record()["stiffness_Nm_rad"] == torsion.measured_kt(13.0)
-    assert torsion.coupling_sketch(coupled).to_record()["radius_m"] == 6.5e-3
+    assert coupling.coupling_sketch(coupled).to_record()["radius_m"] == 6.5e-3
     for r in (rec, d, torsion.TorsionParams().to_record(), torsion.diameter_law().to_record()):
         json.dumps(r)  # plain data

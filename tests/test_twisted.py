@@ -397,31 +397,7 @@ def test_bad_input_names_the_parameter(call, name):
 @pytest.mark.parametrize("pitch_mm, phase_deg", [(56.0, 0.0), (32.0, 40.0), (80.0, 115.0)])
 def test_dropping_the_product_term_reproduces_chapter_3(pitch_mm, phase_deg):
     """coupling=False is drillcore.modal's single-plane model (its exact-flexibility FE, to our mesh's 1e-6)."""
-    modal = pytest.importorskip("drillcore.modal")
     d = THESIS.replace(pitch=pitch_mm * 1e-3)
     ph = np.radians(phase_deg)
     ours = tw.natural_frequencies(d, M_STRIP, 2, phase=ph, coupling=False)
     assert np.allclose(ours, modal.natural_frequencies(d, M_STRIP, 2, ph), rtol=3e-6)
-
-
-# --- chapter 4's lumped parameters (section 4.5) ----------------------------------------------
-def test_lumped_parameters_are_eqs_4_6_4_26_4_27():
-    from drillcore import orbit
-
-    d = Drill()
-    Kt, Kd, f1 = 326.54, tw.lateral_stiffness(d, coupling=False), 333.0
-    p = tw.lumped_model(Kt, Kd, f1, d.diameter / 2)
-    Kw = orbit.work_stiffness(Kt, Kd, d.diameter / 2)
-    assert p.Kw_N_per_m == Kw and p.alpha == Kw / Kd
-    assert p.k_N_per_m == orbit.equivalent_stiffness(Kd, Kw)
-    assert p.omega_n_rad_s == 2 * math.pi * f1 and p.lumped_mass_kg == pytest.approx(Kd / (2 * math.pi * f1) ** 2)
-
-
-def test_lumped_parameters_refuse_a_non_positive_work_stiffness():
-    d = Drill()
-    Kd = tw.lateral_stiffness(d)
-    r = d.diameter / 2
-    with pytest.raises(
-        ValueError, match=r"K_w = K_t/r\^2 - K_d = .* <= 0 \(two-plane model\).*kt_Nm_per_rad > K_d r\^2"
-    ):
-        tw.lumped_model(0.5 * Kd * r**2, Kd, 200.0, r, "two-plane")

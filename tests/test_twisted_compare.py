@@ -7,7 +7,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
-from drillcore import Drill, modal, orbit, static
+from drillcore import Drill, lumped, modal, orbit, static
 from drillcore import twisted as tw
 from drillcore.params import MM
 
@@ -120,38 +120,6 @@ def test_tip_cases():
     assert set(rec) == {"0", "45"} and np.array_equal(rec["0"]["two"], tips.cases[0].two)
     rows = tips.differences([1.0, 2.0])
     assert rows[1] == ("tip deflection along the load, Phi = 45 deg", c.single[0], c.two[0], 2.0, "m")
-
-
-# --- lumped parameters -----------------------------------------------------------------------------
-def test_lumped_model_typed_and_as_dict():
-    lp = tw.lumped_model(326.54, 37145.0, 440.2, 6.5e-3)
-    assert lp.Kw_N_per_m == pytest.approx(326.54 / 6.5e-3**2 - 37145.0)
-    assert lp.alpha == pytest.approx(lp.Kw_N_per_m / lp.Kd_N_per_m)
-    assert lp.omega_n_rad_s == pytest.approx(2 * math.pi * 440.2)
-    assert lp.to_record()["alpha"] == lp.alpha
-    assert lp.orbit_fields() == {"alpha": lp.alpha, "k": lp.k_N_per_m, "omega_n": lp.omega_n_rad_s}
-    with pytest.raises(ValueError, match=r"\(two-plane model\)"):
-        tw.lumped_model(0.5, 37145.0, 440.2, 6.5e-3, "two-plane")
-
-
-def test_model_pair(check):
-    pair = tw.model_pair(D, 326.54, check.f_chapter3[0], check.f_ritz[0], 6.5e-3)
-    assert pair.single.Kd_N_per_m == pytest.approx(tw.lateral_stiffness(D, coupling=False), rel=1e-15)
-    assert pair.model("two-plane") is pair.two and pair.model("single-plane") is pair.single
-    with pytest.raises(ValueError, match="model must be one of"):
-        pair.model("three-plane")
-    rec = pair.to_record()
-    assert set(rec["two-plane"]) == set(rec["single-plane"]) | {
-        "Kd_magnitude_N_per_m",
-        "tip_principal_stiffness_N_per_m",
-    }
-    Kp = pair.tip_principal_stiffness_N_per_m
-    assert Kp[0] < pair.Kd_magnitude_N_per_m <= pair.two.Kd_N_per_m < Kp[1]
-    table = pair.table([37.1457, 2092.3, 7691.35, 207.06, 129.9, float("nan")])
-    assert table.splitlines()[1].startswith("K_d [N/mm]") and "principal" in table.splitlines()[-1]
-    rows = pair.differences([1, 2, 3, 4, 5])
-    assert [r[0] for r in rows] == ["K_d", "omega_n", "K_w", "alpha = K_w/K_d", "k"]
-    assert [r[4] for r in rows] == ["N/mm", "rad/s", "N/mm", "", "N/mm"]
 
 
 # --- sweeps ------------------------------------------------------------------------------------------
@@ -282,7 +250,7 @@ def test_single_plane_error_summaries(ax):
         "f1_10pct": h.f1_10pct,
     }
     assert rec["untwisted_phase_share_within"] == {"1pct": pytest.approx(2 / 3), "10pct": pytest.approx(2 / 3)}
-    text = e.summary(-0.7, 0.96)
+    text = e.table(-0.7, 0.96)
     assert "tip deflection -70.00 %, f1 +96.00 %" in text and "-70.00 % .. -40.00 %" in text
     e.plot_anisotropy(ax)
     fig, ax2 = plt.subplots()
@@ -292,10 +260,12 @@ def test_single_plane_error_summaries(ax):
 
 
 def test_orbit_reruns(ax):
-    pair = tw.model_pair(D, 326.54, 440.22, 224.44, 6.5e-3)
+    pair = lumped.model_pair(D, 326.54, f1_single_Hz=440.22, f1_two_Hz=224.44)
     sets = [("thesis Table 4.1", "thesis Table 4.1", dict(alpha=200.0, k=129.9e3, omega_n=2000.0))]
-    sets += [(n, n, pair.model(n).orbit_fields()) for n in tw.MODEL_NAMES]
-    runs_ = tw.orbit_reruns([(n, lab, orbit.OrbitParams(rpm=100.0, force=0.2, **s), 6.5e-3) for n, lab, s in sets], 2.0)
+    sets += [(n, n, pair.model(n).orbit_fields()) for n in lumped.MODELS]
+    runs_ = orbit.orbit_reruns(
+        [(n, lab, orbit.OrbitParams(rpm=100.0, force=0.2, **s), 6.5e-3) for n, lab, s in sets], 2.0
+    )
     assert [c.name for c in runs_.cases] == ["thesis Table 4.1", "single-plane", "two-plane"]
     two = runs_.case("two-plane")
     assert two.params.alpha == pair.two.alpha and two.metrics.bounded and two.metrics.lobes == 3

@@ -7,17 +7,19 @@ semicircular helical flutes ground on periphery" whose conical tip forms "two st
 computes, with ``sectionproperties``, the area, centroid, principal second moments and their orientation
 relative to the lips, and the torsion constant J (:func:`section_properties`).
 
-Beyond the section (:mod:`~drillcore.fluted.stiffness`): :func:`pretwist_stiffening` (the pre-twist gain of
-torsional rigidity), :func:`drill_from_section` (a :class:`drillcore.params.Drill` whose I_zz, I_yy come from
-the section) and :func:`predict_torsion_tests` (the four measured stiffnesses of chapter 5 against G J / L +
-pre-twist, with the test length a stated parameter). Downstream (:mod:`~drillcore.fluted.downstream`, the ch10
-notebook): :func:`section_drill` (a drill of the strip or a flute form, with its mass per length and the ``-p``
-flags that run any chapter notebook on it), :func:`chapter4_parameters` (section 4.5's K_d, omega_n, K_w, alpha,
-k in the single-plane or two-plane model), :func:`orbit_hole` (one chapter-4 orbit and its hole metrics),
-:func:`web_sweep` (properties against web / D) and :func:`speed_regimes`. The ch10 study
-(:mod:`~drillcore.fluted.study`, :mod:`~drillcore.fluted.claims`): one :class:`SectionParams` (SI) -> the sections
-compared, the torsion tests predicted, chapter 4 redone, the orbits and holes, the speed regimes and the thesis
-claims that survive, each a result that prints, records and draws itself.
+The section of a drill (:mod:`~drillcore.fluted.downstream`): :func:`drill_section` (a fluted section as the
+drill's :class:`drillcore.params.Section`, its I_zz, I_yy, area and J from the mesh) and :func:`section_drill`
+(a drill of the strip or a flute form). Beyond the section (:mod:`~drillcore.fluted.stiffness`):
+:func:`drill_from_section` (the same in thesis units) and :func:`predict_torsion_tests` (the four measured
+stiffnesses of chapter 5 against G J / L + the pre-twist gain of :func:`drillcore.torsion.pretwist_stiffening`
+with the section's own moments, the test length a stated parameter). Downstream (the ch10 notebook):
+:func:`chapter4_parameters` (section 4.5 by :func:`drillcore.lumped.lumped_parameters`, single-plane or
+two-plane), :func:`orbit_hole` (one chapter-4 orbit and its hole metrics), :func:`web_sweep` (properties against
+web / D) and :func:`speed_regimes`. The ch10 study (:mod:`~drillcore.fluted.study`,
+:mod:`~drillcore.fluted.chapter4`): one :class:`~drillcore.params.Drill` -> the sections compared, the torsion
+tests predicted, chapter 4 redone, the orbits and holes, the speed regimes, each a result that prints, records and
+draws itself (which thesis claims survive, and the flags that run a chapter on a section, are reproduction
+bookkeeping: :mod:`drillcore.repro.ch10_claims`).
 """
 
 from ..regimes import SpeedEdge as SpeedEdge  # speed_regimes gives drillcore.regimes.SpeedRegimes (importable here)
@@ -33,7 +35,6 @@ from .chapter4 import (
     orbit_holes,
     speed_regime_table,
 )
-from .claims import SurvivingClaim, SurvivingClaims, surviving_claims
 from .downstream import (
     MODELS,
     SECTIONS,
@@ -42,6 +43,7 @@ from .downstream import (
     SweepCurve,
     WebSweep,
     chapter4_parameters,
+    drill_section,
     orbit_hole,
     section_drill,
     speed_regimes,
@@ -58,8 +60,7 @@ from .geometry import (
     section_polygon,
     semicircular_flute,
 )
-from .spec import THESIS_SECTION, SectionParams
-from .stiffness import PRETWIST_MODELS, KtRow, KtTable, drill_from_section, predict_torsion_tests, pretwist_stiffening
+from .stiffness import PRETWIST_MODELS, KtRow, KtTable, drill_from_section, predict_torsion_tests
 from .study import KtComparison, SectionComparison, compare_sections, compare_torsion_tests
 
 __all__ = [
@@ -76,7 +77,6 @@ __all__ = [
     "section_properties",
     "polygon_properties",
     "semicircular_flute",
-    "pretwist_stiffening",
     "drill_from_section",
     "KtRow",
     "KtTable",
@@ -84,6 +84,7 @@ __all__ = [
     "SECTIONS",
     "MODELS",
     "SectionDrill",
+    "drill_section",
     "section_drill",
     "chapter4_parameters",
     "orbit_hole",
@@ -91,8 +92,6 @@ __all__ = [
     "web_sweep",
     "WebSweep",
     "SweepCurve",
-    "SectionParams",
-    "THESIS_SECTION",
     "SectionComparison",
     "compare_sections",
     "KtComparison",
@@ -106,7 +105,4 @@ __all__ = [
     "orbit_holes",
     "SpeedRegimeTable",
     "speed_regime_table",
-    "SurvivingClaim",
-    "SurvivingClaims",
-    "surviving_claims",
 ]

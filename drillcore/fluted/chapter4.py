@@ -5,12 +5,16 @@ F/(k delta); :func:`chapter4_table`), the orbit of fig 4.6 and its hole for each
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
 import numpy as np
 
-from .. import regimes
+from .. import orbit, regimes
+from ..lumped import LumpedParameters
+from ..numerics.axes import axes_or_new, axes_row_or_new
 from ..numerics.printing import sig
+from ..numerics.records import fields_record
+from ..orbit import OrbitParams
 from ..params import MM
 from ..regimes import SpeedRegimes
 from .downstream import MODELS, OrbitHole, chapter4_parameters, orbit_hole, speed_regimes
@@ -30,36 +34,37 @@ __all__ = [
 
 @dataclass(frozen=True)
 class LumpedColumn:
-    """Chapter 4's lumped parameters (SI) of one section in one model (:func:`chapter4_parameters`), and
-    F/(k delta) at the orbit force."""
+    """One section's chapter-4 parameters in one model (:func:`chapter4_parameters`, a
+    :class:`drillcore.lumped.LumpedParameters`) and F/(k delta) at the orbit force."""
 
     section: str
-    model: str
-    Kd_N_per_m: float
-    omega_n_rad_s: float
-    f1_Hz: float
-    Kw_N_per_m: float
-    alpha: float
-    k_N_per_m: float
-    lumped_mass_kg: float
-    Kt_Nm_per_rad: float
+    lumped: LumpedParameters
     f0: float
+
+    @property
+    def model(self) -> str:
+        return self.lumped.model
 
     @property
     def name(self) -> str:
         return f"{self.section}, {self.model}"
 
+    def value(self, key: str) -> float:
+        """``f0`` or a :class:`~drillcore.lumped.LumpedParameters` attribute (SI)."""
+        return self.f0 if key == "f0" else getattr(self.lumped, key)
+
     def to_record(self) -> dict:
-        return {f.name: getattr(self, f.name) for f in fields(self) if f.name not in ("section", "model")}
+        rec = {k: v for k, v in self.lumped.to_record().items() if k != "model"}
+        return {**rec, "f0": self.f0}
 
 
-#: the rows of :meth:`Chapter4Table.table`: (label, field, factor, thesis number id); the force label is set there
+#: the rows of :meth:`Chapter4Table.table`: (label, attribute, factor, thesis number id); the force label is set there
 QUANTITIES = (
-    ("K_d [N/mm]", "Kd_N_per_m", 1e-3, "4.43"),
-    ("omega_n [rad/s]", "omega_n_rad_s", 1.0, "4.45"),
-    ("K_w [N/mm]", "Kw_N_per_m", 1e-3, "4.44"),
+    ("K_d [N/mm]", "Kd", 1e-3, "4.43"),
+    ("omega_n [rad/s]", "omega_n", 1.0, "4.45"),
+    ("K_w [N/mm]", "Kw", 1e-3, "4.44"),
     ("alpha", "alpha", 1.0, "4.46"),
-    ("k [N/mm]", "k_N_per_m", 1e-3, "4.47"),
+    ("k [N/mm]", "k", 1e-3, "4.47"),
     ("F/(k delta), F = {force:zg} N", "f0", 1.0, None),
 )
 
@@ -96,20 +101,21 @@ class Chapter4Table:
         for lab, key, sc, nid in self.quantities():
             ref = f"{refs[nid] * (1e-3 if nid == '4.44' else 1.0):z10.4f} ({nid})" if nid else f"{'-':>19s}"
             # five significant digits: the fluted sections' values come from a mesh converged to about 1e-4
-            lines.append(f"{lab:<24s} {ref:>19s} " + " ".join(f"{sig(getattr(c, key) * sc, 5):>13s}" for c in cols))
+            lines.append(f"{lab:<24s} {ref:>19s} " + " ".join(f"{sig(c.value(key) * sc, 5):>13s}" for c in cols))
         return "\n".join(lines)
 
-    def plot_ratios(self, ax):
+    def plot_ratios(self, ax=None):
         """Bars: each section's K_d, omega_n, alpha, k and F/(k delta) over the strip's single-plane value
         (logarithmic; light: two-plane)."""
+        ax = axes_or_new(ax)
         sp = self.get("strip", "single-plane")
-        keys = [q for q in self.quantities() if q[1] != "Kw_N_per_m"]
+        keys = [q for q in self.quantities() if q[1] != "Kw"]
         x = np.arange(len(keys))
         n = len(self.columns)
         for i, c in enumerate(self.columns):
             ax.bar(
                 x + (i - (n - 1) / 2) * 0.8 / n,
-                [getattr(c, k) / getattr(sp, k) for _, k, _, _ in keys],
+                [c.value(k) / sp.value(k) for _, k, _, _ in keys],
                 0.8 / n,
                 label=c.name,
                 color=f"C{self.sections.index(c.section)}",
@@ -127,9 +133,9 @@ class Chapter4Table:
         return tuple(
             OrbitSet(
                 c.name,
-                c.alpha,
-                c.k_N_per_m,
-                c.omega_n_rad_s,
+                c.lumped.alpha,
+                c.lumped.k,
+                c.lumped.omega_n,
                 self.radius,
                 f"C{self.sections.index(c.section)}",
                 "-" if "single" in c.name else "--",
@@ -146,9 +152,8 @@ def chapter4_table(comparison, kt: float, phase: float, force_N: float, delta: f
     for s in comparison.names:
         sd = comparison.drill(s)
         for m in MODELS:
-            d = chapter4_parameters(sd, kt, m, phase)
-            keys = [f.name for f in fields(LumpedColumn)][2:-2]  # the LumpedParameters fields
-            cols.append(LumpedColumn(s, m, *(getattr(d, k) for k in keys), float(kt), force_N / (d.k_N_per_m * delta)))
+            lp = chapter4_parameters(sd, kt, m, phase)
+            cols.append(LumpedColumn(s, lp, lp.f0(force_N, delta)))
     return Chapter4Table(tuple(cols), comparison.names, float(kt), float(force_N), comparison.strip.diameter / 2)
 
 
@@ -164,10 +169,11 @@ class OrbitSet:
     color: str = "0.3"
     linestyle: str = "-"
 
+    def to_record(self) -> dict:
+        return fields_record(self)
+
     def params(self, **fields_):
         """Its :class:`~drillcore.orbit.OrbitParams` (the rest of Table 4.1), with ``fields_`` set."""
-        from ..orbit import OrbitParams
-
         return OrbitParams(alpha=self.alpha, k=self.k, omega_n=self.omega_n, **fields_)
 
 
@@ -211,11 +217,10 @@ class OrbitHoles:
             )
         return "\n".join(lines)
 
-    def plot(self, axs, rename: dict | None = None):
+    def plot(self, axs=None, rename: dict | None = None):
         """Left: each set's orbit at the first force [um]; right: its hole over the last full revolution, radius
         - D/2 [nm] against the polar angle (symlog)."""
-        from .. import orbit
-
+        axs = axes_row_or_new(axs, 2)
         rename = rename or {}
         first = {}
         for s, F, h in self.holes:

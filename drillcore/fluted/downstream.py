@@ -5,19 +5,25 @@ speed regimes of one parameter set (:mod:`drillcore.regimes`)."""
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass, fields
 
 import numpy as np
 
-from ..params import MM, THESIS_SECTION_MM, Drill, require_positive
+from .. import orbit, regimes
+from ..lumped import MODELS, lumped_parameters
+from ..numerics.axes import axes_row_or_new
+from ..numerics.records import fields_record
+from ..params import MM, THESIS_DRILL, Drill, Section, require_choice, require_positive
+from ..torsion import rect_torsion_constant
 from .fe import SectionProperties, section_properties
 from .geometry import DEFAULT_MESH_SIZE, DEFAULT_POINT_ANGLE, FLUTES, THESIS_HELIX_ANGLE
-from .spec import THESIS_SECTION, SectionParams
 
 __all__ = [
     "SECTIONS",
     "MODELS",
     "SectionDrill",
+    "drill_section",
     "section_drill",
     "chapter4_parameters",
     "orbit_hole",
@@ -30,17 +36,16 @@ __all__ = [
 
 #: the drill sections compared downstream: the thesis's strip and the two flute forms
 SECTIONS = ("strip",) + FLUTES
-#: chapter 4's two models of the lateral stiffness and first frequency (chapters 2-3 single-plane, ch08 two-plane)
-MODELS = ("single-plane", "two-plane")
 
 
 @dataclass(frozen=True)
 class SectionDrill:
-    """A drill of one section: its :class:`~drillcore.params.Drill`, its properties and its mass per length.
+    """A drill of one section: its :class:`~drillcore.params.Drill` (whose :class:`~drillcore.params.Section` is
+    that section) and, for a flute form, the finite-element :class:`SectionProperties` behind it.
 
     ``section`` is "strip" (the thesis's D x b strip: the stated 8.0e-12 / 357e-12 m^4 at 13 x 2 mm,
-    :func:`drillcore.params.section_inertias` elsewhere, mass density D b), "circular" or "straight-lip"
-    (:func:`section_properties`; I_zz = I_min, I_yy = I_max, mass density A). The root phase Phi of
+    :meth:`drillcore.params.Section.strip` elsewhere, area D b), "circular" or "straight-lip"
+    (:func:`drill_section`: I_zz = I_min, I_yy = I_max, the area and J of the mesh). The root phase Phi of
     chapters 2-4 is then measured from the section's minimum principal axis (for the straight-lip
     section that axis makes ``principal_angle`` with the lips).
     """
@@ -48,80 +53,55 @@ class SectionDrill:
     section: str
     drill: Drill
     properties: SectionProperties | None  #: None for the strip
-    density: float  #: [kg/m^3]
-    mass_per_length: float  #: [kg/m]
+
+    def to_record(self) -> dict:
+        return fields_record(self)
+
+    @property
+    def density(self) -> float:
+        """The material's density [kg/m^3]."""
+        return self.drill.material.density
+
+    @property
+    def mass_per_length(self) -> float:
+        """density x the section's area [kg/m]."""
+        return self.drill.mass_per_length()
 
     @property
     def equivalent_density(self) -> float:
-        """The density [kg/m^3] that gives this mass per length through the chapters' density x D x b."""
-        return self.mass_per_length / self.drill.area
-
-    def run_flags(self) -> str:
-        """The papermill flags that run any chapter notebook on this section (``-p Izz_m4 .. -p Iyy_m4 ..
-        -p density_kg_m3 ..``; the last makes the chapters' mass per length density D b equal to rho A), to five
-        significant digits: the finite-element properties are converged in the mesh to about 1e-4."""
-        return (
-            f"-p Izz_m4 {self.drill.Izz:z.4e} -p Iyy_m4 {self.drill.Iyy:z.4e} "
-            f"-p density_kg_m3 {self.equivalent_density:z.5g}"
-        )
+        """The density [kg/m^3] that gives this mass per length through the D x b strip's area: what a chapter
+        notebook run on the strip with this section's inertias needs (:mod:`drillcore.repro.ch10`)."""
+        return self.mass_per_length / (self.drill.diameter * self.drill.web)
 
 
-def section_drill(
-    section: str, params: SectionParams = THESIS_SECTION, mesh_size: float = DEFAULT_MESH_SIZE
-) -> SectionDrill:
-    """The drill of ``params`` (:class:`SectionParams`, SI) with the ``section`` of :data:`SECTIONS`
-    (see :class:`SectionDrill`).
+def drill_section(drill: Drill, flute: str, mesh_size: float = DEFAULT_MESH_SIZE) -> tuple[Section, SectionProperties]:
+    """The fluted ``flute`` section of ``drill`` ("circular" or "straight-lip", :data:`FLUTES`) as the drill's
+    :class:`~drillcore.params.Section` (finite elements: I_min, I_max, area, J, principal angle) and the
+    :class:`SectionProperties` it comes from. The straight-lip flute takes the drill's helix angle,
+    tan psi = pi D / |P| (0 untwisted), and its point angle."""
+    require_choice("flute", flute, FLUTES)
+    geom = {"point_angle": drill.point_angle, "helix_angle": drill.helix_angle} if flute == "straight-lip" else {}
+    s = section_properties(drill.diameter, drill.web, flute, mesh_size=mesh_size, **geom)
+    where = f"finite elements, {flute} flute (drillcore.fluted)"
+    return Section(flute, s.I_min, s.I_max, s.area, s.J, s.principal_angle, where), s
 
-    The straight-lip flute takes the helix angle of the pitch, tan psi = pi D / |P| (0 untwisted), and
-    ``params.point_angle``.
-    """
-    if section not in SECTIONS:
-        raise ValueError(f"section must be one of {SECTIONS}, got {section!r}")
-    if not isinstance(params, SectionParams):
-        raise ValueError(f"params must be a SectionParams, got {type(params).__name__}")
-    p, rho = params, params.density
+
+def section_drill(section: str, drill: Drill = THESIS_DRILL, mesh_size: float = DEFAULT_MESH_SIZE) -> SectionDrill:
+    """``drill`` (its geometry and material) with the ``section`` of :data:`SECTIONS` (see :class:`SectionDrill`)."""
+    require_choice("section", section, SECTIONS)
+    if not isinstance(drill, Drill):
+        raise ValueError(f"drill must be a drillcore.Drill, got {type(drill).__name__}")
     if section == "strip":
-        d = _strip_drill(p)
-        return SectionDrill(section, d, None, rho, rho * d.area)
-    geom = {}
-    if section == "straight-lip":
-        helix = 0.0 if math.isinf(p.pitch) else math.atan(math.pi * p.diameter / abs(p.pitch))
-        geom = {"point_angle": p.point_angle, "helix_angle": helix}
-    s = section_properties(p.diameter, p.web, section, mesh_size=mesh_size, **geom)
-    d = Drill(diameter=p.diameter, length=p.length, pitch=p.pitch, web=s.web, E=p.E, Izz=s.I_min, Iyy=s.I_max)
-    return SectionDrill(section, d, s, rho, rho * s.area)
-
-
-def _strip_drill(p: SectionParams) -> Drill:
-    """The D x b strip of ``p``: the thesis's stated I_zz, I_yy (section 2.3) at 13 x 2 mm, else D b^3/12, b D^3/12
-    (as :func:`drillcore.params.section_inertias`)."""
-    d = Drill(diameter=p.diameter, length=p.length, pitch=p.pitch, web=p.web, E=p.E)
-    at_thesis = all(math.isclose(v, mm * MM) for v, mm in zip((p.diameter, p.web), THESIS_SECTION_MM))
-    return d if at_thesis else d.replace(**dict(zip(("Izz", "Iyy"), d.strip_inertias())))
+        return SectionDrill(section, drill.replace(section=Section.strip(drill.diameter, drill.web)), None)
+    sec, props = drill_section(drill, section, mesh_size)
+    return SectionDrill(section, drill.replace(section=sec), props)
 
 
 def chapter4_parameters(sd: SectionDrill, kt: float, model: str = "single-plane", phase: float = 0.0):
-    """Chapter 4's lumped parameters (section 4.5) of a :class:`SectionDrill` with torsional stiffness ``kt``.
-
-    ``"single-plane"``: the thesis's chain, :func:`drillcore.orbit.derived_parameters` (K_d = 1 N / the
-    chapter-2 tip deflection at ``phase``, eq 4.43; omega_n of chapter 3, eq 4.45) with the section's
-    mass per length. ``"two-plane"``: K_d and f1 of :mod:`drillcore.twisted` (the full inertia tensor).
-    Both give K_w = K_t / r^2 - K_d (eq 4.6, r = D/2), alpha (eq 4.26), k (eq 4.27):
-    a :class:`drillcore.twisted.LumpedParameters` (SI).
-    """
-    from .. import orbit
-    from .. import twisted as tw
-
-    if model not in MODELS:
-        raise ValueError(f"model must be one of {MODELS}, got {model!r}")
-    d, r = sd.drill, sd.drill.diameter / 2.0
-    if model == "single-plane":
-        der = orbit.derived_parameters(d, kt=kt, density=sd.equivalent_density, phase=phase)
-        Kd, f1 = der.Kd, der.omega_n / (2.0 * math.pi)
-    else:
-        Kd = tw.lateral_stiffness(d, phase, True)
-        f1 = float(tw.natural_frequencies(d, sd.mass_per_length, 1, phase)[0])
-    return tw.lumped_model(kt, Kd, f1, r, f"{sd.section}, {model}")
+    """Chapter 4's lumped parameters (section 4.5) of a :class:`SectionDrill` with torsional stiffness ``kt``
+    [N m/rad] in ``model`` (:func:`drillcore.lumped.lumped_parameters`: K_d at root phase ``phase``, f_1 with the
+    section's mass per length, K_w, alpha, k): a :class:`drillcore.lumped.LumpedParameters` (SI)."""
+    return lumped_parameters(sd.drill, kt, model, phase)
 
 
 @dataclass(frozen=True)
@@ -152,10 +132,6 @@ def orbit_hole(params, radius: float, revolutions: float = 2.0, lip_angle: float
     """One chapter-4 orbit of ``params`` (an :class:`~drillcore.orbit.OrbitParams`; eqs 4.40/4.41) over
     ``revolutions`` and the hole of its last full revolution, cut by lips of ``radius`` [m] at ``lip_angle``
     from the force (section 4.2): an :class:`OrbitHole`."""
-    import warnings
-
-    from .. import orbit
-
     p = params
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", orbit.UnboundedOrbitWarning)  # reported by "bounded"
@@ -222,8 +198,9 @@ class WebSweep:
             lines.append(f"{q:z6.3f} " + " ".join(f"{c.J[i]:z16.3e}" for c in self.curves))
         return "\n".join(lines)
 
-    def plot_properties(self, axs, web_ratio: float | None = None):
+    def plot_properties(self, axs=None, web_ratio: float | None = None):
         """Area, I_min, I_max and J against web / D on four axes (logarithmic), a dotted line at ``web_ratio``."""
+        axs = axes_row_or_new(axs, 4)
         for ax, (key, lab, sc) in zip(axs, SWEEP_PANELS):
             for s, st in SWEEP_STYLES:
                 if s in self.sections:
@@ -249,8 +226,6 @@ def web_sweep(
     The strip's are the D x b rectangle's closed forms (D b^3/12, b D^3/12, the series torsion constant
     :func:`drillcore.torsion.rect_torsion_constant`); the flutes' by :func:`section_properties` (SI).
     """
-    from ..torsion import rect_torsion_constant
-
     D = require_positive("diameter", diameter)
     q = np.asarray(web_ratios, dtype=float)
     if q.ndim != 1 or q.size == 0 or not np.all((q > 0) & (q < 1)):
@@ -271,8 +246,6 @@ def speed_regimes(params, rpm, boundary_steps: int = 4, radius: float | None = N
     serial; a third class met inside a bracket, e.g. a sensitive band, gets both of its edges): the
     :class:`drillcore.regimes.SpeedRegimes` along the speed axis. ``radius`` is the lip radius [m] (default:
     the thesis drill's)."""
-    from .. import regimes
-
     opts = {} if radius is None else {"radius": radius}
     grid = {"rpm": np.asarray(rpm, dtype=float)}
     ds = regimes.sweep(grid, base=params, progress=False, workers=1, boundary_steps=boundary_steps, **opts)

@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..numerics.records import fields_record
 from ..params import MM, require_positive
 from .geometry import DEFAULT_MESH_SIZE, normalise, unit_polygon
 
@@ -55,6 +56,9 @@ class SectionProperties:
     n_elements: int  #: 6-node triangles in the mesh
     polygon: object = field(compare=False, repr=False)  #: shapely Polygon [m]
     _qp: tuple = field(compare=False, repr=False, default=())  # (x, y, w) quadrature over the mesh [m, m^2]
+
+    def to_record(self) -> dict:
+        return fields_record(self, ("geometry", "polygon", "_qp"))
 
     @property
     def I_polar(self) -> float:

@@ -1,4 +1,4 @@
-"""The ch10 study of the real section, part 1: one drill's parameters (:class:`SectionParams`) -> its sections
+"""The ch10 study of the real section, part 1: one drill (:class:`~drillcore.params.Drill`) -> its sections
 compared with the thesis's strip (:func:`compare_sections`, section 2.3) and the four measured torsional
 stiffnesses of section 5.2 predicted from the section under the three pre-twist models
 (:func:`compare_torsion_tests`). Each result prints its table, records itself and draws its figure."""
@@ -10,10 +10,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..numerics.axes import axes_row_or_new
 from ..params import GPA, MM, THESIS_DRILL, Drill
-from .downstream import SectionDrill
+from ..torsion import measured_kt, power_law_fit, rect_torsion_constant, strip_torsional_stiffness
+from .downstream import SectionDrill, section_drill
 from .geometry import DIN338_FLUTE_LENGTH_MM, FLUTES
-from .spec import THESIS_SECTION, SectionParams
 from .stiffness import PRETWIST_MODELS, KtTable, predict_torsion_tests
 
 __all__ = ["SectionComparison", "compare_sections", "KtComparison", "compare_torsion_tests"]
@@ -21,9 +22,10 @@ __all__ = ["SectionComparison", "compare_sections", "KtComparison", "compare_tor
 
 @dataclass(frozen=True)
 class SectionComparison:
-    """The strip and the flute forms of one drill (:func:`compare_sections`)."""
+    """The strip and the flute forms of one drill (:func:`compare_sections`); ``base`` is the drill they share
+    (geometry and material)."""
 
-    params: SectionParams
+    base: Drill
     drills: tuple  #: SectionDrill, the strip first
     J_strip: float  #: the strip's torsion constant (the rectangle's series) [m^4]
 
@@ -55,7 +57,7 @@ class SectionComparison:
             "I_max_m4": v.drill.Iyy,
             "J_m4": J,
             "principal_angle_deg": ang,
-            "mass_per_length_kg_m": v.mass_per_length,
+            "mass_per_length_kg_per_m": v.mass_per_length,
             "mesh_elements": 0 if p is None else p.n_elements,
         }
 
@@ -64,7 +66,7 @@ class SectionComparison:
 
     def table(self) -> str:
         """The strip drill, the helix and the sections' properties against the strip's."""
-        p, strip = self.params, self.strip
+        p, strip = self.base, self.strip
         lines = [
             strip.describe(),
             f"helix angle psi = {math.degrees(p.helix_angle):z.2f} deg, point angle {math.degrees(p.point_angle):z.1f} deg, "
@@ -78,7 +80,7 @@ class SectionComparison:
             lines.append(
                 f"{s:<13s} {A / MM**2:z9.3f} {d.Izz:z12.4e} {d.Iyy:z12.4e} {J:z11.4e} {v['principal_angle_deg']:z10.2f} "
                 f"{d.Izz / strip.Izz:z11.2f} {d.Iyy / strip.Iyy:z11.3f} {J / self.J_strip:z8.2f} "
-                f"{v['mass_per_length_kg_m']:z9.4f}"
+                f"{v['mass_per_length_kg_per_m']:z9.4f}"
             )
         lines.append(
             "strip: I from section 2.3 (thesis) at 13 x 2 mm, else D b^3/12, b D^3/12; J the rectangle's series; "
@@ -86,22 +88,11 @@ class SectionComparison:
         )
         return "\n".join(lines)
 
-    def run_flags(self) -> dict:
-        """{flute: the papermill flags that run any chapter notebook on that section}, with the geometry flags when
-        the drill is not the thesis's 13 x 2 mm, P = 56 mm."""
-        p = self.params
-        D, b, P = p.diameter / MM, p.web / MM, p.pitch / MM
-        geo = (
-            ""
-            if (p.diameter, p.web, p.pitch) == (13.0 * MM, 2.0 * MM, 56.0 * MM)
-            else f"-p diameter_mm {D:zg} -p web_mm {b:zg} -p pitch_mm {P:zg} "
-        )
-        return {s: geo + self.drill(s).run_flags() for s in self.flutes}
-
-    def plot_sections(self, axs):
+    def plot_sections(self, axs=None):
         """One panel per section [mm]: the strip (its axes and the drill's circle) and each flute form
         (:meth:`SectionProperties.plot`), titled with I_min, I_max and J."""
-        R, w = self.params.diameter / MM / 2, self.params.web / MM / 2
+        axs = axes_row_or_new(axs, len(self.names))
+        R, w = self.base.diameter / MM / 2, self.base.web / MM / 2
         for ax, s in zip(axs, self.names):
             if s == "strip":
                 ax.fill([-R, R, R, -R], [-w, -w, w, w], color="0.75", ec="k", lw=0.8)
@@ -122,13 +113,11 @@ class SectionComparison:
         return axs
 
 
-def compare_sections(params: SectionParams = THESIS_SECTION, flutes=FLUTES) -> SectionComparison:
-    """The strip and each of ``flutes`` as drills of ``params`` (:func:`section_drill`), with the strip's J."""
-    from ..torsion import rect_torsion_constant
-
-    drills = tuple(params.drill(s) for s in ("strip", *flutes))
+def compare_sections(drill: Drill = THESIS_DRILL, flutes=FLUTES) -> SectionComparison:
+    """The strip and each of ``flutes`` as sections of ``drill`` (:func:`section_drill`), with the strip's J."""
+    drills = tuple(section_drill(s, drill) for s in ("strip", *flutes))
     strip = drills[0].drill
-    return SectionComparison(params, drills, rect_torsion_constant(strip.diameter, strip.web))
+    return SectionComparison(drill, drills, rect_torsion_constant(strip.diameter, strip.web))
 
 
 @dataclass(frozen=True)
@@ -146,14 +135,10 @@ class KtComparison:
 
     def strip_13mm(self, pretwist: str = "small-twist") -> float:
         """(G J + pre-twist gain) / L [N m/rad] of the thesis's 13 x 2 mm strip at the 13 mm test length."""
-        from ..torsion import strip_torsional_stiffness
-
         return strip_torsional_stiffness(THESIS_DRILL.replace(length=self.test_length_13mm * MM), self.nu, pretwist)
 
     def strip_ratios(self) -> list:
         """The strip's prediction / the measured 13 mm K_t under each of PRETWIST_MODELS."""
-        from ..torsion import measured_kt
-
         return [self.strip_13mm(m) / measured_kt(13.0) for m in PRETWIST_MODELS]
 
     def ratios(self) -> list:
@@ -161,8 +146,6 @@ class KtComparison:
         return [r.ratio for r in self.small_twist.rows] + [r.ratio for r in self.helical.rows]
 
     def measured_exponent(self) -> float:
-        from ..torsion import power_law_fit
-
         rows = self.small_twist.for_flute(self.flutes[0])
         return power_law_fit([r.diameter_mm for r in rows], [r.kt_measured for r in rows]).exponent
 
@@ -195,8 +178,6 @@ class KtComparison:
         return {"kt_table": self.rows(), "kt_exponents": self.exponents(), "kt_strip_13mm": self.strip_13mm()}
 
     def table(self) -> str:
-        from ..torsion import measured_kt
-
         lines = [
             f"{'D [mm]':>6s} {'flute':<13s} {'L [mm]':>6s} {'J [m^4]':>11s} {'GJ/L':>8s} {'helical':>8s} "
             f"{'small-tw':>8s} {'measured':>8s} {'ratio':>6s} {'bracket':>13s} {'L match':>8s}"
@@ -219,10 +200,11 @@ class KtComparison:
         )
         return "\n".join(lines)
 
-    def plot(self, axs):
+    def plot(self, axs=None):
         """Left: K_t of the four drills, measured (black squares) and predicted (bars: the pre-twist bracket; open
         dots: G J / L). Right: predicted / measured (small-twist) against the test length, K_t ~ 1 / L (black
         ticks: the lengths used)."""
+        axs = axes_row_or_new(axs, 2)
         Ls = np.linspace(60.0, 150.0, 91)
         for j, s in enumerate(self.flutes):
             rows = [
@@ -259,12 +241,12 @@ class KtComparison:
         return axs
 
 
-def compare_torsion_tests(params: SectionParams = THESIS_SECTION, flutes=FLUTES, test_length_mm=None) -> KtComparison:
+def compare_torsion_tests(drill: Drill = THESIS_DRILL, flutes=FLUTES, test_length_mm=None) -> KtComparison:
     """:func:`predict_torsion_tests` of ``flutes`` with the web ratio, helix angle, point angle, E and nu of
-    ``params`` under each of PRETWIST_MODELS; ``test_length_mm`` None: the DIN 338 flute lengths."""
-    p = params
+    ``drill`` under each of PRETWIST_MODELS; ``test_length_mm`` None: the DIN 338 flute lengths."""
+    p = drill
     tables = {m: predict_torsion_tests(p, flutes, test_length_mm, m) for m in PRETWIST_MODELS}
     L13 = DIN338_FLUTE_LENGTH_MM[13.0] if test_length_mm is None else test_length_mm
     return KtComparison(
-        tables["small-twist"], tables["helical-fibre"], tables["none"], tuple(flutes), float(L13), float(p.nu)
+        tables["small-twist"], tables["helical-fibre"], tables["none"], tuple(flutes), float(L13), float(p.material.nu)
     )

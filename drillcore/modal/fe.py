@@ -27,6 +27,7 @@ import numpy as np
 from scipy.linalg import cholesky, eigh, solve_triangular
 
 from ..numerics import gauss_legendre
+from ..numerics.axes import axes_or_new
 from ..params import MM, Drill, require_finite, require_int, require_positive
 from ..section import Izz_along
 from ..static import panel_count
@@ -229,13 +230,15 @@ class Modes:
         """Plain data for ``Record.set``: frequencies [Hz] and the mesh (the shapes are the figure's)."""
         return {"f_Hz": self.frequencies_Hz.tolist(), "n_elements": self.n_elements}
 
-    def plot_shape(self, ax, k: int, x_offset: float = 0.0, fmt: str | None = None, **style):
+    def plot_shape(self, ax=None, k: int = 0, x_offset: float = 0.0, fmt: str | None = None, **style):
         """Draw mode ``k`` (from 0) against x [mm], shifted by ``x_offset`` [m] (a shank ahead of the flutes)."""
+        ax = axes_or_new(ax)
         x = self.x if x_offset == 0.0 else x_offset + self.x
         return ax.plot(x / MM, self.shapes[k], *([fmt] if fmt else []), **style)
 
-    def plot_shapes(self, ax, styles=("-", "--", ":"), label="mode {k}: f = {f:z.1f} Hz"):
+    def plot_shapes(self, ax=None, styles=("-", "--", ":"), label="mode {k}: f = {f:z.1f} Hz"):
         """Draw every mode, the line ``styles`` in turn, labelled from ``label`` (``{k}`` from 1, ``{f}`` in Hz)."""
+        ax = axes_or_new(ax)
         for k in range(self.n_modes):
             style = styles[k % len(styles)]
             self.plot_shape(ax, k, fmt=style, label=label.format(k=k + 1, f=self.frequencies_Hz[k]))
@@ -311,14 +314,14 @@ def cantilever_modes(
 def _drill_segments(drill: Drill, mass_per_length, phase):
     if not isinstance(drill, Drill):
         raise ValueError(f"drill must be a drillcore.Drill, got {type(drill).__name__}")
-    m = require_positive("mass_per_length", mass_per_length)
+    m = drill.mass_per_length() if mass_per_length is None else require_positive("mass_per_length", mass_per_length)
     phase = require_finite("phase", phase)
     return [Segment(drill.length, m, drill=drill, phase=phase)]
 
 
 def modes(
     drill: Drill,
-    mass_per_length,
+    mass_per_length=None,
     n_modes: int = 2,
     phase=0.0,
     n: int = 201,
@@ -331,7 +334,7 @@ def modes(
 
 def natural_frequencies(
     drill: Drill,
-    mass_per_length,
+    mass_per_length=None,
     n_modes: int = 2,
     phase=0.0,
     n_elements: int | None = None,
@@ -342,9 +345,9 @@ def natural_frequencies(
     Parameters
     ----------
     drill : Drill
-    mass_per_length : float
-        m [kg/m]; the thesis does not state it (``drill.mass_per_length()`` is the
-        D x b steel strip).
+    mass_per_length : float, optional
+        m [kg/m]; the thesis does not state it. Default: the drill's own,
+        ``drill.mass_per_length()`` (its section's area times its material's density).
     n_modes : int
     phase : float
         Phi [rad], the section orientation at the clamp (as in :mod:`drillcore.static`).
@@ -352,13 +355,13 @@ def natural_frequencies(
     return modes(drill, mass_per_length, n_modes, phase, 2, n_elements, stiffness).frequencies_Hz
 
 
-def first_natural_frequency_rad_s(drill: Drill, mass_per_length, phase=0.0) -> float:
+def first_natural_frequency_rad_s(drill: Drill, mass_per_length=None, phase=0.0) -> float:
     """omega_n = 2 pi f_1 [rad/s], the lumped model's natural frequency of chapter 4 (section 4.5.4)."""
     return float(2.0 * math.pi * natural_frequencies(drill, mass_per_length, 1, phase)[0])
 
 
 def mode_shapes(
-    drill: Drill, mass_per_length, n_modes: int = 2, phase=0.0, n: int = 201, n_elements: int | None = None
+    drill: Drill, mass_per_length=None, n_modes: int = 2, phase=0.0, n: int = 201, n_elements: int | None = None
 ) -> Modes:
     """The first ``n_modes`` modes as :class:`Modes` (shapes[k] normalised to max |y| = 1, tip positive).
 

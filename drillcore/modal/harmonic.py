@@ -21,6 +21,7 @@ import numpy as np
 from scipy.integrate import solve_bvp, solve_ivp
 from scipy.optimize import brentq
 
+from ..numerics.axes import axes_or_new
 from ..params import MM, Drill, require_choice, require_finite, require_int, require_nonnegative, require_positive
 from ..section import Izz_along, dIzz_dx, orientation
 from ..static import panel_count
@@ -388,8 +389,9 @@ class Sweep:
         """Plain data for ``Record.set``: the peaks, refined and on the grid [Hz]."""
         return {"peaks_Hz": self.peaks_Hz.tolist(), "peaks_grid_Hz": self.peaks_grid_Hz.tolist()}
 
-    def plot_amplitude(self, ax, fmt: str | None = None, **style):
+    def plot_amplitude(self, ax=None, fmt: str | None = None, **style):
         """|Y(L)| [mm] against the forcing frequency [Hz] on a log scale (fig 3.1)."""
+        ax = axes_or_new(ax)
         return ax.semilogy(self.freq_Hz, self.amplitude / MM, *([fmt] if fmt else []), **style)
 
 

@@ -6,8 +6,8 @@
 * :func:`resonance_study`: fig 3.1, the thesis's sweep with its peaks against the eigenfrequencies;
 * :func:`mode_comparison`: figs 3.2, 3.3, the eigen route's modes against eq 3.9 at the refined peaks;
 * :func:`mass_table`: the missing mass (the strip's, or the m that puts f1 at the thesis's 333 Hz);
-* :func:`micro_drill`, :func:`phase_scan`, :func:`two_plane_comparison`: figs B3.1, B3.3 and the
-  coupled two-plane model beside the single-plane one.
+* :func:`micro_drill`, :func:`phase_scan`: figs B3.1, B3.3 (the coupled two-plane model beside the single-plane
+  one is :func:`drillcore.twisted.two_plane_comparison`).
 
 Plot methods draw on given matplotlib axes (x in mm) and use matplotlib only.
 """
@@ -20,7 +20,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import static
+from ..numerics.axes import axes_or_new, axes_row_or_new
 from ..numerics.printing import rel_err_text
+from ..numerics.records import fields_record
 from ..params import MM, Drill, to_deg
 from ..section import weak_axis_stations
 from .closed_form import cantilever_beta_L, uniform_cantilever_frequencies, uniform_cantilever_shape
@@ -49,20 +51,20 @@ __all__ = [
     "micro_drill",
     "PhaseScan",
     "phase_scan",
-    "TwoPlaneComparison",
-    "two_plane_comparison",
 ]
 
 #: textbook roots of 1 + cos(bL) cosh(bL) = 0
 BETA_L_TEXTBOOK = (1.87510407, 4.69409113, 7.85475744)
 
 
-def strip_mass(drill: Drill, density: float, given: float = 0.0) -> tuple[float, str]:
-    """(m [kg/m], where it comes from): ``given`` when > 0, else the D x b strip at ``density`` [kg/m^3]."""
+def strip_mass(drill: Drill, density: float | None = None, given: float = 0.0) -> tuple[float, str]:
+    """(m [kg/m], where it comes from): ``given`` when > 0, else the D x b strip at ``density`` [kg/m^3] (default the
+    drill material's)."""
+    density = drill.material.density if density is None else density
     if given == 0.0:
         src = f"strip: {density:z.0f} kg/m^3 x {drill.diameter / MM:z.2f} mm x {drill.web / MM:z.2f} mm"
         return drill.mass_per_length(density), src
-    return float(given), "given (mass_per_length_kg_m)"
+    return float(given), "given (mass_per_length_kg_per_m)"
 
 
 def thesis_lengths_mm(drill: Drill) -> list[float]:
@@ -132,6 +134,9 @@ class SquareSectionCheck:
     exact_Hz: np.ndarray
     pitches_mm: tuple
     f_Hz: tuple  #: one array of 3 frequencies per pitch
+
+    def to_record(self) -> dict:
+        return fields_record(self)
 
     @property
     def max_rel_err(self) -> float:
@@ -261,11 +266,13 @@ class ResonanceStudy:
             )
         return "\n".join(rows)
 
-    def plot(self, ax, thesis_Hz=(333.0, 1950.0), thesis_label="thesis") -> None:
-        """Fig 3.1: both sweeps, the solve_bvp points, the eigen route's f1, f2 and the thesis's two peaks."""
+    def plot(self, ax=None, thesis_Hz=None, thesis_label="thesis") -> None:
+        """Fig 3.1: both sweeps, the solve_bvp points, the eigen route's f1, f2 and the thesis's two peaks
+        (``thesis_Hz``: its f1, f2; None: none drawn)."""
+        ax = axes_or_new(ax)
         F = self.force
         self.sweep.plot_amplitude(ax, color="tab:blue", label=f"m = {self.m:z.4f} kg/m (D × b strip)")
-        lab = f"m = {self.m_target:z.4f} kg/m (f1 = {thesis_Hz[0]:z.0f} Hz)"
+        lab = f"m = {self.m_target:z.4f} kg/m (f1 = {self.target_Hz[0]:z.0f} Hz)"
         self.sweep_target.plot_amplitude(ax, "--", color="tab:orange", lw=1.1, label=lab)
         ax.semilogy(
             self.bvp_Hz, np.abs(self.bvp_tip) / MM, "o", mfc="none", color="k", ms=6, label="solve_bvp on eq 3.9"
@@ -274,16 +281,22 @@ class ResonanceStudy:
         for k, fk in enumerate(self.eigen_Hz[:2]):
             ax.axvline(fk, color="tab:blue", lw=0.9, alpha=0.6)
             ax.text(fk, 1.02, f" f{k + 1} = {fk:z.1f} Hz", transform=tr, fontsize=7.5, color="tab:blue")
-        for fk, y_txt, txt, ha in (
-            (thesis_Hz[0], 0.86, f" {thesis_label} {{:.0f}} Hz", "left"),
-            (thesis_Hz[1], 0.93, f"{thesis_label} {{:.0f}} Hz ", "right"),
-        ):
+        marks = (
+            ()
+            if thesis_Hz is None
+            else (
+                (thesis_Hz[0], 0.86, f" {thesis_label} {{:.0f}} Hz", "left"),
+                (thesis_Hz[1], 0.93, f"{thesis_label} {{:.0f}} Hz ", "right"),
+            )
+        )
+        for fk, y_txt, txt, ha in marks:
             ax.axvline(fk, color="0.4", ls=":", lw=1.2)
             ax.text(fk, y_txt, txt.format(fk), transform=tr, fontsize=7.5, color="0.3", ha=ha)
         f2t = self.target_Hz[1]
         ax.axvline(f2t, color="tab:orange", ls="--", lw=0.8, alpha=0.7)
         ax.text(f2t, 0.93, f" f2 = {f2t:z.1f} Hz (dashed)", transform=tr, fontsize=7.5, color="tab:orange")
-        ax.plot([], [], ":", color="0.4", label=f"{thesis_label}: {thesis_Hz[0]:z.0f}, {thesis_Hz[1]:z.0f} Hz")
+        if thesis_Hz is not None:
+            ax.plot([], [], ":", color="0.4", label=f"{thesis_label}: {thesis_Hz[0]:z.0f}, {thesis_Hz[1]:z.0f} Hz")
         ax.set_xlim(0, self.f_top)
         ax.set_ylim(
             bottom=1e-3 * abs(self.static_tip) / MM
@@ -326,6 +339,9 @@ class ModeComparison:
     resonance_shapes: np.ndarray  #: (2, n) from eq 3.9
     static_shape: static.DeflectionCurve  #: chapter 2's deflection (normalised to the tip when drawn)
 
+    def to_record(self) -> dict:
+        return fields_record(self)
+
     @property
     def shape_diffs(self) -> list[float]:
         return [float(np.max(np.abs(ys - self.modes.shapes[k]))) for k, ys in enumerate(self.resonance_shapes)]
@@ -346,8 +362,9 @@ class ModeComparison:
         md = self.modes
         return float(md.x[np.nonzero(np.diff(np.sign(md.shapes[1][1:])))[0][0] + 1] / MM)
 
-    def plot_mode(self, ax, k: int) -> None:
+    def plot_mode(self, ax=None, k: int = 0) -> None:
         """Mode ``k`` (from 0) by both routes, the untwisted strip's mode, (mode 1) the static shape."""
+        ax = axes_or_new(ax)
         md, d = self.modes, self.drill
         xs, ys = self.resonance_x, self.resonance_shapes[k]
         ax.plot(md.x / MM, md.shapes[k], color="tab:blue", label=f"mode {k + 1}: eigen route (FE)")
@@ -398,20 +415,22 @@ class MassRow:
 
 
 def mass_table(drill: Drill, density, phase, f1_target_Hz) -> tuple:
-    """:class:`MassRow` for the strip's m and for the m of f1 = ``f1_target_Hz``, at :func:`thesis_lengths_mm`."""
+    """:class:`MassRow` for the strip's m (``density`` [kg/m^3], None: the drill material's) and for the m of
+    f1 = ``f1_target_Hz``, at :func:`thesis_lengths_mm`."""
+    density = drill.material.density if density is None else density
     rows = []
     for L_mm in thesis_lengths_mm(drill):
         dL = drill.replace(length=L_mm * MM)
         for label, mL in (
             ("strip", dL.mass_per_length(density)),
-            ("f1=333Hz", mass_for_frequency(dL, f1_target_Hz, phase)),
+            (f"f1={f1_target_Hz:z.0f}Hz", mass_for_frequency(dL, f1_target_Hz, phase)),
         ):
             fL = natural_frequencies(dL, mL, 2, phase)
             rows.append(MassRow(label, L_mm, mL, fL[0], fL[1]))
     return tuple(rows)
 
 
-def mass_table_text(rows, density, thesis_Hz=(333.0, 1950.0), thesis_label="thesis", at_thesis=True) -> str:
+def mass_table_text(rows, density, thesis_Hz, thesis_label="thesis", at_thesis=True) -> str:
     """The table of :func:`mass_table` and what it says against the thesis's f1, f2 (or f2/f1 elsewhere)."""
     out = [
         f"{'mass':>9s} {'L [mm]':>7s} {'m [kg/m]':>9s} {'m/rho [mm^2]':>13s} {'f1 [Hz]':>9s} {'f2 [Hz]':>9s} {'f2/f1':>7s}"
@@ -473,14 +492,18 @@ class MicroDrill:
         }
 
     def __str__(self) -> str:
+        return self.table()
+
+    def table(self) -> str:
         f = self.on_shank.frequencies_Hz
         return (
             f"micro-drill on its shank: f1 = {f[0]:z.1f} Hz, f2 = {f[1]:z.1f} Hz (steel); deflection at the shank "
             f"end {self.shank_end_over_tip:z.1e} of the tip: the bending is in the flutes"
         )
 
-    def plot(self, axes) -> None:
+    def plot(self, axes=None) -> None:
         """Modes 1 and 2, one axes each: on the shank (shaded) and with the flutes clamped at its end."""
+        axes = axes_row_or_new(axes, 2)
         Ls = self.shank_length
         for k, ax in enumerate(axes):
             ax.axvspan(0, Ls / MM, color="0.9", zorder=0)
@@ -496,8 +519,10 @@ class MicroDrill:
         axes[0].set_ylabel("normalised deflection")
 
 
-def micro_drill(proto: Drill, density, phase=0.0, shank_diameter=1.0 * MM, shank_length=3.0 * MM) -> MicroDrill:
-    """``proto``'s section scaled to D = 0.3 mm, L = 5.5 mm, on a round steel shank clamped at its far end."""
+def micro_drill(proto: Drill, density=None, phase=0.0, shank_diameter=1.0 * MM, shank_length=3.0 * MM) -> MicroDrill:
+    """``proto``'s section scaled to D = 0.3 mm, L = 5.5 mm, on a round steel shank clamped at its far end
+    (``density`` [kg/m^3]: the drill material's unless given)."""
+    density = proto.material.density if density is None else density
     micro = scaled_drill(proto, 0.3 * MM, 5.5 * MM)
     Ds = shank_diameter
     shank = Segment(shank_length, density * math.pi * Ds**2 / 4, EI=micro.E * math.pi * Ds**4 / 64)
@@ -531,8 +556,10 @@ class PhaseScan:
             )
         return "\n".join(rows)
 
-    def plot(self, axf, axr, thesis_ratio, thesis_label="thesis") -> None:
-        """f1 and f2/6 against Phi [deg] on ``axf``, f2/f1 on ``axr`` with the thesis's ratio dotted."""
+    def plot(self, axs=None, thesis_Hz=None, thesis_label="thesis") -> None:
+        """On a pair of axes: f1 and f2/6 against Phi [deg] on the first, f2/f1 on the second with the thesis's
+        ratio (``thesis_Hz``: its f1, f2; None: not drawn) dotted."""
+        axf, axr = axes_row_or_new(axs, 2)
         colours = {96.0: "tab:red", 100.0: "tab:blue"}
         ph = to_deg(self.phases)
         for L_mm, fp in self.f_Hz.items():
@@ -540,7 +567,9 @@ class PhaseScan:
             axf.plot(ph, fp[:, 0], color=col, label=f"f1, L = {L_mm:z.0f} mm")
             axf.plot(ph, fp[:, 1] / 6, "--", color=col, label=f"f2 / 6, L = {L_mm:z.0f} mm")
             axr.plot(ph, fp[:, 1] / fp[:, 0], color=col, label=f"L = {L_mm:z.0f} mm")
-        axr.axhline(thesis_ratio, color="0.4", ls=":", label=f"{thesis_label} 1950/333")
+        if thesis_Hz is not None:
+            f1, f2 = thesis_Hz
+            axr.axhline(f2 / f1, color="0.4", ls=":", label=f"{thesis_label} {f2:z.0f}/{f1:z.0f}")
         for ax in (axf, axr):
             ax.set_xlabel("root phase angle Φ [deg]")
             ax.set_xticks(range(-90, 91, 30))
@@ -557,37 +586,3 @@ def phase_scan(drill: Drill, m) -> PhaseScan:
         dL = drill.replace(length=L_mm * MM)
         out[L_mm] = np.array([natural_frequencies(dL, m, 2, p) for p in phis])
     return PhaseScan(phis, out)
-
-
-@dataclass(frozen=True)
-class TwoPlaneComparison:
-    """Single-plane f1, f2 (eq 3.1) against the coupled two-plane model's f1..f4 (drillcore.twisted)."""
-
-    single_Hz: dict  #: length [mm] -> f1, f2
-    coupled_Hz: dict  #: length [mm] -> f1..f4
-
-    def to_record(self) -> dict:
-        return {str(L): {"single_plane_Hz": self.single_Hz[L], "two_plane_Hz": f} for L, f in self.coupled_Hz.items()}
-
-    def table(self) -> str:
-        rows = [
-            f"{'L [mm]':>7s} {'single-plane f1, f2 [Hz]':>26s} {'coupled f1..f4 [Hz]':>40s} {'coupled f1 / single f1':>23s}"
-        ]
-        for L, tp in self.coupled_Hz.items():
-            sp = self.single_Hz[L]
-            rows.append(
-                f"{L:z7.1f} {sp[0]:z12.2f} {sp[1]:z12.2f}   {'  '.join(f'{v:z8.2f}' for v in tp)}   {tp[0] / sp[0]:z21.4f}"
-            )
-        return "\n".join(rows)
-
-
-def two_plane_comparison(drill: Drill, m, phase=0.0) -> TwoPlaneComparison:
-    """Both models at :func:`thesis_lengths_mm` with the same m and Phi."""
-    from .. import twisted  # twisted builds on this package
-
-    single, coupled = {}, {}
-    for L_mm in thesis_lengths_mm(drill):
-        dL = drill.replace(length=L_mm * MM)
-        single[L_mm] = natural_frequencies(dL, m, 2, phase)
-        coupled[L_mm] = twisted.natural_frequencies(dL, m, n_modes=4, phase=phase)
-    return TwoPlaneComparison(single, coupled)

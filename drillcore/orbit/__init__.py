@@ -36,7 +36,8 @@ The package, by concern:
   trajectory and lip locus (``plot_trajectory``, ``plot_lip_locus``);
 * :mod:`~drillcore.orbit.reference` - :func:`simulate_reference`, ``solve_ivp`` on eqs 4.40/4.41 as printed;
 * :mod:`~drillcore.orbit.hole` - the lip locus and the hole profile it cuts (section 4.6);
-* :mod:`~drillcore.orbit.metrics` - hole metrics (lobes, out-of-roundness, offset) and the orbit's shape.
+* :mod:`~drillcore.orbit.metrics` - hole metrics (lobes, out-of-roundness, offset) and the orbit's shape;
+* :mod:`~drillcore.orbit.reruns` - one case rerun with several parameter sets (chapter 8's models).
 
 :mod:`drillcore.repro.ch04_cases`, :mod:`~drillcore.repro.ch04_claims` and :mod:`~drillcore.repro.ch04_figures`
 hold the chapter-4 notebook's cases, run cache, tables, claim verdicts and figures: reproduction bookkeeping,
@@ -58,28 +59,21 @@ from .metrics import HoleHistory, HoleMetrics, OrbitShape, hole_history, hole_me
 from .model import RegionModel, free_steady_state
 from .params import (
     FORCING_COMPONENTS,
-    KT_SLOPE_NM_PER_DEG,
     LIP_ANGLE,
     THESIS_LIP_RADIUS,
-    DerivedParameters,
     ModelFrequencies,
     OrbitParams,
     OrbitState,
     UnboundedOrbitWarning,
     derived_parameters,
-    equivalent_stiffness,
-    lateral_stiffness,
     model_frequencies,
     self_a,
-    stiffness_ratio,
-    torsional_stiffness,
-    work_stiffness,
 )
 from .reference import ReferenceOrbit, rhs_4_40, simulate_reference
+from .reruns import OrbitCase, OrbitMetrics, OrbitReruns, orbit_reruns
 from .results import WHIRL_CONTACT_PERIODS, FreeFlight, OrbitResult, unbounded_cause
 
 __all__ = [
-    "KT_SLOPE_NM_PER_DEG",
     "LIP_ANGLE",
     "THESIS_LIP_RADIUS",
     "FORCING_COMPONENTS",
@@ -87,12 +81,6 @@ __all__ = [
     "OrbitParams",
     "OrbitState",
     "self_a",
-    "torsional_stiffness",
-    "lateral_stiffness",
-    "work_stiffness",
-    "stiffness_ratio",
-    "equivalent_stiffness",
-    "DerivedParameters",
     "derived_parameters",
     "ModelFrequencies",
     "model_frequencies",
@@ -124,4 +112,8 @@ __all__ = [
     "hole_history",
     "OrbitShape",
     "orbit_shape",
+    "OrbitMetrics",
+    "OrbitCase",
+    "OrbitReruns",
+    "orbit_reruns",
 ]

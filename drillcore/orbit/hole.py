@@ -14,6 +14,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import linprog
 
+from ..numerics.axes import axes_or_new
+from ..numerics.records import fields_record
 from ..params import Drill, require_choice, require_finite, require_int, require_positive
 from . import hole_kernel
 from .params import LIP_ANGLE, THESIS_LIP_RADIUS
@@ -48,6 +50,9 @@ class LipLocus:
     angle: np.ndarray
     radius: float
     lip_angle: float
+
+    def to_record(self) -> dict:
+        return fields_record(self)
 
 
 def lip_radius(radius: float | None = None, drill: Drill | None = None) -> float:
@@ -123,8 +128,9 @@ class HoleProfile:
             "radius": self.radius,
         }
 
-    def plot(self, ax, title: str | None = None) -> None:
+    def plot(self, ax=None, title: str | None = None) -> None:
         """The profile's radius - D/2 [um] against the polar angle [deg] on ``ax``."""
+        ax = axes_or_new(ax)
         ax.plot(np.degrees(self.theta), self.deviation / 1e-6)
         if title is not None:
             ax.set_title(title)

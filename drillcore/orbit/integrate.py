@@ -402,5 +402,6 @@ class OrbitIntegrator:
             free_flights=free,
             contact_steps=steps,
             tau_start=self.tau_start,
+            r_limit=self.r_limit,
             pieces=pieces,
         )

@@ -1,9 +1,10 @@
-"""Parameters of the chapter-4 orbit model and the section-4.5 quantities derived from chapters 2, 3 and 5.
+"""Parameters of the chapter-4 orbit model.
 
-:class:`OrbitParams` (Table 4.1, SI) with its non-dimensional groups (eqs 4.20, 4.26-4.28, 4.37/4.38);
-the stiffnesses K_t (eq 4.42), K_d (eq 4.43), K_w (eq 4.6), alpha (eq 4.26), k (eq 4.27) and omega_n
-(section 4.5.4, :func:`drillcore.modal.first_natural_frequency_rad_s`); :func:`model_frequencies`, the
-natural frequencies the non-dimensional model of eq 4.36 actually has.
+:class:`OrbitParams` (Table 4.1, SI) with its non-dimensional groups (eqs 4.20, 4.26-4.28, 4.37/4.38), made from a
+drill's section-4.5 parameters by :meth:`OrbitParams.from_lumped` (:mod:`drillcore.lumped`: K_t, K_d, K_w, alpha,
+k, omega_n; :func:`derived_parameters` is that chain for the single-plane model); :class:`OrbitState`, a state to
+start an orbit from; :func:`model_frequencies`, the natural frequencies the non-dimensional model of eq 4.36
+actually has.
 """
 
 from __future__ import annotations
@@ -11,46 +12,34 @@ from __future__ import annotations
 import cmath
 import dataclasses
 import math
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
 
-from ..modal import first_natural_frequency_rad_s
+from ..lumped import LumpedParameters, lumped_parameters
 from ..params import (
     MM,
-    STEEL_DENSITY,
     Drill,
     require_finite,
     require_nonnegative,
     require_positive,
     rpm_to_rad_s,
 )
+from ..torsion import slope_to_stiffness
 
 __all__ = [
-    "KT_SLOPE_NM_PER_DEG",
     "LIP_ANGLE",
     "THESIS_LIP_RADIUS",
     "UnboundedOrbitWarning",
     "OrbitParams",
     "OrbitState",
     "self_a",
-    "torsional_stiffness",
-    "lateral_stiffness",
-    "work_stiffness",
-    "stiffness_ratio",
-    "equivalent_stiffness",
-    "DerivedParameters",
     "derived_parameters",
     "FORCING_COMPONENTS",
     "ModelFrequencies",
     "model_frequencies",
 ]
-
-# --- measured input (not a thesis result to reproduce) ---------------------------------------
-#: Slope of the torsion test curve of the 13 mm drill, cutting direction [N m / degree]:
-#: chapter 5, figure 5.9, quoted in section 4.5.1 (eq 4.42). Measured data, so an input.
-KT_SLOPE_NM_PER_DEG = 5.6992
-
 
 #: Lip radius R = D/2 [m] of the thesis's 13 mm drill (the default :class:`~drillcore.params.Drill`), whose
 #: Table 4.1 parameters :class:`OrbitParams` defaults to.
@@ -64,6 +53,10 @@ LIP_ANGLE = 0.5 * math.pi
 class UnboundedOrbitWarning(RuntimeWarning):
     """The orbit grew past ``r_limit`` clearances (a result, not a crash); the message names the cause
     (:func:`unbounded_cause`: friction-driven whirl, or unbounded)."""
+
+
+#: the old keyword names of :meth:`OrbitParams.from_thesis_units` and their new ones (one release)
+RENAMED_UNITS = {"force_N": "imbalance_N", "k_N_mm": "k_N_per_mm", "omega_n": "omega_n_rad_per_s"}
 
 
 # --- parameters -------------------------------------------------------------------------------
@@ -162,31 +155,54 @@ class OrbitParams:
     def replace(self, **changes) -> "OrbitParams":
         return dataclasses.replace(self, **changes)
 
+    def to_record(self) -> dict:
+        """The fields (SI: k [N/m], delta [m], omega_n [rad/s], force [N], rpm, phi [rad]) as plain data."""
+        return dataclasses.asdict(self)
+
+    @classmethod
+    def from_lumped(cls, lumped: LumpedParameters, **fields) -> "OrbitParams":
+        """The orbit of a drill's lumped model (section 4.5: alpha, k, omega_n of ``lumped``, a
+        :class:`drillcore.lumped.LumpedParameters`), Table 4.1's xi, delta, mu and the chapter-4 case for the
+        rest; ``fields`` set any other field (rpm, force, lam, ...)."""
+        if not isinstance(lumped, LumpedParameters):
+            raise ValueError(f"lumped must be a drillcore.lumped.LumpedParameters, got {type(lumped).__name__}")
+        return cls(**{**lumped.orbit_fields(), **fields})
+
     @classmethod
     def from_thesis_units(
         cls,
         rpm=100.0,
-        force_N=1.0,
+        imbalance_N=1.0,
         lam=1.0,
         delta_mm=0.04,
         mu=0.25,
         xi=0.07,
         alpha=200.0,
-        k_N_mm=129.9,
-        omega_n=2000.0,
+        k_N_per_mm=129.9,
+        omega_n_rad_per_s=2000.0,
         phi=0.0,
+        **renamed,
     ) -> "OrbitParams":
-        """Build from the units of Table 4.1 (k in N/mm, delta in mm, omega_n in rad/s)."""
+        """Build from the units of Table 4.1 (the force in N, k in N/mm, delta in mm, omega_n in rad/s). The old
+        keyword names ``force_N``, ``k_N_mm`` and ``omega_n`` still work, with a DeprecationWarning."""
+        given = {"imbalance_N": imbalance_N, "k_N_per_mm": k_N_per_mm, "omega_n_rad_per_s": omega_n_rad_per_s}
+        for old, value in renamed.items():
+            if old not in RENAMED_UNITS:
+                raise TypeError(f"from_thesis_units() got an unexpected keyword argument {old!r}")
+            warnings.warn(
+                f"OrbitParams.from_thesis_units: {old} is now called {RENAMED_UNITS[old]}", DeprecationWarning, 2
+            )
+            given[RENAMED_UNITS[old]] = value
         return cls(
             xi=xi,
             alpha=alpha,
-            k=require_positive("k_N_mm", k_N_mm) / MM,
+            k=require_positive("k_N_per_mm", given["k_N_per_mm"]) / MM,
             delta=require_positive("delta_mm", delta_mm) * MM,
             lam=lam,
             mu=mu,
-            omega_n=omega_n,
+            omega_n=given["omega_n_rad_per_s"],
             rpm=rpm,
-            force=force_N,
+            force=given["imbalance_N"],
             phi=phi,
         )
 
@@ -257,97 +273,35 @@ def self_a(alpha: float) -> float:
     return (1.0 + math.sqrt(alpha)) ** 2 / (4.0 * alpha)
 
 
-# --- derived parameters (section 4.5) ---------------------------------------------------------
-def torsional_stiffness(slope_Nm_per_deg: float = KT_SLOPE_NM_PER_DEG) -> float:
-    """K_t [N m/rad] from the torsion-test slope in N m/degree (eq 4.42): slope * 180 / pi."""
-    return require_positive("slope_Nm_per_deg", slope_Nm_per_deg) * 180.0 / math.pi
-
-
-def lateral_stiffness(drill: Drill | None = None, phase: float = 0.0) -> float:
-    """K_d = 1 N / |tip deflection| [N/m] of the twisted cantilever of chapter 2 (eq 4.43)."""
-    from ..static import tip_deflection
-
-    return 1.0 / abs(tip_deflection(drill or Drill(), phase, 1.0))
-
-
-def work_stiffness(Kt: float, Kd: float, radius: float) -> float:
-    """K_w = K_t / r^2 - K_d [N/m] (eq 4.6), r the drill radius [m]."""
-    return require_positive("Kt", Kt) / require_positive("radius", radius) ** 2 - require_positive("Kd", Kd)
-
-
-def stiffness_ratio(Kw: float, Kd: float) -> float:
-    """alpha = K_w / K_d (eq 4.26)."""
-    return require_positive("Kw", Kw) / require_positive("Kd", Kd)
-
-
-def equivalent_stiffness(Kd: float, Kw: float) -> float:
-    """k = 4 K_d K_w / (sqrt K_d + sqrt K_w)^2 [N/m] (eq 4.27)."""
-    Kd, Kw = require_positive("Kd", Kd), require_positive("Kw", Kw)
-    return 4.0 * Kd * Kw / (math.sqrt(Kd) + math.sqrt(Kw)) ** 2
-
-
-@dataclass(frozen=True)
-class DerivedParameters:
-    """Section 4.5 parameters derived from chapters 2, 3 and 5 (SI)."""
-
-    Kt: float
-    Kd: float
-    Kw: float
-    alpha: float
-    k: float
-    omega_n: float  #: 2 pi f_1 of chapter 3 [rad/s] (section 4.5.4)
-    omega_n_note: str = ""  #: where omega_n comes from
-
-    def as_dict(self) -> dict:
-        return dataclasses.asdict(self)
-
-    def to_record(self) -> dict:
-        return self.as_dict()
-
-
+# --- the section-4.5 chain (drillcore.lumped) ----------------------------------------------------------
 def derived_parameters(
     drill: Drill | None = None,
     kt_slope_Nm_per_deg: float | None = None,
-    density: float = STEEL_DENSITY,
+    density: float | None = None,
     phase: float = 0.0,
     *,
     kt: float | None = None,
-) -> DerivedParameters:
-    """K_t (eq 4.42), K_d (eq 4.43), K_w (eq 4.6), alpha (eq 4.26), k (eq 4.27) and omega_n (ch. 3).
+) -> LumpedParameters:
+    """K_t (eq 4.42), K_d (eq 4.43), K_w (eq 4.6), alpha (eq 4.26), k (eq 4.27) and omega_n (ch. 3) of ``drill``
+    (default the thesis drill) in the single-plane model: :func:`drillcore.lumped.lumped_parameters`.
 
     K_t comes from ``kt`` [N m/rad] when given, else from the torsion-test slope ``kt_slope_Nm_per_deg``
-    [N m/degree] (eq 4.42) when given, else from the drill's diameter by
+    [N m/degree] (eq 4.42: slope x 180/pi) when given, else from the drill's diameter by
     :func:`drillcore.torsion.drill_torsional_stiffness` (measured at a tested diameter - the 13 mm drill's
     is eq 4.42's 5.6992 N m/deg - the chapter-5 fit K_t = c D^n at any other). Give at most one of the two.
-    omega_n is :func:`drillcore.modal.first_natural_frequency_rad_s` for the drill with the mass per length
-    of its D x b strip at ``density`` (section 4.5.4).
+    ``density`` [kg/m^3] replaces the drill material's for the mass per length of omega_n (section 4.5.4).
     """
-    drill = drill or Drill()
+    drill = Drill() if drill is None else drill
     if kt is not None and kt_slope_Nm_per_deg is not None:
         raise ValueError(
             "give kt [N m/rad] or kt_slope_Nm_per_deg [N m/degree], not both "
             f"(got kt = {kt!r}, kt_slope_Nm_per_deg = {kt_slope_Nm_per_deg!r})"
         )
-    if kt is not None:
-        Kt = require_positive("kt", kt)
-    elif kt_slope_Nm_per_deg is not None:
-        Kt = torsional_stiffness(kt_slope_Nm_per_deg)
-    else:
-        from ..torsion import drill_torsional_stiffness
-
-        Kt = drill_torsional_stiffness(drill.diameter / MM).kt
-    Kd = lateral_stiffness(drill, phase)
-    Kw = work_stiffness(Kt, Kd, drill.diameter / 2.0)
-    if not Kw > 0.0:
-        raise ValueError(
-            f"K_w = K_t/r^2 - K_d = {Kw:z.4g} N/m is not positive for this drill (K_t = {Kt:z.4g} N m/rad, "
-            f"r = D/2 = {drill.diameter / 2 / MM:z.4g} mm, K_d = {Kd:z.4g} N/m): eq 4.6 gives no work "
-            "stiffness; give alpha, k_N_mm and omega_n_rad_s instead of deriving them"
-        )
-    wn = first_natural_frequency_rad_s(drill, drill.mass_per_length(density), phase)
-    return DerivedParameters(
-        Kt, Kd, Kw, stiffness_ratio(Kw, Kd), equivalent_stiffness(Kd, Kw), wn, "drillcore.modal, first mode"
-    )
+    if kt_slope_Nm_per_deg is not None:
+        kt = float(slope_to_stiffness(require_positive("kt_slope_Nm_per_deg", kt_slope_Nm_per_deg)))
+    if density is not None:
+        drill = drill.replace(density=density)
+    return lumped_parameters(drill, kt, "single-plane", phase)
 
 
 #: the forcing components of (1 - lambda sin 3 theta) e^{i theta}: rho, 4 rho and -2 rho (eqs 4.18/4.19)

@@ -15,6 +15,8 @@ from functools import cached_property
 
 import numpy as np
 
+from ..numerics.axes import axes_or_new
+from ..numerics.records import fields_record
 from ..params import MM, require_finite
 from . import engine, sampling
 from .model import RegionModel, dense_poly
@@ -47,6 +49,9 @@ class FreeFlight:
     t1: float
     c1: complex
     c2: complex
+
+    def to_record(self) -> dict:
+        return fields_record(self)
 
 
 @dataclass(frozen=True)
@@ -83,6 +88,7 @@ class OrbitResult:
     free_flights: tuple = field(default=(), repr=False)
     contact_steps: tuple = field(default=(), repr=False)
     tau_start: float = 0.0
+    r_limit: float = 50.0  #: the radius [clearances] past which the orbit is declared unbounded
     pieces: tuple | None = field(default=None, repr=False, compare=False)
 
     @property
@@ -123,16 +129,36 @@ class OrbitResult:
         t1 = self.tau_stop if t1 is None else t1
         txt = f"{p.label()};  tau = {t0:zg}-{t1:zg} ({(t1 - t0) / p.tau_per_rev:z.3g} rev)"
         if not self.bounded:
-            txt += f";  UNBOUNDED: r > 50 at tau = {self.tau_stop:z.1f}"
+            txt += f";  UNBOUNDED: r > {self.r_limit:zg} at tau = {self.tau_stop:z.1f}"
         return txt
 
     def unbounded_text(self) -> str:
-        """'orbit unbounded: <cause>\\n(r > 50 at tau = ...)', the note an unbounded orbit's figure carries."""
-        return f"orbit unbounded: {unbounded_cause(self)}\n(r > 50 at tau = {self.tau_stop:z.1f})"
+        """'orbit unbounded: <cause>\\n(r > r_limit at tau = ...)', the note an unbounded orbit's figure carries."""
+        return f"orbit unbounded: {unbounded_cause(self)}\n(r > {self.r_limit:zg} at tau = {self.tau_stop:z.1f})"
 
-    def plot_trajectory(self, ax, t0: float = 0.0, t1: float | None = None, *, n: int = N_PLOT, threed=False):
+    def to_record(self) -> dict:
+        """What the orbit says, as plain data: its parameters (SI), whether it stayed in the hole (``r_limit``,
+        ``tau_stop``), the span, the largest r, the share in contact, the switches and the step counts (the
+        samples themselves are not recorded: :meth:`evaluate` gives any)."""
+        return {
+            "params": self.params.to_record(),
+            "bounded": bool(self.bounded),
+            "r_limit": self.r_limit,
+            "tau_start": self.tau_start,
+            "tau_end": self.tau_end,
+            "tau_stop": self.tau_stop,
+            "max_r": float(self.r.max()) if self.r.size else None,
+            "contact_fraction": self.contact_fraction(),
+            "n_events": int(self.events.size),
+            "n_steps": int(self.n_steps),
+            "n_rejected": int(self.n_rejected),
+            "tol": self.tol,
+        }
+
+    def plot_trajectory(self, ax=None, t0: float = 0.0, t1: float | None = None, *, n: int = N_PLOT, threed=False):
         """The centre's orbit x = X/delta, y = Y/delta over [t0, t1] (default the whole orbit) on ``ax``, with
         the wall r = 1; on a 3-D axes against tau (with the wall at both ends). Returns the tau grid."""
+        ax = axes_or_new(ax, "3d" if threed else None)
         t = np.linspace(max(t0, self.tau_start), self.tau_stop if t1 is None else t1, n)
         z, _ = self.evaluate(t)
         lw = line_width(self.params, t[0], t[-1])
@@ -155,7 +181,7 @@ class OrbitResult:
 
     def plot_lip_locus(
         self,
-        ax,
+        ax=None,
         *,
         radius: float,
         lip_angle: float,
@@ -168,6 +194,7 @@ class OrbitResult:
         R + M (radial deviation) with the magnification M chosen so the deviation spans a quarter of R (M = 1
         with ``true_scale``); on a 3-D axes against tau. ``radius`` R = D/2 [m], ``lip_angle`` from the force
         [rad]. Returns M."""
+        ax = axes_or_new(ax, "3d" if threed else None)
         from .hole import lip_locus  # hole.py imports this module
 
         t = np.linspace(max(t0, self.tau_start), self.tau_stop, n)

@@ -12,8 +12,8 @@ chunks of many orbits per task, serially, on a local process pool or on a ``dask
 (identical results: each orbit is a deterministic function of its parameters and is placed by its grid
 index), persisting finished chunks in a zarr store so an interrupted sweep resumes, and locates the
 boundaries between neighbouring cells of different class by bisection. :class:`RegimeMap` holds one map
-and draws its panels; :func:`check_speed_claims` reads the chapter-4 speed claims off a map's row and
-against single runs.
+and draws its panels (the chapter-4 speed claims read off a map's row are reproduction bookkeeping:
+:mod:`drillcore.repro.ch09_claims`).
 
 **Symmetry used.** The force of eqs 4.18/4.19, (1 - lambda sin 3 rho tau) e^{i(rho tau + phi)}, satisfies
 f(tau + T/3) = e^{2 pi i/3} f(tau) (T = 2 pi/rho, one revolution) and the hole is round, so the orbit
@@ -28,17 +28,15 @@ Modules: :mod:`~drillcore.regimes.steady` (one orbit), :mod:`~drillcore.regimes.
 compiled, one call per orbit), :mod:`~drillcore.regimes.sweeps` (the sweep and the
 boundaries), :mod:`~drillcore.regimes.store` (grid, zarr store, dataset), :mod:`~drillcore.regimes.backends`
 (serial, process pool, dask), :mod:`~drillcore.regimes.maps` (the chapter-9 maps and their panels),
-:mod:`~drillcore.regimes.claims` (the chapter-4 speed claims read off a map).
+:mod:`~drillcore.regimes.bands` (the classes along one speed axis).
 """
 
 from ..orbit import OrbitParams
 from .bands import SpeedEdge, SpeedRegimes, map_row, speed_row
-from .claims import SpeedClaim, SpeedClaims, check_speed_claims
 from .classification import classify, classify_reference, perturbed_options, verdict
 from .maps import (
     CONTACT_COLORS,
     PANELS,
-    THESIS_CASES,
     WHIRL_COLORS,
     RegimeMap,
     load_map,
@@ -85,11 +83,7 @@ __all__ = [
     "SpeedRegimes",
     "speed_row",
     "map_row",
-    "SpeedClaim",
-    "SpeedClaims",
-    "check_speed_claims",
     "OrbitParams",
-    "THESIS_CASES",
     "CONTACT_CLASSES",
     "WHIRL_CLASSES",
     "CONTACT_COLORS",

@@ -140,12 +140,22 @@ class SpeedRegimes:
         return float(lo.max()), float(hi.min())
 
     def band_text(self, cls: str) -> str:
-        """The resolved bands of ``cls`` (:meth:`resolved_bands`) as ``2620±130-3450±130, ...`` ('none'); for
+        """The resolved bands of ``cls`` (:meth:`resolved_bands`) as ``2620±130-3450±130, (3974..5734)-19110±130,
+        ...`` ('none'; an edge to a sensitive band by its enclosing speeds: :meth:`_edge_text`); for
         'sensitive', the swept speeds enclosing the sensitive zone, ``within 5748-17351``."""
         if cls == "sensitive":
             cells = self.sensitive_cells
             return "none" if cells is None else f"within {cells[0]:z.0f}-{cells[1]:z.0f}"
-        return ", ".join(f"{self._show(a)}-{self._show(b)}" for a, b in self.resolved_bands(cls)) or "none"
+        return ", ".join(f"{self._edge_text(a)}-{self._edge_text(b)}" for a, b in self.resolved_bands(cls)) or "none"
+
+    def _edge_text(self, x) -> str:
+        """One end of a band: a bisected edge as its bracket (``2620±130``), except an edge to a sensitive band,
+        which moves with the arithmetic (see :attr:`sensitive_cells`): it is printed as the two swept speeds
+        enclosing it, ``(3974..5734)``, what the sweep resolves; an end of the sweep as its speed."""
+        if isinstance(x, SpeedEdge) and "sensitive" in (x.below, x.above):
+            lo, hi = self.rpm[self.rpm <= x.lo], self.rpm[self.rpm >= x.hi]
+            return f"({lo.max():z.0f}..{hi.min():z.0f})"
+        return self._show(x)
 
     def last_contact_text(self) -> str:
         """The last contact edge as its bracket, 'never', or '>= top speed'."""

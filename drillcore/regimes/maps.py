@@ -1,4 +1,4 @@
-"""The maps of the chapter-9 notebook and of `make maps`: the thesis's cases, the drill-stiffness bases, the grids."""
+"""The maps of the chapter-9 notebook and of `make maps`: the drill-stiffness bases, the grids, the panels."""
 
 from __future__ import annotations
 
@@ -7,15 +7,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..lumped import lumped_parameters
+from ..numerics.axes import axes_row_or_new
 from ..orbit import OrbitParams
-from ..params import require_int
+from ..params import THESIS_DRILL, Drill, require_int
 from .bands import CONTACT_COLORS, map_row
 from .steady import CONTACT_CLASSES, WHIRL_CLASSES
 from .store import open_store
 from .sweeps import sweep
 
 __all__ = [
-    "THESIS_CASES",
     "stiffness_base",
     "standard_maps",
     "RegimeMap",
@@ -39,44 +40,14 @@ PANELS = (
     ("whirl", "whirl"),
 )
 
-#: the thesis's 25 figure cases of section 4.6 (rpm, force [N], lambda): the force sweep (figs 4.6-4.29), the
-#: lambda sweep (4.30-4.49, its lambda = 1 case is the force sweep's first), the combined sweep (4.50-4.57)
-#: and the speed sweep (4.62-4.98)
-THESIS_CASES = tuple(
-    dict.fromkeys(
-        [(100.0, F, 1.0) for F in (0.2, 0.5, 1.0, 1.5, 2.0, 3.0)]
-        + [(100.0, 0.2, L) for L in (1.0, 2.0, 3.0, 4.0, 5.0)]
-        + [(100.0, F, 3.0) for F in (0.4, 0.7, 1.0)]
-        + [
-            (N, 1.0, 1.0)
-            for N in (100.0, 300.0, 500.0, 1000.0, 1200.0, 3000.0, 6000.0, 10000.0, 14000.0, 18000.0, 20000.0, 25000.0)
-        ]
-    )
-)
 
-
-def stiffness_base(model: str, drill=None, phase: float = 0.0, **fields) -> OrbitParams:
-    """Table 4.1's OrbitParams with alpha, k and omega_n from the drill's K_d and first natural frequency in the
-    ``model`` 'single-plane' (chapters 2 and 3) or 'two-plane' (:mod:`drillcore.twisted`), K_t measured at the
-    thesis diameter or the chapter-5 fit (section 4.5: eqs 4.6, 4.26, 4.27, 4.45; as the ch08 notebook).
-    ``fields`` override other OrbitParams fields."""
-    from .. import modal, torsion
-    from .. import twisted as tw
-    from ..params import MM, Drill
-
-    if model not in ("single-plane", "two-plane"):
-        raise ValueError(f"model must be 'single-plane' or 'two-plane', got {model!r}")
-    drill = drill or Drill()
-    m = drill.mass_per_length()
-    two = model == "two-plane"
-    f1 = (
-        tw.natural_frequencies(drill, m, 1, method="ritz")[0]
-        if two
-        else modal.natural_frequencies(drill, m, 1, phase)[0]
-    )
-    kt = torsion.drill_torsional_stiffness(drill.diameter / MM).kt
-    lp = tw.lumped_model(kt, tw.lateral_stiffness(drill, phase, two), f1, drill.diameter / 2.0, model)
-    return OrbitParams(**{**lp.orbit_fields(), **fields})
+def stiffness_base(model: str, drill: Drill | None = None, phase: float = 0.0, **fields) -> OrbitParams:
+    """Table 4.1's OrbitParams with alpha, k and omega_n of the drill's lumped model (section 4.5,
+    :func:`drillcore.lumped.lumped_parameters`: K_d and f_1 in the ``model`` 'single-plane' (chapters 2 and 3) or
+    'two-plane' (:mod:`drillcore.twisted`), K_t measured at the thesis diameter or the chapter-5 fit; default the
+    thesis drill). ``fields`` set other OrbitParams fields."""
+    lp = lumped_parameters(THESIS_DRILL if drill is None else drill, None, model, phase)
+    return OrbitParams.from_lumped(lp, **fields)
 
 
 def standard_maps(n_rpm: int = 100, n_other: int = 100, n_model: int | None = None, n_force: int | None = None) -> dict:
@@ -95,19 +66,19 @@ def standard_maps(n_rpm: int = 100, n_other: int = 100, n_model: int | None = No
     def axis(values, thesis):
         return np.union1d(values, [thesis])
 
-    force = axis(np.geomspace(0.1, 3.0, n_force), 1.0)
-    force_m = axis(np.geomspace(0.1, 3.0, n_model), 1.0)
-    case = OrbitParams(force=1.0, lam=1.0)
+    case = OrbitParams(force=1.0, lam=1.0)  # the speed sweep's case; Table 4.1 for the rest
+    force = axis(np.geomspace(0.1, 3.0, n_force), case.force)
+    force_m = axis(np.geomspace(0.1, 3.0, n_model), case.force)
     return {
         "rpm_force": ({"rpm": rpm, "force": force}, OrbitParams(lam=1.0), "rpm x force, lambda = 1"),
-        "rpm_lam": ({"rpm": rpm, "lam": axis(np.linspace(0.0, 5.0, n_other), 1.0)}, case, "rpm x lambda, F = 1 N"),
+        "rpm_lam": ({"rpm": rpm, "lam": axis(np.linspace(0.0, 5.0, n_other), case.lam)}, case, "rpm x lambda, F = 1 N"),
         "rpm_delta": (
-            {"rpm": rpm, "delta": axis(np.geomspace(10e-6, 100e-6, n_other), 40e-6)},
+            {"rpm": rpm, "delta": axis(np.geomspace(10e-6, 100e-6, n_other), case.delta)},
             case,
             "rpm x clearance, F = 1 N, lambda = 1",
         ),
         "rpm_mu": (
-            {"rpm": rpm, "mu": axis(np.linspace(0.0, 0.5, n_other), 0.25)},
+            {"rpm": rpm, "mu": axis(np.linspace(0.0, 0.5, n_other), case.mu)},
             case,
             "rpm x friction, F = 1 N, lambda = 1",
         ),
@@ -195,19 +166,6 @@ def plot_panel(ax, ds, var: str, title: str, y: str | None = None):
     return ax
 
 
-def thesis_marks(y: str) -> tuple:
-    """(on, off): the thesis's figure cases (:data:`THESIS_CASES`) on the plane of a map over rpm x ``y`` (the
-    speed sweep's F = 1 N, lambda = 1, delta = 40 um, mu = 0.25 elsewhere) and, for the lambda map, the cases at
-    another force drawn at their own speed and lambda; points in the drawn units."""
-    cases = THESIS_CASES
-    if y == "force":
-        return [(N, F) for N, F, L in cases if L == 1.0], []
-    if y == "lam":
-        return [(N, L) for N, F, L in cases if F == 1.0], [(N, L) for N, F, L in cases if F != 1.0]
-    thesis = {"delta": 40.0, "mu": 0.25}[y]
-    return [(N, thesis) for N, F, L in cases if (F, L) == (1.0, 1.0)], []
-
-
 @dataclass(frozen=True)
 class ForceMapSummary:
     """What an rpm x force map says of its drill: the unbounded cells' speed range at 1 N (None: none), the least
@@ -277,18 +235,19 @@ class RegimeMap:
             "classes": self.counts(),
         }
 
-    def summary(self) -> str:
+    def line(self) -> str:
         shape = " x ".join(str(n) for n in self.shape)
         return (
             f"{self.name:<17s} {shape:>8s} orbits, {self.n_boundary:4d} boundary points, {self.source:<13s} "
             f"{self.wall_s:z6.1f} s   {self.caption}"
         )
 
-    def plot_panels(self, axs, panels=PANELS, marks: bool = True):
+    def plot_panels(self, axs=None, panels=PANELS, marks=None):
         """Draw ``panels`` ((variable, title) pairs: :func:`plot_panel`) on ``axs``, each with the second axis's
-        label and, with ``marks``, the thesis's cases on the map's plane (crosses; open circles: the lambda map's
-        cases at another force)."""
-        on, off = thesis_marks(self.y) if marks else ([], [])
+        label and ``marks``, (on, off) lists of (rpm, y) points in the drawn units: crosses on the map's plane,
+        open circles off it (e.g. :func:`drillcore.repro.ch04_cases.thesis_marks`, the thesis's cases)."""
+        axs = axes_row_or_new(axs, len(panels))
+        on, off = ([], []) if marks is None else marks
         for ax, (var, title) in zip(axs, panels):
             plot_panel(ax, self.dataset, var, title, self.y)
             ax.set_ylabel(AXES[self.y].label)

@@ -14,6 +14,7 @@ import numpy as np
 import scipy.fft
 
 from .. import orbit
+from ..numerics.records import fields_record
 from ..orbit import OrbitParams, OrbitState, RegionModel, engine, sampling
 from ..params import require_int, require_positive
 from . import core
@@ -214,6 +215,9 @@ class ClassifyOptions:
     initial: OrbitState | None = None
     perturbations: bool = True
 
+    def to_record(self) -> dict:
+        return fields_record(self)
+
     def __post_init__(self):
         checked = {
             "radius": require_positive("radius", self.radius),
@@ -313,6 +317,9 @@ class Measured:
     t0: float
     t1: float
     z: object  #: callable: tau array -> z array
+
+    def to_record(self) -> dict:
+        return fields_record(self, ("z",))
 
 
 def _attempts(p: OrbitParams, o: ClassifyOptions, tau0: float):

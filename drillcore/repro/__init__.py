@@ -9,6 +9,9 @@ record, the one figure style and save path, and the catalogue that joins them in
     catalogue  figures, numbers, records and discrepancy logs joined: the catalogue and the scorecard
     ch04_cases, ch04_claims, ch04_figures
                chapter 4's cases and run cache, its claims tested, its figures (notebooks/ch04_orbit)
+    ch09_claims  chapter 4's speed claims read off a regime map and in single runs (notebooks/ch09_regime_maps)
+    ch10_claims  which thesis claims survive on the real section; the flags that run a chapter on a section
+               (notebooks/ch10_fluted_section)
     conclusions chapter 7: each conclusion beside the evidence of the records, the scorecard
 
 The physics (drillcore.static, modal, orbit, ...) never imports this subpackage; the notebooks and
@@ -27,6 +30,8 @@ _SUBMODULES = (
     "ch04_cases",
     "ch04_claims",
     "ch04_figures",
+    "ch09_claims",
+    "ch10_claims",
     "conclusions",
 )
 __all__ = list(_SUBMODULES)

@@ -14,8 +14,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..lumped import LumpedParameters
+from ..numerics.records import fields_record
 from ..orbit import (
-    DerivedParameters,
     OrbitParams,
     OrbitResult,
     UnboundedOrbitWarning,
@@ -35,8 +36,9 @@ __all__ = [
     "SWEEP_LAM",
     "SWEEP_COMB",
     "SPEEDS",
+    "THESIS_CASES",
+    "thesis_marks",
     "WINDOWS",
-    "DRILL_NAMES",
     "is_thesis_drill",
     "warn_outside_table",
     "derived_table",
@@ -62,6 +64,33 @@ SWEEP_LAM = tuple((L, "4.%d" % n0) for L, n0 in zip((1.0, 2.0, 3.0, 4.0, 5.0), (
 SWEEP_COMB = (0.4, 0.7, 1.0)
 #: the speed sweep (section 4.6.6) [rpm], and 1200 rpm of figure 4.98
 SPEEDS = (100.0, 300.0, 500.0, 1000.0, 3000.0, 6000.0, 10000.0, 14000.0, 18000.0, 20000.0, 25000.0, 1200.0)
+#: the thesis's 25 figure cases of section 4.6 (rpm, force [N], lambda), each once: the force sweep (figs 4.6-4.29),
+#: the lambda sweep (4.30-4.49; its lambda = 1 case is the force sweep's first), the combined sweep (4.50-4.57) and
+#: the speed sweep (4.62-4.98) in increasing speed
+THESIS_CASES = tuple(
+    dict.fromkeys(
+        [(100.0, F, 1.0) for F, _ in SWEEP_F]
+        + [(100.0, 0.2, L) for L, _ in SWEEP_LAM]
+        + [(100.0, F, 3.0) for F in SWEEP_COMB]
+        + [(N, 1.0, 1.0) for N in sorted(SPEEDS)]
+    )
+)
+
+
+def thesis_marks(y: str) -> tuple:
+    """(on, off) for :meth:`drillcore.regimes.RegimeMap.plot_panels`: the thesis's figure cases
+    (:data:`THESIS_CASES`) on the plane of a map over rpm x ``y`` ('force', 'lam', 'delta' [um] or 'mu'; the speed
+    sweep's F = 1 N, lambda = 1 and Table 4.1's delta, mu elsewhere) and, for the lambda map, the cases at another
+    force drawn at their own speed and lambda; points in the drawn units."""
+    cases = THESIS_CASES
+    if y == "force":
+        return [(N, F) for N, F, L in cases if L == 1.0], []
+    if y == "lam":
+        return [(N, L) for N, F, L in cases if F == 1.0], [(N, L) for N, F, L in cases if F != 1.0]
+    at = {"delta": thesis.value("T4.1-delta") * 1e3, "mu": thesis.value("T4.1-mu")}[y]  # delta: mm -> um
+    return [(N, at) for N, F, L in cases if (F, L) == (1.0, 1.0)], []
+
+
 #: the tau windows of figures 4.85.1-4.85.8 (14000 rpm) and 4.96 (20000 rpm): (t0, t1, the caption's shape)
 WINDOWS = {
     "4.85.1": (10, 20, "circular"),
@@ -76,23 +105,9 @@ WINDOWS = {
 }
 
 
-#: the drill's parameters of the notebook (when any differs from the thesis's, the drill is not the thesis drill)
-DRILL_NAMES = (
-    "length_mm",
-    "pitch_mm",
-    "diameter_mm",
-    "web_mm",
-    "E_GPa",
-    "Izz_m4",
-    "Iyy_m4",
-    "density_kg_m3",
-    "kt_Nm_per_rad",
-)
-
-
 def is_thesis_drill(run) -> bool:
-    """True unless one of the run's drill parameters (:data:`DRILL_NAMES`) differs from the thesis's."""
-    return not any(name in DRILL_NAMES for name, _, _ in run.differs)
+    """True unless one of the run's drill parameters differs from the thesis's (:attr:`Run.own_drill`)."""
+    return not run.own_drill
 
 
 def warn_outside_table(rpm: float, force_N: float, lam: float) -> None:
@@ -100,7 +115,7 @@ def warn_outside_table(rpm: float, force_N: float, lam: float) -> None:
     computed, but the thesis says nothing about them."""
     for name, v, lo, hi in (
         ("rpm", rpm, thesis.value("T4.1-N", 0), thesis.value("T4.1-N", 1)),
-        ("force_N", force_N, 0.0, 10.0),
+        ("imbalance_N", force_N, 0.0, 10.0),
         ("lam", lam, thesis.value("T4.1-lambda", 0), thesis.value("T4.1-lambda", 1)),
     ):
         if not lo <= v <= hi:
@@ -112,7 +127,7 @@ def warn_outside_table(rpm: float, force_N: float, lam: float) -> None:
 
 
 # --- section 4.5: the simulation parameters ------------------------------------------------------
-def _derived_rows(der: DerivedParameters, thesis_drill: bool):
+def _derived_rows(der: LumpedParameters, thesis_drill: bool):
     wn = der.omega_n
     if not thesis_drill:
         return [
@@ -134,7 +149,7 @@ def _derived_rows(der: DerivedParameters, thesis_drill: bool):
     ]
 
 
-def derived_table(der: DerivedParameters, thesis_drill: bool, kt_note: str = "") -> str:
+def derived_table(der: LumpedParameters, thesis_drill: bool, kt_note: str = "") -> str:
     """The derived parameters of section 4.5, beside section 4.5's and Table 4.1's values at the thesis drill."""
     if thesis_drill:
         lines = [f"{'quantity':<34s} {'derived':>14s} {'section 4.5':>14s} {'Table 4.1':>11s}"]
@@ -147,14 +162,15 @@ def derived_table(der: DerivedParameters, thesis_drill: bool, kt_note: str = "")
         ]
         lines += [f"{name:<34s} {ours:z14.6g}" for name, ours in _derived_rows(der, False)]
     if thesis_drill:
+        a41, w41, w45 = thesis.value("T4.1-alpha"), thesis.value("T4.1-wn"), thesis.value("4.45")
         lines.append(
-            f"Table 4.1 rounds alpha {der.alpha:z.3f} -> 200 ({(200 / der.alpha - 1) * 100:+z.2f} %), "
-            f"and omega_n 2092.3 -> 2000 ({(2000 / 2092.3007 - 1) * 100:+z.2f} %)"
+            f"Table 4.1 rounds alpha {der.alpha:z.3f} -> {a41:zg} ({(a41 / der.alpha - 1) * 100:+z.2f} %), "
+            f"and omega_n {w45:z.1f} -> {w41:zg} ({(w41 / w45 - 1) * 100:+z.2f} %)"
         )
     return "\n".join(lines)
 
 
-def check_derived(rec, der: DerivedParameters) -> None:
+def check_derived(rec, der: LumpedParameters) -> None:
     """The thesis checks of section 4.5 (eqs 4.42-4.47) and of Table 4.1's rounded alpha, k, omega_n."""
     rec.check("4.42", der.Kt, 1e-4, number_id="4.42", ref=thesis.value("4.42", 1), label="4.42  K_t [N m/rad]")
     rec.check("4.43", der.Kd / 1e3, 1e-4, label="4.43  K_d [N/mm]")
@@ -168,20 +184,20 @@ def check_derived(rec, der: DerivedParameters) -> None:
     rec.check("T4.1-wn", der.omega_n, 0.05, label="T4.1  omega_n [rad/s] (table rounds)")
 
 
-def simulation_values(given: dict, der: DerivedParameters | None, derive: bool, thesis_drill: bool):
+def simulation_values(given: dict, der: LumpedParameters | None, derive: bool, thesis_drill: bool):
     """alpha, k [N/mm], omega_n [rad/s] of the simulations: each as ``given`` (not None); else derived
     (``derive``); else Table 4.1's. Returns ({name: value}, {name: source}, the sentence saying so)."""
     table41 = {
         "alpha": thesis.value("T4.1-alpha"),
-        "k_N_mm": thesis.value("T4.1-k"),
-        "omega_n_rad_s": thesis.value("T4.1-wn"),
+        "k_N_per_mm": thesis.value("T4.1-k"),
+        "omega_n_rad_per_s": thesis.value("T4.1-wn"),
     }
     sim, source = {}, {}
     for name, v in given.items():
         if v is not None:
             sim[name], source[name] = v, "given"
         elif derive:
-            sim[name] = {"alpha": der.alpha, "k_N_mm": der.k / 1e3, "omega_n_rad_s": der.omega_n}[name]
+            sim[name] = {"alpha": der.alpha, "k_N_per_mm": der.k / 1e3, "omega_n_rad_per_s": der.omega_n}[name]
             source[name] = "derived"
         else:
             sim[name], source[name] = table41[name], "Table 4.1"
@@ -271,6 +287,9 @@ class Cases:
     speed: dict
     whirl: OrbitParams
 
+    def to_record(self) -> dict:
+        return fields_record(self)
+
     def all(self) -> list:
         return (
             list(self.force.values())
@@ -310,6 +329,9 @@ class Convergence:
     max_dxdy: float
     horizon_tau: float | None
     compared_to_tau: float
+
+    def to_record(self) -> dict:
+        return fields_record(self)
 
     def word(self) -> str:
         """Pass/fail against CONV_TARGET as a bound (not the rounding-level value)."""
@@ -415,9 +437,9 @@ class CaseRunner:
             "switches": int(res.events.size),
         }
         if not res.bounded:
-            out["tau_stop"] = res.tau_stop  # where the orbit left the hole (r > 50) and integration stopped
+            out["tau_stop"] = res.tau_stop  # where the orbit left the hole (r > r_limit) and integration stopped
         if h is None:
-            out["note"] = "less than one revolution before the orbit left 50 clearances"
+            out["note"] = f"less than one revolution before the orbit left r = {res.r_limit:g} clearances"
             return out
         L = h.last
         n = h.lobes.size
@@ -473,8 +495,8 @@ class CaseRunner:
         s.update(
             {
                 "alpha": p.alpha,
-                "k_N_mm": p.k / 1e3,
-                "omega_n_rad_s": p.omega_n,
+                "k_N_per_mm": p.k / 1e3,
+                "omega_n_rad_per_s": p.omega_n,
                 "source": source,
                 "lip_radius_mm": self.radius / MM,
                 "lip_angle_deg": lip_angle_deg,
@@ -523,7 +545,7 @@ def lips_along_force(runner: CaseRunner, plist) -> dict:
     for p in plist:
         res = runner.run(p)
         if not revolutions(res):
-            print(f"{p.label():<38s} less than one revolution before the orbit left 50 clearances")
+            print(f"{p.label():<38s} less than one revolution before the orbit left r = {res.r_limit:g} clearances")
             continue
         h0 = hole_history(res, radius=runner.radius, lip_angle=0.0, max_revolutions=20).last
         alt[p.label()] = {

@@ -109,7 +109,7 @@ def window_missing_figure(number: str, res: OrbitResult, t0, t1, opts: FigureOpt
     ax.text(
         0.5,
         0.5,
-        f"orbit unbounded: {unbounded_cause(res)}\n(r > 50 at tau = {res.tau_stop:z.1f}, before tau = {t0:zg})",
+        f"orbit unbounded: {unbounded_cause(res)}\n(r > {res.r_limit:zg} at tau = {res.tau_stop:z.1f}, before tau = {t0:zg})",
         transform=ax.transAxes,
         ha="center",
         va="center",

@@ -17,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..numerics.records import fields_record
 from . import catalogue, runs
 
 __all__ = [
@@ -203,7 +204,13 @@ class Conclusion:
     lines: tuple
     verdict: str = ""
 
+    def to_record(self) -> dict:
+        return fields_record(self)
+
     def __str__(self) -> str:
+        return self.table()
+
+    def table(self) -> str:
         return "\n".join(self.lines)
 
 
@@ -287,7 +294,7 @@ def conclusion_ii(ev: Evidence, spindle_rpm: float = SPINDLE_RPM) -> Conclusion:
     r3, out = _start(ev, 3, ["3.3a", "3.3b"])
     f1, f2 = _v(r3, "f1_Hz"), _v(r3, "f2_Hz")
     if f1 is not None and f2 is not None:
-        L3, m3 = r3.value("length_mm"), r3.value("mass_per_length_kg_m")
+        L3, m3 = r3.value("length_mm"), r3.value("mass_per_length_kg_per_m")
         out.append(
             f"ours (L = {L3:z.0f} mm, m = {m3:z.4f} kg/m, {r3.value('mass_source')}): f1 = {f1:z.2f} Hz, "
             f"f2 = {f2:z.2f} Hz, f2/f1 = {f2 / f1:z.4f}"
@@ -296,7 +303,7 @@ def conclusion_ii(ev: Evidence, spindle_rpm: float = SPINDLE_RPM) -> Conclusion:
         if c4:
             out.append(
                 f"the chapter-4 drill (L = {c4['length_mm']:z.0f} mm): f1 = {c4['f1_Hz']:z.2f} Hz, "
-                f"omega_n = {c4['omega_n_rad_s']:z.2f} rad/s"
+                f"omega_n = {c4['omega_n_rad_per_s']:z.2f} rad/s"
             )
         n1 = 60 * c4.get("f1_Hz", f1)
         out.append(
@@ -389,7 +396,7 @@ def conclusion_v(ev: Evidence) -> Conclusion:
         for fig in sorted(coupling, key=lambda n: [int(t) for t in n.split(".")]):
             c = coupling[fig]
             out.append(
-                f"{fig:>6s} {c['rpm']:z8.0f} {c['force_N']:z6.2f} {c['lam_orbit']:z6.1f} {str(c['always_smaller']):>37s} "
+                f"{fig:>6s} {c['rpm']:z8.0f} {c['force_N']:z6.2f} {c['lam']:z6.1f} {str(c['always_smaller']):>37s} "
                 f"{100 * c['mean_shift_relative']:z10.2f}% {-c['diff_min_mrad']:z21.3f}"
             )
     if (claims or coupling) and not r6.thesis_evidence:
@@ -454,6 +461,9 @@ class Scorecard:
         return sum(self.rows.values(), ScoreRow(*[0] * 9))
 
     def __str__(self) -> str:
+        return self.table()
+
+    def table(self) -> str:
         lines = [
             f"{'ch':>2s} {'figures':>9s} {'external':>8s} {'numbers':>7s} {'reproduced':>10s} {'explained':>9s} "
             f"{'not repr.':>9s} {'open':>5s} {'pending':>7s}"

@@ -15,9 +15,8 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
-
 from ..numerics.printing import rel_err_text
+from ..numerics.records import plain
 from . import runs, thesis
 from .runs import project_root  # noqa: F401  (re-exported: tools and tests use report.project_root)
 
@@ -46,24 +45,6 @@ def results_dir() -> Path:
     outside any run, so they read only the thesis run."""
     run = runs.current()
     return run.results_dir if run is not None else runs.thesis_results_dir()
-
-
-def _plain(value):
-    """JSON-safe copy of numpy scalars/arrays, tuples and nested dicts."""
-    if isinstance(value, dict):
-        return {str(k): _plain(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_plain(v) for v in value]
-    if isinstance(value, np.ndarray):
-        return _plain(value.tolist())
-    if isinstance(value, (np.bool_, bool)):
-        return bool(value)
-    if isinstance(value, (np.integer,)):
-        return int(value)
-    if isinstance(value, (np.floating, float)):
-        v = float(value)
-        return v if math.isfinite(v) else repr(v)
-    return value
 
 
 def rel_err(ours: float, ref: float) -> float:
@@ -118,7 +99,7 @@ class Record:
         self.run = run
         if parameters is None and run is not None:
             parameters = run.values
-        self.data = {"notebook": stem, "parameters": _plain(parameters or {}), "values": {}, "checks": {}}
+        self.data = {"notebook": stem, "parameters": plain(parameters or {}), "values": {}, "checks": {}}
         if run is not None and not run.is_thesis:
             self.data["run_name"] = run.name
 
@@ -128,7 +109,7 @@ class Record:
         Returns None on purpose: a cell ending in ``rec.set(...)`` then shows nothing, so nbval
         never compares a full-precision repr that can change in its last digits between machines.
         """
-        self.data["values"][key] = _plain(value)
+        self.data["values"][key] = plain(value)
 
     def set_all(self, result) -> None:
         """Store every entry of ``result.to_record()`` (a typed result) or of a mapping, key by key.

@@ -41,7 +41,8 @@ import types
 from dataclasses import dataclass
 from pathlib import Path
 
-from .specs import DRILL_PARAMETERS, SPECS, Param, as_typed, check_parameters
+from ..params import Drill
+from .specs import DRILL_FIELDS, DRILL_PARAMETERS, SPECS, Param, aliases, as_typed, check_parameters
 
 __all__ = [
     "Param",
@@ -160,6 +161,11 @@ class Run:
         return not self.differs
 
     @property
+    def own_drill(self) -> bool:
+        """True when one of the drill's parameters (:data:`DRILL_PARAMETERS`) differs from the thesis's."""
+        return any(name in DRILL_PARAMETERS for name, _, _ in self.differs)
+
+    @property
     def is_thesis(self) -> bool:
         return not self.name
 
@@ -207,11 +213,11 @@ class Run:
         return "\n".join(lines)
 
     # -- the drill of this run --------------------------------------------------------------------
-    def drill(self):
-        """The :class:`~drillcore.params.Drill` of this run's drill parameters (inertias per ``Izz_m4``'s rule)."""
-        from ..params import Drill
-
-        names = ("length_mm", "pitch_mm", "diameter_mm", "web_mm", "E_GPa", "Izz_m4", "Iyy_m4")
+    def drill(self) -> Drill:
+        """The :class:`~drillcore.params.Drill` of this run's drill parameters (:data:`DRILL_PARAMETERS` the
+        notebook takes; inertias per ``Izz_m4``'s rule, the material's nu and density, the point angle), the
+        thesis drill's for the rest."""
+        names = DRILL_FIELDS
         return Drill.from_thesis_units(**{n: self.values[n] for n in names if n in self.values})
 
     # -- status of your run ----------------------------------------------------------------------
@@ -284,7 +290,7 @@ def _parameters_in(namespace: dict, stem: str) -> dict:
     injected: it is reported as unknown. On later calls (cells re-run by hand) that check is skipped,
     since the notebook's own variables are in the namespace by then.
     """
-    spec = {p.name for p in SPECS[stem]}
+    spec = {p.name for p in SPECS[stem]} | set(aliases(stem))
     values = {k: v for k, v in namespace.items() if k in spec}
     if not namespace.get("_drillcore_parameters_checked"):
         for k, v in namespace.items():
@@ -300,11 +306,22 @@ def _parameters_in(namespace: dict, stem: str) -> dict:
     return values
 
 
+def _rename_in(namespace: dict, stem: str, given: dict, checked: dict) -> None:
+    """Mark ``namespace`` checked, and set each renamed parameter given by its old name under its new name (the
+    name the notebook's code reads), removing the old one."""
+    namespace["_drillcore_parameters_checked"] = True
+    for old, new in aliases(stem).items():
+        if old in given:
+            namespace[new] = checked[new]
+            namespace.pop(old, None)
+
+
 def parameters(stem: str, namespace: dict) -> dict:
     """Check the papermill parameters of notebook ``stem`` in its ``globals()`` (as :func:`start` does) and
     return them, without starting a run: for notebooks that write no outputs (the explorer)."""
-    checked = check_parameters(stem, _parameters_in(namespace, stem))
-    namespace["_drillcore_parameters_checked"] = True
+    given = _parameters_in(namespace, stem)
+    checked = check_parameters(stem, given, stacklevel=3)
+    _rename_in(namespace, stem, given, checked)
     return checked
 
 
@@ -316,9 +333,9 @@ def start(stem: str, namespace: dict | None = None, **values) -> Run:
     """
     global _CURRENT
     given = _parameters_in(namespace, stem) if namespace is not None else dict(values)
-    checked = check_parameters(stem, given)
+    checked = check_parameters(stem, given, stacklevel=3)
     if namespace is not None:
-        namespace["_drillcore_parameters_checked"] = True
+        _rename_in(namespace, stem, given, checked)
     spec = SPECS[stem]
     differs = tuple(
         (p.name, checked[p.name], p.default)

@@ -13,6 +13,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import re
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -26,12 +27,21 @@ __all__ = [
     "text",
     "table",
     "as_typed",
+    "renamed",
     "SPECS",
     "DRILL_PARAMETERS",
+    "DRILL_FIELDS",
+    "aliases",
     "check_parameters",
 ]
 
 # --- the parameter specification ------------------------------------------------------------------
+
+
+def _same(a, b) -> bool:
+    """Two checked parameter values alike (None, numbers to the last bit, inf, texts, tables)."""
+    return a == b or (a is None and b is None)
+
 
 _KINDS = ("number", "integer", "flag", "choice", "text", "table")
 
@@ -44,6 +54,7 @@ class Param:
     A number is bounded by ``gt``/``ge``/``lt``/``le``; ``inf`` admits +-inf, ``none`` admits None
     (with ``none_means`` saying what None stands for), ``nonzero`` excludes 0. ``neutral`` marks a
     parameter that changes no output file or number (display only): it does not make a run "yours".
+    ``aliases`` are its old names: still accepted for one release, with a ``DeprecationWarning``.
     """
 
     name: str
@@ -61,6 +72,7 @@ class Param:
     doc: str = ""
     columns: tuple = ()  #: a table's columns: one Param per entry of a row (names like "rpm")
     rows: int | None = None  #: a table's number of rows, when fixed
+    aliases: tuple = ()  #: old names, accepted with a DeprecationWarning (one release)
 
     def __post_init__(self):
         if self.kind not in _KINDS:
@@ -195,6 +207,11 @@ def table(name, default, **kw) -> Param:
     return Param(name, default, "table", **kw)
 
 
+def renamed(p: Param, *old: str) -> Param:
+    """``p`` still accepting its old names ``old`` (with a DeprecationWarning, for one release)."""
+    return dataclasses.replace(p, aliases=p.aliases + old)
+
+
 RUN_NAME = text("run_name", "", doc="name of your run: outputs go to build/runs/<run_name>/ (empty: automatic)")
 
 # The one drill, the same names and meanings in every chapter (thesis section 2.3).
@@ -226,7 +243,12 @@ DRILL_PARAMETERS = {
         doc="strong principal second moment [m^4]; None: the thesis's 357e-12 for its 13 x 2 mm "
         "section, else the D x b strip's b D^3/12",
     ),
-    "density_kg_m3": number("density_kg_m3", 7850.0, gt=0, doc="steel density [kg/m^3] (mass per length: density D b)"),
+    "nu": number("nu", 0.3, gt=-1, lt=0.5, doc="Poisson's ratio (G = E / 2(1 + nu))"),
+    "density_kg_per_m3": renamed(
+        number("density_kg_per_m3", 7850.0, gt=0, doc="density [kg/m^3] (mass per length: density x section area)"),
+        "density_kg_m3",
+    ),
+    "point_angle_deg": number("point_angle_deg", 118.0, gt=0, lt=180, doc="point angle [deg] (DIN 338 type N)"),
     "kt_Nm_per_rad": number(
         "kt_Nm_per_rad",
         None,
@@ -236,6 +258,9 @@ DRILL_PARAMETERS = {
         "diameter, the chapter-5 fit K_t = c D^n at any other",
     ),
 }
+#: the drill parameters that are arguments of :meth:`drillcore.params.Drill.from_thesis_units` (K_t is not the
+#: Drill's: it is the torsional stiffness a chapter gives it)
+DRILL_FIELDS = tuple(n for n in DRILL_PARAMETERS if n != "kt_Nm_per_rad")
 
 
 def _drill(*names, **changed) -> tuple[Param, ...]:
@@ -264,14 +289,19 @@ SPECS: dict[str, tuple[Param, ...]] = {
         RUN_NAME,
         *_drill(*_ALL_DRILL),
         number("phase_deg", 0.0, doc="phase angle Phi at the fixed end [deg]"),
-        number("force_N", 1.0, gt=0, doc="tip load [N], downward"),
+        renamed(number("load_N", 1.0, gt=0, doc="tip load [N], downward"), "force_N"),
     ),
     "ch03_modal": (
         RUN_NAME,
-        *_drill(*_ALL_DRILL, "density_kg_m3", length_mm=100.0),
+        *_drill(*_ALL_DRILL, "density_kg_per_m3", length_mm=100.0),
         number("phase_deg", 0.0, doc="phase angle Phi at the fixed end [deg]"),
-        number("mass_per_length_kg_m", 0.0, ge=0, doc="mass per length [kg/m]; 0: the D x b strip at density_kg_m3"),
-        number("force_N", 1.0, gt=0, doc="tip force amplitude [N]"),
+        renamed(
+            number(
+                "mass_per_length_kg_per_m", 0.0, ge=0, doc="mass per length [kg/m]; 0: the strip at density_kg_per_m3"
+            ),
+            "mass_per_length_kg_m",
+        ),
+        renamed(number("load_N", 1.0, gt=0, doc="tip force amplitude [N]"), "force_N"),
         number("sweep_max_Hz", 3000.0, ge=0, doc="upper end of the fig 3.1 sweep [Hz]; 0: automatic"),
         integer(
             "sweep_points", 1201, ge=11, doc="forcing frequencies in the sweep (>= 11: the grid brackets the peaks)"
@@ -294,19 +324,25 @@ SPECS: dict[str, tuple[Param, ...]] = {
             none=True,
             doc="stiffness ratio K_w/K_d; None: Table 4.1's 200 at the thesis drill, derived from the drill otherwise",
         ),
-        number(
+        renamed(
+            number(
+                "k_N_per_mm",
+                None,
+                gt=0,
+                none=True,
+                doc="equivalent stiffness k [N/mm]; None: Table 4.1's 129.9 at the thesis drill, derived otherwise",
+            ),
             "k_N_mm",
-            None,
-            gt=0,
-            none=True,
-            doc="equivalent stiffness k [N/mm]; None: Table 4.1's 129.9 at the thesis drill, derived otherwise",
         ),
-        number(
+        renamed(
+            number(
+                "omega_n_rad_per_s",
+                None,
+                gt=0,
+                none=True,
+                doc="time scale omega_n [rad/s]; None: Table 4.1's 2000 at the thesis drill, derived otherwise",
+            ),
             "omega_n_rad_s",
-            None,
-            gt=0,
-            none=True,
-            doc="time scale omega_n [rad/s]; None: Table 4.1's 2000 at the thesis drill, derived otherwise",
         ),
         number("delta_mm", 0.04, gt=0, doc="radial clearance [mm]"),
         number("mu", 0.25, ge=0, doc="friction coefficient at the wall"),
@@ -320,21 +356,23 @@ SPECS: dict[str, tuple[Param, ...]] = {
             gt=0,
             doc="spindle speed [rev/min] of the force, lambda and combined sweeps and the single case",
         ),
-        number("force_N", 1.0, gt=0, doc="imbalance force [N] of the speed sweep and the single case"),
+        renamed(
+            number("imbalance_N", 1.0, gt=0, doc="imbalance force [N] of the speed sweep and the single case"),
+            "force_N",
+        ),
         number("lam", 1.0, ge=0, doc="force modulation lambda of the force and speed sweeps and the single case"),
         number("tau_end", 2400.0, gt=0, doc="simulated span in tau = omega_n t"),
         number("tol", 1e-11, ge=1e-14, lt=1, doc="local error tolerance of the contact steps"),
         flag("check_convergence", True, doc="re-run every case at tol/10 and report the change"),
         number("lip_angle_deg", 90.0, doc="lips relative to the imbalance direction [deg]"),
         flag("true_scale", False, doc="lip loci at true scale instead of magnified deviation"),
-        *_drill(*_ALL_DRILL, "density_kg_m3", "kt_Nm_per_rad"),
+        *_drill(*_ALL_DRILL, "density_kg_per_m3", "kt_Nm_per_rad"),
     ),
     "ch05_torsion_tests": (
         RUN_NAME,
         number("torque_max_Nm", 10.0, gt=0, doc="torque range drawn [N m]"),
         choice("difference_base", "cutting", ("cutting", "opposite", "mean"), doc="base of the direction difference"),
-        *_drill("length_mm", "pitch_mm", "diameter_mm", "web_mm", "E_GPa", "kt_Nm_per_rad"),
-        number("nu", 0.3, gt=0, lt=0.5, doc="Poisson's ratio (G = E / 2(1 + nu))"),
+        *_drill("length_mm", "pitch_mm", "diameter_mm", "web_mm", "E_GPa", "kt_Nm_per_rad", "nu"),
         number("confidence", 0.95, gt=0, lt=1, doc="confidence level of the K_t ~ D^n exponent"),
     ),
     "ch06_torsional_vibration": (
@@ -343,24 +381,29 @@ SPECS: dict[str, tuple[Param, ...]] = {
         number("revolutions", 3.0, gt=0, doc="time span of every time plot [spindle revolutions]"),
         choice("stiffness_model", "half-sine", ("half-sine", "bilinear"), doc="nonlinear stiffness model"),
         *_drill("kt_Nm_per_rad"),
-        number("Kc_Nm_rad", 100.0, ge=0, doc="stiffness added by the work in the cutting direction [N m/rad] (eq 6.1)"),
+        renamed(
+            number(
+                "kc_Nm_per_rad", 100.0, ge=0, doc="stiffness the work adds in the cutting direction [N m/rad] (eq 6.1)"
+            ),
+            "Kc_Nm_rad",
+        ),
         number("J_kg_m2", None, gt=0, none=True, doc="tip inertia [kg m^2]; None: the drill lumped at its tip"),
         choice("inertia_section", "strip", ("strip", "cylinder"), doc="section for J"),
         number("zeta", 0.07, ge=0, lt=1, doc="torsional damping ratio"),
         number(
             "torque_Nm", None, gt=0, none=True, doc="mean cutting torque [N m]; None: specific-cutting-force estimate"
         ),
-        number("feed_mm_rev", 0.2, gt=0, doc="feed per revolution [mm]"),
-        number("kc1_N_mm2", 1350.0, gt=0, doc="specific cutting force at h = 1 mm [N/mm^2]"),
+        renamed(number("feed_mm_per_rev", 0.2, gt=0, doc="feed per revolution [mm]"), "feed_mm_rev"),
+        renamed(number("kc1_N_per_mm2", 1350.0, gt=0, doc="specific cutting force at h = 1 mm [N/mm^2]"), "kc1_N_mm2"),
         number("mc", 0.21, ge=0, lt=1, doc="chip-thickness exponent"),
-        number("point_angle_deg", 118.0, gt=0, lt=180, doc="drill point angle [deg]"),
+        *_drill("point_angle_deg"),
         number("rake_deg", 0.0, gt=-90, lt=90, doc="effective rake angle [deg]"),
         number("catalogue_K", 2.22, gt=0, doc="material constant of the catalogue torque formula"),
         number("lam_A", 0.5, ge=0, le=1, doc="torque type A fluctuation: T (1 - lam_A sin wt)"),
         number("lam_B", 0.2, ge=0, le=1, doc="torque type B fluctuation"),
-        *_drill("diameter_mm", "web_mm", "length_mm", "pitch_mm", "E_GPa", "Izz_m4", "Iyy_m4", "density_kg_m3"),
-        number("force_N", 0.2, gt=0, doc="orbit imbalance force [N] of figs 6.10-6.14"),
-        number("lam_orbit", 1.0, ge=0, doc="orbit force modulation of figs 6.10-6.14"),
+        *_drill("diameter_mm", "web_mm", "length_mm", "pitch_mm", "E_GPa", "Izz_m4", "Iyy_m4", "density_kg_per_m3"),
+        renamed(number("imbalance_N", 0.2, gt=0, doc="orbit imbalance force [N] of figs 6.10-6.14"), "force_N"),
+        renamed(number("lam", 1.0, ge=0, doc="orbit force modulation lambda of figs 6.10-6.14"), "lam_orbit"),
         table(
             "coupled_cases",
             [[200.0, 0.3, 1.5], [200.0, 0.2, 2.0], [200.0, 0.2, 3.0]],
@@ -378,30 +421,29 @@ SPECS: dict[str, tuple[Param, ...]] = {
     "explore": (  # writes nothing: runs.parameters checks it, no run folder
         *_drill(*_ALL_DRILL),
         number("phase_deg", 0.0, doc="root phase Phi of the static view [deg]"),
-        number("force_N", 1.0, gt=0, doc="tip load of the static view [N]"),
+        renamed(number("load_N", 1.0, gt=0, doc="tip load of the static view [N]"), "force_N"),
         number("rpm", 100.0, gt=0, doc="spindle speed of the orbit view [rev/min]"),
-        number("orbit_force_N", 1.0, gt=0, doc="imbalance force of the orbit view [N]"),
+        renamed(number("imbalance_N", 1.0, gt=0, doc="imbalance force of the orbit view [N]"), "orbit_force_N"),
         number("lam", 1.0, ge=0, doc="force modulation lambda of the orbit view"),
         number("delta_mm", 0.04, gt=0, doc="radial clearance of the orbit view [mm]"),
     ),
     "ch08_two_plane": (
         RUN_NAME,
-        *_drill(*_ALL_DRILL, "density_kg_m3", "kt_Nm_per_rad"),
-        number("force_N", 1.0, gt=0, doc="tip load for the stiffness K_d = F / delta [N]"),
+        *_drill(*_ALL_DRILL, "density_kg_per_m3", "kt_Nm_per_rad"),
+        renamed(number("load_N", 1.0, gt=0, doc="tip load for the stiffness K_d = F / delta [N]"), "force_N"),
         number("phase_deg", 0.0, doc="root phase for K_d and the single-plane omega_n [deg]"),
         integer("n_modes", 4, ge=1, le=12, doc="two-plane modes shown"),
         choice("model", "two-plane", ("two-plane", "single-plane"), doc="whose K_d, omega_n feed the chapter-4 rerun"),
-        number("orbit_rpm", 100.0, gt=0, doc="spindle speed [rev/min] of the orbit rerun"),
-        number("orbit_force_N", 0.2, gt=0, doc="imbalance force [N] of the orbit rerun"),
-        number("orbit_lambda", 1.0, ge=0, doc="force modulation of the orbit rerun"),
-        number("orbit_revs", 6.0, gt=0, doc="revolutions simulated"),
+        renamed(number("rpm", 100.0, gt=0, doc="spindle speed [rev/min] of the orbit rerun"), "orbit_rpm"),
+        renamed(number("imbalance_N", 0.2, gt=0, doc="imbalance force [N] of the orbit rerun"), "orbit_force_N"),
+        renamed(number("lam", 1.0, ge=0, doc="force modulation lambda of the orbit rerun"), "orbit_lambda"),
+        renamed(number("revolutions", 6.0, gt=0, doc="revolutions simulated"), "orbit_revs"),
     ),
     "ch10_fluted_section": (
         RUN_NAME,
-        *_drill("diameter_mm", "web_mm", "length_mm", "pitch_mm", "E_GPa"),
-        number("nu", 0.3, gt=0, lt=0.5, doc="Poisson's ratio (G = E / 2(1 + nu))"),
+        *_drill("diameter_mm", "web_mm", "length_mm", "pitch_mm", "E_GPa", "nu"),
         choice("flute", "both", ("both", "circular", "straight-lip"), doc="flute forms computed downstream"),
-        number("point_angle_deg", 118.0, gt=0, lt=180, doc="point angle of the straight-lip flute [deg]"),
+        *_drill("point_angle_deg"),
         number(
             "test_length_mm",
             None,
@@ -409,12 +451,16 @@ SPECS: dict[str, tuple[Param, ...]] = {
             none=True,
             doc="twisted length of the torsion tests [mm]; None: the DIN 338 flute length of each diameter",
         ),
-        *_drill("density_kg_m3", "kt_Nm_per_rad"),
+        *_drill("density_kg_per_m3", "kt_Nm_per_rad"),
         number("phase_deg", 0.0, doc="root phase of K_d and the single-plane omega_n [deg] (eq 4.43: 0)"),
-        number("orbit_rpm", 100.0, gt=0, doc="spindle speed [rev/min] of the orbit (fig 4.6: 100)"),
-        number("orbit_force_N", 0.2, gt=0, doc="imbalance force [N] of the orbit (fig 4.6: 0.2)"),
-        number("orbit_lambda", 1.0, ge=0, doc="force modulation of the orbit (fig 4.6: 1)"),
-        number("orbit_revs", 2.0, gt=0, doc="revolutions simulated (the hole is the last full one)"),
+        renamed(number("rpm", 100.0, gt=0, doc="spindle speed [rev/min] of the orbit (fig 4.6: 100)"), "orbit_rpm"),
+        renamed(
+            number("imbalance_N", 0.2, gt=0, doc="imbalance force [N] of the orbit (fig 4.6: 0.2)"), "orbit_force_N"
+        ),
+        renamed(number("lam", 1.0, ge=0, doc="force modulation lambda of the orbit (fig 4.6: 1)"), "orbit_lambda"),
+        renamed(
+            number("revolutions", 2.0, gt=0, doc="revolutions simulated (the hole is the last full one)"), "orbit_revs"
+        ),
     ),
     "ch09_regime_maps": (
         RUN_NAME,
@@ -429,22 +475,49 @@ SPECS: dict[str, tuple[Param, ...]] = {
 }
 
 
-def check_parameters(stem: str, values: dict) -> dict:
+def aliases(stem: str) -> dict:
+    """{old name: new name} of notebook ``stem``'s renamed parameters (:attr:`Param.aliases`)."""
+    return {a: p.name for p in SPECS[stem] for a in p.aliases}
+
+
+def check_parameters(stem: str, values: dict, stacklevel: int = 2) -> dict:
     """Check ``values`` (name -> value, as papermill gives them) against ``SPECS[stem]``.
 
     Returns name -> checked value for every parameter of the notebook (missing ones at their
-    defaults). Raises ValueError naming the first bad parameter, or listing the unknown names.
+    defaults). Raises ValueError naming the first bad parameter (as it was typed), or listing the unknown
+    names. A renamed parameter given by its old name (:func:`aliases`) is taken with a ``DeprecationWarning``
+    (``stacklevel`` as for :func:`warnings.warn`); given by both names, differently, it is an error.
     """
     if stem not in SPECS:
         raise ValueError(f"no parameter specification for notebook {stem!r}; known: {', '.join(sorted(SPECS))}")
     spec = {p.name: p for p in SPECS[stem]}
+    values = dict(values)
+    for old, new in aliases(stem).items():
+        if old not in values:
+            continue
+        v = dataclasses.replace(spec[new], name=old).check(values.pop(old))  # errors name what was typed
+        if (
+            new in values
+            and not _same(spec[new].check(values[new]), spec[new].default)
+            and not _same(spec[new].check(values[new]), v)
+        ):
+            raise ValueError(
+                f"{old} is the old name of {new}: give one of them, not both "
+                f"(got {old} = {as_typed(v)}, {new} = {as_typed(values[new])})"
+            )
+        warnings.warn(
+            f"{stem}: the parameter {old} is now called {new}; the old name is accepted until the next release",
+            DeprecationWarning,
+            stacklevel=stacklevel,
+        )
+        values[new] = v
     unknown = sorted(set(values) - set(spec))
     if unknown:
         raise ValueError(
             f"unknown parameter{'s' if len(unknown) > 1 else ''} {', '.join(unknown)} for {stem}; "
             f"it takes: {', '.join(spec)}"
         )
-    out = {name: p.check(values.get(name, p.default)) for name, p in spec.items()}
+    out = {name: p.check(values.get(name, p.default)) for name, p in spec.items()}  # an alias's is checked twice
     if "web_mm" in out and "diameter_mm" in out and not out["web_mm"] < out["diameter_mm"]:
         raise ValueError(
             f"web_mm must be < diameter_mm ({as_typed(values.get('diameter_mm', 13.0))}), got {as_typed(values.get('web_mm'))}"

@@ -38,6 +38,7 @@ from scipy.integrate import solve_bvp
 from scipy.optimize import minimize_scalar
 
 from ..numerics import GL_ORDER, gauss_legendre
+from ..numerics.axes import axes_or_new
 from ..params import MM, Drill, require_choice, require_finite, require_int, require_positive, to_deg
 from ..section import Izz_along, singularity_distance
 
@@ -234,8 +235,9 @@ class DeflectionCurve:
             return 1e6, "deflection y [µm]"
         return 1 / MM, CURVE_QUANTITIES[quantity]
 
-    def plot(self, ax, quantity: str = "deflection", scale: float = 1.0, fmt: str | None = None, **style):
+    def plot(self, ax=None, quantity: str = "deflection", scale: float = 1.0, fmt: str | None = None, **style):
         """Draw ``quantity`` ("deflection", "slope" or "curvature") times ``scale`` against x [mm]."""
+        ax = axes_or_new(ax)
         require_choice("quantity", quantity, CURVE_QUANTITIES)
         return ax.plot(self.x / MM, getattr(self, quantity) * scale, *([fmt] if fmt else []), **style)
 
@@ -323,8 +325,9 @@ class PhaseExtremes:
     def to_record(self) -> dict:
         return {"phases_deg": list(self.phases_deg), "deflections_m": [self.largest, self.smallest]}
 
-    def plot_markers(self, ax):
+    def plot_markers(self, ax=None):
         """The two extremes as markers on a deflection [mm] against phase [deg] plot (figs 2.18-2.24)."""
+        ax = axes_or_new(ax)
         a, b = self.phases_deg
         ax.plot(a, self.largest / MM, "v", color="tab:red", ms=8, label=f"largest |δ| at Φ = {a:z.1f}°")
         ax.plot(b, self.smallest / MM, "^", color="tab:green", ms=8, label=f"smallest |δ| at Φ = {b:z.1f}°")
@@ -475,8 +478,9 @@ class CriticalLengths:
             )
         return "\n".join(rows)
 
-    def plot_markers(self, ax, unit: float = 1e-6):
+    def plot_markers(self, ax=None, unit: float = 1e-6):
         """Markers at the critical lengths [mm] on a plot of |deflection| in ``unit`` [m] (fig 2.27: µm)."""
+        ax = axes_or_new(ax)
         ax.plot(
             self.lengths_max / MM,
             self.deflection_max / unit,

@@ -24,6 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import section
+from ..numerics.axes import axes_or_new
 from ..params import MM, Drill, to_deg
 from . import bending as static
 
@@ -189,9 +190,10 @@ class PhaseStudy:
     def to_record(self) -> dict:
         return self.extremes.to_record()
 
-    def plot(self, ax, marks=()) -> None:
+    def plot(self, ax=None, marks=()) -> None:
         """Figs 2.18-2.24: the curve, the solve_bvp points, the extremes; ``marks`` ((deg, label), ...) as
         dotted vertical lines (the thesis's readings on fig 2.18)."""
+        ax = axes_or_new(ax)
         ax.plot(to_deg(self.phases), self.tips / MM, label="quadrature")
         ax.plot(
             to_deg(self.bvp_phases),
@@ -292,12 +294,13 @@ class CharacteristicStudy:
     def to_record(self) -> dict:
         return {"critical_lengths_mm": self.critical.to_record(), "characteristic_monotonic": self.monotonic}
 
-    def summary(self) -> str:
+    def table(self) -> str:
         mono = ", ".join(f"{k}: {v}" for k, v in self.monotonic.items())
         return self.critical.table(abs(self.drill.pitch)) + f"\n|tip deflection| strictly increasing with L: {mono}"
 
-    def plot(self, ax, force=1.0) -> None:
+    def plot(self, ax=None, force=1.0) -> None:
         """Fig 2.27 in µm: the three readings, the untwisted strip (I = Iyy), the critical lengths, 0-P shaded."""
+        ax = axes_or_new(ax)
         UM = 1e-6
         Ls, d = self.lengths, self.drill
         for dfn, style in (("thesis", "-"), ("acute", "--"), ("physical", ":")):

@@ -13,31 +13,18 @@ Parameters -> run -> result:
 * :mod:`.vibration` - :func:`simulate` -> :class:`TorsionResult`, :func:`simulate_exact`,
   :func:`quasi_static`, :func:`response_extremes` (sections 6.2-6.4).
 * :mod:`.study` - figures 6.2-6.9 and B6.1 and the section-6.4 claims (:func:`response_study`).
-* :mod:`.coupling` - section 6.5: :func:`simulate_coupled` -> :class:`CoupledResult` (figures 6.10-6.21,
-  the claim of sections 6.6-6.7).
-* :mod:`.derivation` - chapter 6's parameters derived in the open (:class:`DrillTorsion`).
-* :mod:`.schematics` - figures 6.1 and 6.22.
+* :mod:`.schematics` - figure 6.1.
+
+The bending-torsion coupling of sections 6.5-6.7 (the chapter-4 orbit fed to eq 6.11, figures 6.10-6.22) and
+chapter 6's parameters derived in the open are :mod:`drillcore.coupling`: it needs the orbit, which builds on
+this package's K_t.
 
 Readings of the thesis (discrepancies/ch06.md): the "theta" of the stiffness intervals is the spindle phase
 omega t; eq 6.5 as printed lowers the stiffness, we use K_t + K_c |sin omega t|; eq 6.13 repeats the K_c term
 on theta_c, we integrate K_s(t) (theta + theta_c) (eq 6.11 expanded correctly).
 """
 
-from .coupling import (
-    COUPLED_LAYOUT,
-    CoupledInputs,
-    CoupledResult,
-    CouplingDifference,
-    CouplingSummary,
-    coupling_callable,
-    coupling_difference,
-    coupling_table,
-    coupling_twist,
-    round_up_2sf,
-    simulate_coupled,
-)
 from .cutting import CuttingConditions, drilling_torque, drilling_torque_catalogue, torque
-from .derivation import DrillTorsion, OrbitChoice, chapter4_orbit
 from .measurements import (
     DIFFERENCE_BASES,
     TORSION_TESTS,
@@ -56,7 +43,7 @@ from .measurements import (
     tests_table,
 )
 from .parameters import METHODS, MIN_STEPS_PER_REV, Solver, TorsionParams
-from .schematics import CouplingSketch, coupling_sketch, plot_spring_schematic
+from .schematics import plot_spring_schematic
 from .stiffness import (
     INERTIA_SECTIONS,
     MODELS,
@@ -161,22 +148,5 @@ __all__ = [
     "response_study",
     "RingingStudy",
     "ringing_study",
-    "DrillTorsion",
-    "OrbitChoice",
-    "chapter4_orbit",
     "plot_spring_schematic",
-    "CouplingSketch",
-    "coupling_sketch",
-    # coupling
-    "coupling_twist",
-    "coupling_callable",
-    "CoupledInputs",
-    "CoupledResult",
-    "COUPLED_LAYOUT",
-    "simulate_coupled",
-    "CouplingDifference",
-    "coupling_difference",
-    "round_up_2sf",
-    "CouplingSummary",
-    "coupling_table",
 ]

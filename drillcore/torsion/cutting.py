@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..numerics.records import fields_record
 from ..params import MM, require_finite, require_nonnegative, require_positive
 
 __all__ = ["drilling_torque", "drilling_torque_catalogue", "torque", "CuttingConditions"]
@@ -88,6 +89,9 @@ class CuttingConditions:
     point_angle: float = math.radians(118.0)
     rake: float = 0.0
     catalogue_K: float = 2.22
+
+    def to_record(self) -> dict:
+        return fields_record(self)
 
     def __post_init__(self):
         drilling_torque(13 * MM, self.feed, self.kc1, self.mc, self.point_angle, self.rake)  # validates

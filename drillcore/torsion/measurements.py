@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import stats
 
+from ..numerics.axes import axes_or_new
 from ..params import MM
 
 __all__ = [
@@ -70,9 +71,10 @@ class TorsionTest:
         """The same drill's test in the other direction."""
         return measured_test(self.diameter_mm, "opposite" if self.direction == "cutting" else "cutting")
 
-    def plot_torque_twist(self, ax, torque_max: float) -> None:
+    def plot_torque_twist(self, ax=None, torque_max: float = 10.0) -> None:
         """Figures 5.5-5.12 reconstructed: the line T = slope x theta over 0..``torque_max`` [N m] (twist in
         degrees), the other direction's line thin and dashed (the raw readings are not published)."""
+        ax = axes_or_new(ax)
         T_line = np.linspace(0.0, torque_max, 51)
         other = self.other
         ax.plot(
@@ -342,9 +344,10 @@ class DiameterLaw:
         D_drill = self.diameters
         return float(self.per_drill.predict(D)), self.band(D), bool(D_drill.min() <= D <= D_drill.max())
 
-    def plot(self, ax) -> None:
+    def plot(self, ax=None) -> None:
         """Figure B5.1: the measured K_t of both directions against D (log-log), the per-drill fit, the
         exponent at the ends of its interval and the D^4 of similar sections."""
+        ax = axes_or_new(ax)
         import matplotlib.ticker as mticker
 
         f = self.per_drill

@@ -16,6 +16,7 @@ import dataclasses
 import math
 from dataclasses import dataclass
 
+from ..numerics.records import fields_record
 from ..params import THESIS_DRILL, require_choice, require_finite, require_int, require_nonnegative, require_positive
 from ..params import rpm_to_rad_s as _rpm_to_rad_s
 from .cutting import CuttingConditions, torque
@@ -110,7 +111,7 @@ class Solver:
     omega_t <= 8) or "radau" (scipy's Radau, local tolerance ``rtol``, ``steps_per_rev`` steps per revolution
     at least). samples_per_period, window_decays : the dense windows of
     :func:`~drillcore.torsion.vibration.response_extremes`. orbit_samples_per_tau : output samples of the
-    chapter-4 orbit per unit tau in :func:`~drillcore.torsion.coupling.simulate_coupled` (at least 2001).
+    chapter-4 orbit per unit tau in :func:`~drillcore.coupling.simulate_coupled` (at least 2001).
     """
 
     method: str = "magnus"
@@ -120,6 +121,9 @@ class Solver:
     samples_per_period: float = 64.0
     window_decays: float = 30.0
     orbit_samples_per_tau: float = 4.0
+
+    def to_record(self) -> dict:
+        return fields_record(self)
 
     def __post_init__(self):
         if self.method not in METHODS:

@@ -17,11 +17,12 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.optimize import brentq
 
+from ..numerics.axes import axes_or_new
 from ..params import (
     GPA,
     MM,
-    STEEL_DENSITY,
     THESIS_DRILL,
     Drill,
     require_choice,
@@ -150,12 +151,11 @@ def _rect_moments(D: float, b: float):
     return A, Ip, I4
 
 
-def pretwist_stiffening(drill: Drill, model: str = "small-twist", n_gauss: int = 24) -> float:
-    """Extra torsional rigidity [N m^2] of the pre-twisted D x b strip, axially free.
+def pretwist_stiffening(drill: Drill, model: str = "small-twist", n_gauss: int = 24, moments=None) -> float:
+    """Extra torsional rigidity [N m^2] of the drill's section pre-twisted at beta = 2 pi / P, axially free.
 
-    Under a twist rate phi' the helical fibres of a bar pre-twisted at beta = 2 pi / P
-    stretch by beta r^2 phi' (Rosen 1983; Krenk 1983, J. Appl. Mech. 50); with no
-    axial force the mean strain adjusts and the rigidity gains
+    Under a twist rate phi' the helical fibres of a bar pre-twisted at beta stretch by beta r^2 phi' (Rosen 1983;
+    Krenk 1983, J. Appl. Mech. 50); with no axial force the mean strain adjusts and the rigidity gains
 
     * ``"small-twist"``: E beta^2 (I_4 - I_p^2 / A)  (leading order in beta r);
     * ``"helical-fibre"``: the same with each fibre's strain and stress taken along
@@ -163,41 +163,53 @@ def pretwist_stiffening(drill: Drill, model: str = "small-twist", n_gauss: int =
       (not from Rosen or Krenk) for how much the leading-order result may overstate the
       effect at the rim helix angle of a drill (beta R = 0.73 for the thesis drill);
     * ``"none"``: 0 (Saint-Venant torsion of the straight strip).
+
+    The moments are int c dA, int c r^2 dA, int c r^4 dA about the twist axis, c = 1 (small-twist) or
+    (1 + beta^2 r^2)^-2: ``moments``, a callable beta -> (m0, m2, m4) (a fluted section's
+    :meth:`drillcore.fluted.SectionProperties.moments`, integrated over its mesh; it is called with beta = 0 for
+    "small-twist"), else those of the drill's D x b rectangle (closed form; ``n_gauss`` Gauss points a side for
+    "helical-fibre").
     """
-    if model not in PRETWIST_MODELS:
-        raise ValueError(f"model must be one of {PRETWIST_MODELS}, got {model!r}")
+    require_choice("model", model, PRETWIST_MODELS)
     if model == "none" or not drill.twisted:
         return 0.0
     beta, E, D, b = drill.beta, drill.E, drill.diameter, drill.web
-    if model == "small-twist":
-        A, Ip, I4 = _rect_moments(D, b)
-        return E * beta**2 * (I4 - Ip**2 / A)
-    n_gauss = require_int("n_gauss", n_gauss, minimum=2)
-    t, w = np.polynomial.legendre.leggauss(n_gauss)
-    y, wy = 0.5 * D * t, 0.5 * D * w
-    z, wz = 0.5 * b * t, 0.5 * b * w
-    Y, Z = np.meshgrid(y, z, indexing="ij")
-    W = np.outer(wy, wz)
-    r2 = Y**2 + Z**2
-    c4 = 1.0 / (1.0 + beta**2 * r2) ** 2
-    m0, m2, m4 = np.sum(W * c4), np.sum(W * c4 * r2), np.sum(W * c4 * r2**2)
+    weight_beta = 0.0 if model == "small-twist" else beta
+    if moments is not None:
+        m0, m2, m4 = moments(weight_beta)
+    elif model == "small-twist":
+        m0, m2, m4 = _rect_moments(D, b)
+    else:
+        n_gauss = require_int("n_gauss", n_gauss, minimum=2)
+        t, w = np.polynomial.legendre.leggauss(n_gauss)
+        y, wy = 0.5 * D * t, 0.5 * D * w
+        z, wz = 0.5 * b * t, 0.5 * b * w
+        Y, Z = np.meshgrid(y, z, indexing="ij")
+        W = np.outer(wy, wz)
+        r2 = Y**2 + Z**2
+        c4 = 1.0 / (1.0 + beta**2 * r2) ** 2
+        m0, m2, m4 = np.sum(W * c4), np.sum(W * c4 * r2), np.sum(W * c4 * r2**2)
     return E * beta**2 * (m4 - m2**2 / m0)
 
 
-def strip_torsional_stiffness(drill: Drill = THESIS_DRILL, nu: float = 0.3, pretwist: str = "none") -> float:
+def _poisson(drill: Drill, nu) -> float:
+    """``nu`` if given (a number), else the drill material's Poisson's ratio."""
+    return drill.material.nu if nu is None else require_finite("nu", nu)
+
+
+def strip_torsional_stiffness(drill: Drill = THESIS_DRILL, nu: float | None = None, pretwist: str = "none") -> float:
     """G J / L [Nm/rad] of the D x b strip idealisation (rectangular torsion constant), plus the
-    pre-twist stiffening of :func:`pretwist_stiffening` when ``pretwist`` is not "none"."""
-    G = shear_modulus(drill.E, nu)
+    pre-twist stiffening of :func:`pretwist_stiffening` when ``pretwist`` is not "none" (``nu``: the
+    material's unless given)."""
+    G = shear_modulus(drill.E, _poisson(drill, nu))
     J = rect_torsion_constant(drill.diameter, drill.web)
     return (G * J + pretwist_stiffening(drill, pretwist)) / drill.length
 
 
-def equivalent_strip_thickness(k_t: float, drill: Drill = THESIS_DRILL, nu: float = 0.3) -> float:
+def equivalent_strip_thickness(k_t: float, drill: Drill = THESIS_DRILL, nu: float | None = None) -> float:
     """Thickness b [m] of a D-wide straight strip of the drill's length whose G J / L equals ``k_t``."""
-    from scipy.optimize import brentq
-
     k_t = require_positive("k_t", k_t)
-    G = shear_modulus(drill.E, nu)
+    G = shear_modulus(drill.E, _poisson(drill, nu))
     f = lambda b: G * rect_torsion_constant(drill.diameter, b) / drill.length - k_t  # noqa: E731
     hi = drill.diameter
     if f(hi) < 0:
@@ -205,9 +217,9 @@ def equivalent_strip_thickness(k_t: float, drill: Drill = THESIS_DRILL, nu: floa
     return brentq(f, 1e-9 * drill.diameter, hi, xtol=1e-15, rtol=1e-13)
 
 
-def solid_shaft_stiffness(drill: Drill = THESIS_DRILL, nu: float = 0.3) -> float:
+def solid_shaft_stiffness(drill: Drill = THESIS_DRILL, nu: float | None = None) -> float:
     """G (pi D^4 / 32) / L [Nm/rad]: a solid round bar of the drill's diameter and length (upper bound)."""
-    return shear_modulus(drill.E, nu) * np.pi * drill.diameter**4 / 32.0 / drill.length
+    return shear_modulus(drill.E, _poisson(drill, nu)) * np.pi * drill.diameter**4 / 32.0 / drill.length
 
 
 @dataclass(frozen=True)
@@ -283,8 +295,9 @@ class StripComparison:
             f"P = {d.pitch / MM:zg} mm, G = {shear_modulus(d.E, self.nu) / GPA:z.1f} GPa"
         )
 
-    def plot(self, ax) -> None:
+    def plot(self, ax=None) -> None:
         """Figure B5.2: horizontal bars (log scale) of every model and the reference K_t."""
+        ax = axes_or_new(ax)
         names = [name for name, _ in self.models] + [self.labels()[1]]
         vals = [v for _, v in self.models] + [self.reference.kt]
         colors = ["tab:blue", "tab:cyan", "tab:purple", "0.6", "tab:red"]
@@ -298,8 +311,10 @@ class StripComparison:
         ax.set_xlim(10, 10000)
 
 
-def strip_comparison(drill: Drill, reference: DrillStiffness, nu: float = 0.3) -> StripComparison:
-    """The strip idealisation's torsional stiffness by four models beside ``reference`` (:class:`StripComparison`)."""
+def strip_comparison(drill: Drill, reference: DrillStiffness, nu: float | None = None) -> StripComparison:
+    """The strip idealisation's torsional stiffness by four models beside ``reference`` (:class:`StripComparison`;
+    ``nu``: the drill material's unless given)."""
+    nu = _poisson(drill, nu)
     models = (
         ("strip, Saint-Venant G J/L", strip_torsional_stiffness(drill, nu, "none")),
         ("strip + pre-twist (helical fibre)", strip_torsional_stiffness(drill, nu, "helical-fibre")),
@@ -331,16 +346,17 @@ def polar_moment(drill: Drill = THESIS_DRILL, section: str = "strip") -> float:
     return np.pi * drill.diameter**4 / 32.0
 
 
-def tip_inertia(drill: Drill = THESIS_DRILL, density: float = STEEL_DENSITY, section: str = "strip") -> float:
+def tip_inertia(drill: Drill = THESIS_DRILL, density: float | None = None, section: str = "strip") -> float:
     """Mass moment of inertia J [kg m^2] of the drill lumped at its tip (eq 6.6's J).
 
     The fluted length twists in its static shape theta(x) = theta_tip x / L under a tip
     torque, so the tip inertia with the same kinetic energy (Rayleigh) is one third of
     the drill's rho I_p L. ``section="strip"`` uses the D x b strip of chapters 2-4
     (the same idealisation that gives the mass of chapter 4); ``"cylinder"`` a solid
-    round bar (upper bound: a fluted section has less material at every radius).
+    round bar (upper bound: a fluted section has less material at every radius). ``density`` [kg/m^3]: the drill
+    material's unless given.
     """
-    density = require_positive("density", density)
+    density = drill.material.density if density is None else require_positive("density", density)
     return density * polar_moment(drill, section) * drill.length / 3.0
 
 

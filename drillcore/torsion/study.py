@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..numerics.axes import axes_or_new, axes_row_or_new
 from .parameters import TorsionParams
 from .stiffness import natural_frequency
 from .vibration import Extremes, TorsionResult, quasi_static, quasi_static_peak_suppression, response_extremes, simulate
@@ -120,8 +121,9 @@ class ResponseStudy:
     def response(self, torque_type: str, model: str) -> TorsionResult:
         return self.responses[torque_type, model]
 
-    def plot_response(self, ax, torque_type: str, model: str) -> None:
+    def plot_response(self, ax=None, torque_type: str = "A", model: str = "linear") -> None:
         """Figures 6.6-6.9 (:meth:`TorsionResult.plot_response`, the linear response thin beside a nonlinear one)."""
+        ax = axes_or_new(ax)
         linear = None if model == "linear" else self.responses[torque_type, "linear"]
         self.responses[torque_type, model].plot_response(ax, linear)
 
@@ -220,8 +222,10 @@ class RingingStudy:
             f"{f_hi / 1e3:z.2f} kHz (K_t + K_c), decay time 2J/C_d = {1e3 * self.decay:z.2f} ms"
         )
 
-    def plot(self, a1, a2) -> None:
-        """Left: theta over the span with its quasi-static limit; right: the first switch at omega t = pi."""
+    def plot(self, axs=None) -> None:
+        """On a pair of axes: left, theta over the span with its quasi-static limit; right, the first switch at
+        omega t = pi."""
+        a1, a2 = axes_row_or_new(axs, 2)
         p, eb, zoom, t_sw = self.params, self.span, self.zoom, self.t_switch
         a1.plot(eb.t, 1e3 * eb.theta, lw=0.6, label="θ(t), bilinear (switches resolved)")
         a1.plot(eb.t, 1e3 * quasi_static(p, eb.t), "--", color="tab:orange", lw=0.9, label="quasi-static")
@@ -236,7 +240,7 @@ class RingingStudy:
         a2.set_xlabel("time after the switch at ωt = π [ms]")
         a2.set_ylabel("θ [mrad]")
 
-    def summary(self) -> str:
+    def table(self) -> str:
         p, eb = self.params, self.span
         jump = p.mean_torque * (1 - p.lam * math.sin(math.pi)) * (1 / p.kt - 1 / (p.kt + p.kc))
         over = self.zoom.quasi_static[-1] - self.after_switch.min

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.interpolate import CubicSpline
 
+from ..numerics.axes import axes_or_new
 from ..params import require_finite, require_int, require_nonnegative, require_positive
 from .cutting import torque
 from .integrators import (
@@ -110,9 +111,10 @@ class TorsionResult:
             "mean_rad": float(self.theta.mean()),
         }
 
-    def plot_response(self, ax, linear: TorsionResult | None = None, label: str = "θ(t), eq 6.6") -> None:
+    def plot_response(self, ax=None, linear: TorsionResult | None = None, label: str = "θ(t), eq 6.6") -> None:
         """Figures 6.6-6.9: theta(t) [mrad], its quasi-static limit dashed, the static twist T/K_t dotted, and
         (``linear``) the linear-stiffness response thin for comparison; head room for the legend."""
+        ax = axes_or_new(ax)
         if linear is not None:
             ax.plot(self.t, 1e3 * linear.theta, color="0.7", lw=0.9, label="linear stiffness (for comparison)")
         ax.plot(self.t, 1e3 * self.theta, color="tab:blue", label=label)
@@ -126,8 +128,9 @@ class TorsionResult:
         ax.set_ylim(lo, hi + 0.3 * (hi - lo))
         ax.legend(loc="upper center", fontsize=7.5, ncol=2)
 
-    def plot_theta(self, ax, color: str = "tab:blue", label: str = "θ(t)") -> None:
+    def plot_theta(self, ax=None, color: str = "tab:blue", label: str = "θ(t)") -> None:
         """Figures 6.12, 6.13: theta(t) [mrad] alone, with the static twist T/K_t dotted."""
+        ax = axes_or_new(ax)
         ax.plot(self.t, 1e3 * self.theta, color=color, label=label)
         ax.axhline(1e3 * self.params.static_twist, color="0.5", ls=":", lw=1, label="static twist T/K_t")
         ax.set_xlabel("time t [s]")
@@ -241,7 +244,7 @@ def simulate(
 
     Eq 6.6 when ``coupling`` is None; eq 6.11 (6.13 as intended) when ``coupling`` gives the bending-induced
     twist theta_c [rad] as a callable of t [s] or as sampled arrays (t, theta_c), which are interpolated by a
-    cubic spline (see :func:`~drillcore.torsion.coupling.coupling_twist`).
+    cubic spline (see :func:`~drillcore.coupling.coupling_twist`).
 
     The torsional natural frequency omega_t = sqrt(K_t / J) is thousands of times the spindle frequency: the
     problem is stiff and lightly damped. Two integrators (``solver``, :class:`Solver`):

@@ -65,9 +65,9 @@ I/Izz, lambda = omega^2 m L^4 / (E Izz), so any consistent unit system works.
 Package layout (one submodule per concern): :mod:`.frames` (the tensor in the load frame, validation), :mod:`.statics`
 (tip displacement, compliance, deflection curves), :mod:`.fe` (the Hermite FE model),
 :mod:`.spectral` (Legendre-Ritz, shooting), :mod:`.vibration` (frequencies, mode shapes,
-receptance), :mod:`.lumped` (chapter 4's parameters of both models), :mod:`.compare`,
-:mod:`.sweeps`, :mod:`.modal_sweeps` and :mod:`.rerun` (the two models side by side: the
-results the ch08 notebook prints and draws).
+receptance), :mod:`.compare`, :mod:`.sweeps` and :mod:`.modal_sweeps` (the two models side by side: the
+results the ch08 notebook prints and draws). Chapter 4's parameters of both models are
+:mod:`drillcore.lumped` (:func:`drillcore.lumped.model_pair`), their orbits :func:`drillcore.orbit.orbit_reruns`.
 """
 
 from .compare import (
@@ -86,7 +86,6 @@ from .compare import (
 )
 from .fe import ELEMENTS_PER_HALF_PITCH, FE_GAUSS, MIN_ELEMENTS, anisotropy, default_elements, fe_matrices
 from .frames import curvature, describe_twist, inertia_in_load_frame
-from .lumped import MODEL_NAMES, LumpedParameters, ModelPair, lumped_model, model_pair
 from .modal_sweeps import (
     AnisotropyLimits,
     FrequencySweep,
@@ -95,13 +94,14 @@ from .modal_sweeps import (
     PitchFrequencies,
     Receptance,
     SinglePlaneError,
+    TwoPlaneComparison,
     frequency_sweep,
     phase_ranges,
     pitch_frequencies,
     receptance,
     single_plane_error,
+    two_plane_comparison,
 )
-from .rerun import OrbitCase, OrbitMetrics, OrbitReruns, orbit_reruns
 from .spectral import ritz_eigenvalues, shooting_eigenvalues
 from .statics import (
     STATIC_METHODS,
@@ -142,10 +142,6 @@ __all__ = [
     "deflection_curve",
     "characteristic_tip_displacement",
     "lateral_stiffness",
-    "LumpedParameters",
-    "lumped_model",
-    "ModelPair",
-    "model_pair",
     "anisotropy",
     "default_elements",
     "fe_matrices",
@@ -155,7 +151,6 @@ __all__ = [
     "tip_receptance",
     "ritz_eigenvalues",
     "shooting_eigenvalues",
-    "MODEL_NAMES",
     "AGREEMENT",
     "agreement",
     "pct",
@@ -189,8 +184,6 @@ __all__ = [
     "PhaseShare",
     "SinglePlaneError",
     "single_plane_error",
-    "OrbitMetrics",
-    "OrbitCase",
-    "OrbitReruns",
-    "orbit_reruns",
+    "TwoPlaneComparison",
+    "two_plane_comparison",
 ]

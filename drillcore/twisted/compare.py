@@ -15,6 +15,7 @@ import numpy as np
 from ..modal import cantilever_beta_L
 from ..modal import natural_frequencies as chapter3_frequencies
 from ..numerics.printing import bound, pct
+from ..numerics.records import fields_record
 from ..params import Drill, require_positive
 from ..static import tip_deflection
 from .frames import require_drill
@@ -122,6 +123,9 @@ class RouteCheck:
         return self.f_chapter3[0] / self.f_ritz[0] - 1
 
     def __str__(self) -> str:
+        return self.table()
+
+    def table(self) -> str:
         u, u1, ch2 = self.tip_quad, self.tip_single, self.tip_chapter2
         bvp, closed = self.static_errors
         fe, shoot, ch3 = self.modal_errors
@@ -190,6 +194,9 @@ class TipCase:
     phase_deg: float
     single: np.ndarray
     two: np.ndarray
+
+    def to_record(self) -> dict:
+        return fields_record(self)
 
     def line(self) -> str:
         one, two = self.single, self.two

@@ -12,7 +12,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .. import modal
+from ..numerics.axes import axes_or_new
 from ..numerics.printing import pct
+from ..numerics.records import fields_record
 from ..params import MM, Drill, to_deg
 from .compare import first_crossing, uniform_frequencies
 from .statics import tip_displacement, tip_displacement_vs_phase
@@ -31,6 +34,8 @@ __all__ = [
     "PhaseShare",
     "SinglePlaneError",
     "single_plane_error",
+    "TwoPlaneComparison",
+    "two_plane_comparison",
 ]
 
 
@@ -57,8 +62,9 @@ class FrequencySweep:
         d = self.drill
         return self.limits(math.sqrt(d.Izz * d.Iyy), 2), self.limits(2.0 / (1 / d.Izz + 1 / d.Iyy), 2)
 
-    def plot(self, ax, phase_deg: float) -> None:
+    def plot(self, ax=None, phase_deg: float = 0.0) -> None:
         """Log-log frequencies against pitch; limits dotted, the untwisted strip's marked at the right."""
+        ax = axes_or_new(ax)
         d, P = self.drill, self.pitch_mm
         f_geo, f_harm = self.many_turn
         for i in range(self.two.shape[1]):
@@ -87,6 +93,9 @@ class FrequencySweep:
         ax.legend(fontsize=7.5, loc="upper left")
 
     def __str__(self) -> str:
+        return self.table()
+
+    def table(self) -> str:
         (g1, g2), (h1, h2) = self.many_turn
         weak, strong = self.limits(self.drill.Izz, 1)[0], self.limits(self.drill.Iyy, 1)[0]
         return (
@@ -176,6 +185,9 @@ class PhaseRanges:
     f1_two: float
 
     def __str__(self) -> str:
+        return self.table()
+
+    def table(self) -> str:
         a, b, f = self.Kd_single, self.Kd_two, self.f1_single
         step = to_deg(self.phases[1] - self.phases[0])
         return (
@@ -210,9 +222,15 @@ class Receptance:
     two: np.ndarray
     single: np.ndarray
 
-    def plot(self, ax, peaks_two, peaks_single) -> None:
-        """|receptance| [mm/N] on a log scale, the natural frequencies as thin lines."""
+    def to_record(self) -> dict:
+        return fields_record(self)
+
+    def plot(self, ax=None, peaks_two=(), peaks_single=()) -> None:
+        """|receptance| [mm/N] on a log scale, the natural frequencies ``peaks_two``, ``peaks_single`` [Hz] as thin
+        lines."""
+        ax = axes_or_new(ax)
         f = self.frequencies_Hz
+        peaks_two, peaks_single = np.asarray(peaks_two, dtype=float), np.asarray(peaks_single, dtype=float)
         ax.semilogy(f, np.abs(self.single[:, 0]) / MM, "--", color="tab:blue", label="single-plane, along")
         ax.semilogy(f, np.abs(self.two[:, 0]) / MM, color="tab:red", label="two-plane, along")
         ax.semilogy(f, np.abs(self.two[:, 1]) / MM, ":", color="tab:red", label="two-plane, across")
@@ -225,6 +243,9 @@ class Receptance:
         ax.legend(fontsize=7.5)
 
     def __str__(self) -> str:
+        return self.table()
+
+    def table(self) -> str:
         return (
             # three digits: the fine FE mesh's (K - lambda M) q = f is ill-conditioned (a relative change of 1e-14 in
             # the drill moves the single-plane value by 3e-6), so its fifth digit depends on the arithmetic
@@ -290,8 +311,9 @@ class SinglePlaneError:
     err_static: np.ndarray
     err_f1: np.ndarray
 
-    def plot_map(self, ax) -> None:
+    def plot_map(self, ax=None) -> None:
         """log10 |error| over phase and pitch, contours at 1 % (white) and 10 % (black), P = L marked."""
+        ax = axes_or_new(ax)
         L_mm = self.drill.length / MM
         cs = ax.contourf(
             to_deg(self.phases),
@@ -317,8 +339,9 @@ class SinglePlaneError:
         ax.set_xticks(range(0, 181, 30))
         ax.figure.colorbar(cs, ax=ax, label="log10 |δ_single / δ_two − 1|")
 
-    def plot_anisotropy(self, ax) -> None:
+    def plot_anisotropy(self, ax=None) -> None:
         """|error| of the tip deflection and of f1 against Iyy/Izz - 1, log-log; the drill's ratio marked."""
+        ax = axes_or_new(ax)
         ax.loglog(self.ratios - 1, np.abs(self.err_static), color="tab:red", label="tip deflection δ₁/δ₂ − 1")
         ax.loglog(self.ratios - 1, np.abs(self.err_f1), "--", color="tab:blue", label="first frequency f₁/f₂ − 1")
         for lev in (0.01, 0.1):
@@ -342,8 +365,8 @@ class SinglePlaneError:
         nearly = np.abs(self.err_map[self.pitch_mm >= 1000.0])
         return PhaseShare(*(float(np.mean(nearly <= lev)) for lev in (0.01, 0.1)))
 
-    def summary(self, tip_error: float, f1_error: float) -> str:
-        """The printed summary, with the errors at this drill (:attr:`RouteCheck.tip_error`, ``f1_error``)."""
+    def table(self, tip_error: float, f1_error: float) -> str:
+        """The printed text, with the errors at this drill (:attr:`RouteCheck.tip_error`, ``f1_error``)."""
         lines = ["single-plane model within tolerance up to an anisotropy Iyy/Izz of (at this pitch and phase):"]
         lines += [f"  {k:<14s} {v:z9.4f}" for k, v in self.holds_to.to_record().items()]
         frac = self.untwisted_share
@@ -391,3 +414,36 @@ def single_plane_error(drill: Drill, mass_per_length: float, phase=0.0, force=1.
             natural_frequencies(d, m, 1, phase, coupling=False)[0] / natural_frequencies(d, m, 1, phase)[0] - 1
         )
     return SinglePlaneError(drill, pitch_mm, phases, err_map, ratios, np.array(err_static), np.array(err_f1))
+
+
+@dataclass(frozen=True)
+class TwoPlaneComparison:
+    """Single-plane f1, f2 (eq 3.1) against the coupled two-plane model's f1..f4 (drillcore.twisted)."""
+
+    single_Hz: dict  #: length [mm] -> f1, f2
+    coupled_Hz: dict  #: length [mm] -> f1..f4
+
+    def to_record(self) -> dict:
+        return {str(L): {"single_plane_Hz": self.single_Hz[L], "two_plane_Hz": f} for L, f in self.coupled_Hz.items()}
+
+    def table(self) -> str:
+        rows = [
+            f"{'L [mm]':>7s} {'single-plane f1, f2 [Hz]':>26s} {'coupled f1..f4 [Hz]':>40s} {'coupled f1 / single f1':>23s}"
+        ]
+        for L, tp in self.coupled_Hz.items():
+            sp = self.single_Hz[L]
+            rows.append(
+                f"{L:z7.1f} {sp[0]:z12.2f} {sp[1]:z12.2f}   {'  '.join(f'{v:z8.2f}' for v in tp)}   {tp[0] / sp[0]:z21.4f}"
+            )
+        return "\n".join(rows)
+
+
+def two_plane_comparison(drill: Drill, m, phase=0.0) -> TwoPlaneComparison:
+    """Both models at chapter 3's lengths (:func:`drillcore.modal.thesis_lengths_mm`) with the same mass per
+    length ``m`` [kg/m] and root phase ``phase`` [rad] (ch03's figure B3.4)."""
+    single, coupled = {}, {}
+    for L_mm in modal.thesis_lengths_mm(drill):
+        dL = drill.replace(length=L_mm * MM)
+        single[L_mm] = modal.natural_frequencies(dL, m, 2, phase)
+        coupled[L_mm] = natural_frequencies(dL, m, n_modes=4, phase=phase)
+    return TwoPlaneComparison(single, coupled)

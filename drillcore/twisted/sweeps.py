@@ -14,6 +14,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..numerics.axes import axes_or_new, axes_row_or_new
+from ..numerics.records import fields_record
 from ..params import MM, Drill, to_deg
 from ..static import characteristic_tip_deflection, local_extrema, tip_deflection_vs_phase
 from .statics import TwoPlaneDeflection, characteristic_tip_displacement, deflection_curve, tip_displacement_vs_phase
@@ -105,15 +107,18 @@ class PhaseSweep:
             )
         return tuple(out)
 
-    def plot(self, axes, figure_numbers) -> None:
-        """One panel per pitch (in chapter 2's sign: a downward load, a negative deflection), the last the ratio."""
+    def plot(self, axes=None, figure_numbers=None) -> None:
+        """One panel per pitch (in chapter 2's sign: a downward load, a negative deflection; titled with the
+        thesis's ``figure_numbers`` when given), the last the ratio."""
+        axes = axes_row_or_new(axes, len(self.pitches_mm) + 1)
         ph = to_deg(self.phases)
-        for ax, number, p, one, two in zip(axes, figure_numbers, self.pitches_mm, self.single, self.two):
+        numbers = [None] * len(self.pitches_mm) if figure_numbers is None else figure_numbers
+        for ax, number, p, one, two in zip(axes, numbers, self.pitches_mm, self.single, self.two):
             ax.plot(ph, -one[:, 0] / MM, "--", color="tab:blue", label="single-plane (thesis)")
             ax.plot(ph, -two[:, 0] / MM, "-", color="tab:red", label="two-plane, along the load")
             ax.plot(ph, -two[:, 1] / MM, ":", color="tab:red", label="two-plane, across the load")
             ax.axhline(0, color="0.6", lw=0.6)
-            ax.set_title(f"P = {p} mm (as fig {number})", fontsize=8.5)
+            ax.set_title(f"P = {p} mm" + ("" if number is None else f" (as fig {number})"), fontsize=8.5)
             ax.set_ylabel("tip deflection y [mm]")
         ax = axes[-1]
         for p, one, two in zip(self.pitches_mm, self.single, self.two):
@@ -177,8 +182,9 @@ class OutOfPlane:
         """Angle of the two-plane tip displacement off the load line [deg]."""
         return to_deg(math.atan2(self.two.tip[1], self.two.tip[0]))
 
-    def plot_along(self, ax) -> None:
+    def plot_along(self, ax=None) -> None:
         """v and w against x [mm]."""
+        ax = axes_or_new(ax)
         c1, c2, cb = self.single, self.two, self.bvp
         ax.plot(c1.x / MM, c1.v / MM, "--", color="tab:blue", label="single-plane v (ch. 2)")
         ax.plot(c2.x / MM, c2.v / MM, color="tab:red", label="two-plane v (along the load)")
@@ -189,8 +195,9 @@ class OutOfPlane:
         ax.set_ylabel("deflection [mm]")
         ax.legend(fontsize=7.5, loc="upper left")
 
-    def plot_end_view(self, ax) -> None:
+    def plot_end_view(self, ax=None) -> None:
         """The centre line seen from the tip, the load pointing up."""
+        ax = axes_or_new(ax)
         c1, c2 = self.single, self.two
         ax.plot(c2.w / MM, c2.v / MM, color="tab:red", label="two-plane")
         ax.plot(np.zeros_like(c1.v), c1.v / MM, "--", color="tab:blue", label="single-plane")
@@ -210,6 +217,9 @@ class OutOfPlane:
         ax.legend(fontsize=7.5, loc="lower right")
 
     def __str__(self) -> str:
+        return self.table()
+
+    def table(self) -> str:
         t2, t1 = self.two.tip, self.single.tip
         return (
             f"tip: two-plane v = {t2[0]:z.5e} m, w = {t2[1]:z.5e} m "
@@ -246,6 +256,9 @@ class CharacteristicCurve:
     reading: str
     model: str
     tip_m: np.ndarray
+
+    def to_record(self) -> dict:
+        return fields_record(self)
 
     @property
     def label(self) -> str:
@@ -310,8 +323,9 @@ class CharacteristicCurves:
         ch2 = characteristic_tip_deflection(self.drill, self.lengths, "thesis", self.force)
         return bool(np.allclose(self.curve("thesis", "single").tip_m[:, 0], -ch2, rtol=1e-12))
 
-    def plot(self, ax) -> None:
+    def plot(self, ax=None) -> None:
         """|end deflection| [mm] against L [mm], one pitch shaded."""
+        ax = axes_or_new(ax)
         for c in self.curves:
             ls, col = CHARACTERISTIC_STYLE[(c.reading, c.model)]
             ax.semilogy(self.lengths / MM, np.abs(c.tip_m[:, 0]) / MM, ls, color=col, label=c.label)
@@ -336,6 +350,9 @@ class CharacteristicCurves:
         return tuple(out)
 
     def __str__(self) -> str:
+        return self.table()
+
+    def table(self) -> str:
         return "\n".join(z.line() for z in self.zones())
 
     def to_record(self) -> dict:

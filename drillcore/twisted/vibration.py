@@ -12,6 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.sparse.linalg import splu
 
+from ..numerics.axes import axes_grid_or_new, axes_or_new
 from ..params import (
     MM,
     Drill,
@@ -34,7 +35,7 @@ MODAL_METHODS = ("fe", "ritz", "shooting")
 def _modal_args(drill, mass_per_length, n_modes, phase, coupling):
     require_drill(drill)
     return (
-        require_positive("mass_per_length", mass_per_length),
+        drill.mass_per_length() if mass_per_length is None else require_positive("mass_per_length", mass_per_length),
         require_int("n_modes", n_modes, minimum=1),
         require_finite("phase", phase),
         require_bool("coupling", coupling),
@@ -71,9 +72,10 @@ class ModeShapes:
             "cross_fraction": self.cross_fraction,
         }
 
-    def plot_mode(self, ax, i: int, single: ModeShapes | None = None) -> None:
+    def plot_mode(self, ax=None, i: int = 0, single: ModeShapes | None = None) -> None:
         """Mode ``i``'s v (solid) and w (dotted) against x [mm], with mode ``i`` of a single-plane ``single``
         (dashed) when it has one; titled with the frequency and the tip's cross share."""
+        ax = axes_or_new(ax)
         ax.plot(self.x / MM, self.v[i], color="tab:red", label="two-plane v")
         ax.plot(self.x / MM, self.w[i], ":", color="tab:red", label="two-plane w")
         if single is not None and i < len(single.frequencies):
@@ -86,8 +88,10 @@ class ModeShapes:
         )
         ax.legend(fontsize=6.5, loc="best")  # placed where it hides the least of the curves
 
-    def plot_modes(self, axes, single: ModeShapes | None = None) -> None:
-        """:meth:`plot_mode` for each mode on a 2-D array of axes (rows x columns), the outer axes labelled."""
+    def plot_modes(self, axes=None, single: ModeShapes | None = None) -> None:
+        """:meth:`plot_mode` for each mode on a 2-D array of axes (rows x columns; None: two columns on a new
+        figure), the outer axes labelled."""
+        axes = axes_grid_or_new(axes, (len(self.frequencies) + 1) // 2, 2)
         for i, ax in enumerate(axes.ravel()[: len(self.frequencies)]):
             self.plot_mode(ax, i, single)
         for ax in axes[:, 0]:
@@ -113,7 +117,7 @@ def _fe_solve(drill, mass_per_length, n_modes, phase, coupling, n_elements):
 
 
 def natural_frequencies(
-    drill: Drill, mass_per_length, n_modes=4, phase=0.0, coupling=True, n_elements=None, method="fe", n_terms=None
+    drill: Drill, mass_per_length=None, n_modes=4, phase=0.0, coupling=True, n_elements=None, method="fe", n_terms=None
 ) -> np.ndarray:
     """The first ``n_modes`` natural frequencies [Hz] of the clamped-free twisted drill.
 
@@ -126,8 +130,8 @@ def natural_frequencies(
     Parameters
     ----------
     drill : Drill
-    mass_per_length : float
-        m [mass/length], e.g. ``drill.mass_per_length()`` for the D x b steel strip.
+    mass_per_length : float, optional
+        m [mass/length]; default the drill's own, ``drill.mass_per_length()``.
     n_modes : int
     phase : float
         Phi [rad], the section's orientation at the root.
@@ -152,7 +156,7 @@ def natural_frequencies(
     return np.sqrt(lam) * omega_scale(drill, mass_per_length) / (2.0 * math.pi)
 
 
-def mode_shapes(drill: Drill, mass_per_length, n_modes=4, phase=0.0, coupling=True, n_elements=None) -> ModeShapes:
+def mode_shapes(drill: Drill, mass_per_length=None, n_modes=4, phase=0.0, coupling=True, n_elements=None) -> ModeShapes:
     """Frequencies [Hz] and FE mode shapes (v, w) at the nodes, see :class:`ModeShapes`.
 
     With ``coupling=False`` (chapter 3) the modes lie in the reference plane: w = 0.

@@ -31,7 +31,7 @@ web_mm = 2.0  # web thickness b
 E_GPa = 210.0  # Young's modulus
 Izz_m4 = None  # weak principal second moment; None: 8.0e-12 (thesis) at 13 x 2 mm, else the D x b strip's
 Iyy_m4 = None  # strong principal second moment; None: 357e-12 (thesis) at 13 x 2 mm, else the strip's
-force_N = 1.0  # tip load (positive: downward)
+load_N = 1.0  # tip load (positive: downward)
 
 # %%
 from drillcore.repro import runs
@@ -50,7 +50,7 @@ from drillcore.repro import plotting, report, thesis
 plotting.use_style()
 drill = run.drill()
 phase = np.radians(phase_deg)
-F = float(force_N)
+F = float(load_N)
 strip = drill.replace(pitch=math.inf)  # the same section, untwisted
 at_thesis = run.compare  # thesis comparisons apply only at the thesis's parameters
 rec = report.Record(run.stem, run=run)
@@ -326,7 +326,7 @@ char = static.studies.characteristic_study(drill, F)
 fig, ax = plotting.figure("2.27", note=f"P = {abs(drill.pitch) / MM:z.6g} mm; the thesis plots 0–P (shaded)")
 char.plot(ax, F)
 plotting.save(fig)
-print(char.summary())
+print(char.table())
 rec.set_all(char)
 
 # %% [markdown]

@@ -30,7 +30,7 @@
 # condition (E I y″)′ = F; eq 3.2's printed inertia is replaced by eq 2.14 (which eq 3.4's derivatives belong to).
 #
 # Run headless with other parameters, e.g.
-# `papermill -k python3 notebooks/ch03_modal.ipynb out.ipynb -p length_mm 96 -p phase_deg 30 -p mass_per_length_kg_m 0.3`;
+# `papermill -k python3 notebooks/ch03_modal.ipynb out.ipynb -p length_mm 96 -p phase_deg 30 -p mass_per_length_kg_per_m 0.3`;
 # comparisons with the thesis apply only at the thesis's parameters and say so when skipped. With `run_name`
 # (or any parameter changed) the outputs go to `build/runs/<run_name>/`; a new diameter or web without
 # `Izz_m4`/`Iyy_m4` takes the inertias of the D × b strip, and the mass follows the same strip.
@@ -47,10 +47,10 @@ E_GPa = 210.0  # Young's modulus
 Izz_m4 = None  # weak principal second moment; None: 8.0e-12 (thesis) at 13 x 2 mm, else the D x b strip's
 Iyy_m4 = None  # strong principal second moment; None: 357e-12 (thesis) at 13 x 2 mm, else the strip's
 # The mass per unit length (not stated in the thesis)
-density_kg_m3 = 7850.0  # steel; the strip has m: density x D x b
-mass_per_length_kg_m = 0.0  # m [kg/m]; 0 means the D x b strip at density_kg_m3
+density_kg_per_m3 = 7850.0  # steel; the strip has m: density x D x b
+mass_per_length_kg_per_m = 0.0  # m [kg/m]; 0 means the D x b strip at density_kg_per_m3
 # The forcing-frequency sweep of fig 3.1
-force_N = 1.0  # tip force amplitude (the response is linear in it)
+load_N = 1.0  # tip force amplitude (the response is linear in it)
 sweep_max_Hz = 3000.0  # upper end of the sweep; 0 means automatic (1.25 x the eigen route's f2)
 sweep_points = 1201  # forcing frequencies from 0 to sweep_max_Hz
 
@@ -72,9 +72,9 @@ plotting.use_style()
 np.set_printoptions(precision=5)
 drill = run.drill()
 phase = np.radians(phase_deg)
-F = float(force_N)
-density = float(density_kg_m3)
-m, mass_source = modal.strip_mass(drill, density, mass_per_length_kg_m)
+F = float(load_N)
+density = drill.material.density  # density_kg_per_m3, carried by the drill
+m, mass_source = modal.strip_mass(drill, density, mass_per_length_kg_per_m)
 at_thesis = run.compare  # thesis comparisons apply only at the thesis's parameters
 thesis_label = "thesis" if at_thesis else "thesis drill"  # thesis numbers beside another drill are the thesis drill's
 thesis_Hz = (thesis.value("3.3a"), thesis.value("3.3b"))
@@ -170,7 +170,7 @@ rec.set_all(res)
 # the restrained strip. We reproduce the thesis's model here; the coupled numbers below are computed, not typed.
 
 # %%
-two_plane = modal.two_plane_comparison(drill, m, phase)
+two_plane = twisted.two_plane_comparison(drill, m, phase)
 print(two_plane.table())
 rec.set("f_two_plane_Hz", twisted.natural_frequencies(drill, m, n_modes=4, phase=phase))
 _ = rec.set("two_plane_by_length", two_plane.to_record())
@@ -182,8 +182,8 @@ _ = rec.set("two_plane_by_length", two_plane.to_record())
 
 # %%
 f1, f2, f3 = res.eigen_Hz[0], res.eigen_Hz[1], res.eigen_all_Hz[2]
-results = {"f1_Hz": f1, "f2_Hz": f2, "f3_Hz": f3, "f2_over_f1": f2 / f1, "mass_per_length_kg_m": m}
-results.update(mass_source=mass_source, length_mm=drill.length / MM, omega_n_rad_s=2 * math.pi * f1)
+results = {"f1_Hz": f1, "f2_Hz": f2, "f3_Hz": f3, "f2_over_f1": f2 / f1, "mass_per_length_kg_per_m": m}
+results.update(mass_source=mass_source, length_mm=drill.length / MM, omega_n_rad_per_s=2 * math.pi * f1)
 for key, value in results.items():
     rec.set(key, value)
 print(
@@ -304,7 +304,7 @@ scan = modal.phase_scan(drill, m)
 fig, (axf, axr) = plotting.figure(
     "B3.3", note=f"P = {drill.pitch / MM:z.0f} mm, m = {m:z.4f} kg/m", ncols=2, figsize=(8.6, 4.0)
 )
-scan.plot(axf, axr, thesis_Hz[1] / thesis_Hz[0], thesis_label)
+scan.plot((axf, axr), thesis_Hz, thesis_label)
 plotting.save(fig)
 print(scan.table())
 _ = rec.set("phase_scan", scan.to_record())
@@ -322,10 +322,10 @@ _ = rec.set("phase_scan", scan.to_record())
 # (chapter 4's default); any other length_mm is the drill's length in both chapters
 L4_mm = 96.0 if run["length_mm"] == 100.0 else drill.length / MM
 d96 = drill.replace(length=L4_mm * MM)
-m96 = d96.mass_per_length(density) if mass_per_length_kg_m == 0.0 else m
+m96 = d96.mass_per_length(density) if mass_per_length_kg_per_m == 0.0 else m
 w96 = modal.first_natural_frequency_rad_s(d96, m96, phase)
-ch4 = {"length_mm": L4_mm, "mass_per_length_kg_m": m96, "phase_deg": phase_deg, "f1_Hz": w96 / (2 * math.pi)}
-rec.set("chapter4", {**ch4, "omega_n_rad_s": w96})
+ch4 = {"length_mm": L4_mm, "mass_per_length_kg_per_m": m96, "phase_deg": phase_deg, "f1_Hz": w96 / (2 * math.pi)}
+rec.set("chapter4", {**ch4, "omega_n_rad_per_s": w96})
 print(
     f"L = {L4_mm:zg} mm, m = {m96:z.5f} kg/m: f1 = {w96 / (2 * math.pi):z.4f} Hz, omega_n = {w96:z.4f} rad/s "
     f"({thesis_label}, section 4.5.4: {thesis.value('4.45'):z.4f} rad/s)"

@@ -32,7 +32,7 @@
 # The hole is the envelope of both lips, per revolution.
 #
 # Run headless with other parameters, e.g.
-# `papermill -k python3 notebooks/ch04_orbit.ipynb out.ipynb -p run_name mine -p force_N 2 -p rpm 5000`
+# `papermill -k python3 notebooks/ch04_orbit.ipynb out.ipynb -p run_name mine -p imbalance_N 2 -p rpm 5000`
 # (outputs go to `build/runs/mine/`), or one orbit in a few seconds with `-p cases single`. At the thesis drill
 # α, k and ω_n are Table 4.1's unless given (or `use_derived`); at any other drill they are derived from it
 # (section 4.5, with K_t measured or from the chapter-5 fit). Thesis comparisons and the claim verdicts apply
@@ -40,13 +40,13 @@
 
 # %% tags=["parameters"]
 run_name = ""  # your run's name: outputs go to build/runs/<run_name>/ (empty: the thesis run, or automatic)
-cases = "figures"  # "figures": the thesis's 102 figure cases; "single": one orbit at rpm, force_N, lam (fast)
+cases = "figures"  # "figures": the thesis's 102 figure cases; "single": one orbit at rpm, imbalance_N, lam (fast)
 show_inline = True  # show every figure in the notebook too (False: only write the figures, a little faster)
 # Simulation parameters in the units of Table 4.1
 xi = 0.07  # damping ratio
 alpha = None  # stiffness ratio K_w/K_d; None: Table 4.1's 200 (rounds 207.06) at the thesis drill, else derived
-k_N_mm = None  # equivalent stiffness k [N/mm]; None: Table 4.1's 129.9 at the thesis drill, else derived
-omega_n_rad_s = (
+k_N_per_mm = None  # equivalent stiffness k [N/mm]; None: Table 4.1's 129.9 at the thesis drill, else derived
+omega_n_rad_per_s = (
     None  # time scale omega_n [rad/s]; None: Table 4.1's 2000 (rounds 2092.3) at the thesis drill, else derived
 )
 delta_mm = 0.04  # radial clearance
@@ -55,7 +55,7 @@ phi_rad = 0.0  # phase of the rotating force
 use_derived = False  # True: alpha, k, omega_n derived from chapters 2, 3, 5 even at the thesis drill
 # The sweeps of section 4.6 (their base values), and the single case
 rpm = 100.0  # speed of the force, lambda and combined sweeps (4.6.1-4.6.3) and of the single case
-force_N = 1.0  # imbalance force of the speed sweep (4.6.6) and of the single case
+imbalance_N = 1.0  # imbalance force of the speed sweep (4.6.6) and of the single case
 lam = 1.0  # lambda of the force and speed sweeps and of the single case
 tau_end = 2400.0  # one span for every sweep, in tau (omega_n t)
 tol = 1e-11  # local error tolerance of the contact steps (free flight is exact)
@@ -71,7 +71,7 @@ web_mm = 2.0
 E_GPa = 210.0
 Izz_m4 = None  # None: 8.0e-12 (thesis) at 13 x 2 mm, else the D x b strip's
 Iyy_m4 = None  # None: 357e-12 (thesis) at 13 x 2 mm, else the strip's
-density_kg_m3 = 7850.0
+density_kg_per_m3 = 7850.0
 kt_Nm_per_rad = None  # torsional stiffness K_t; None: measured (chapter 5: 5.6992 N m/deg at 13 mm), else the D^n fit
 
 # %%
@@ -107,7 +107,7 @@ if not thesis_drill:
     print(
         f"lip radius R = D/2 = {R_lip / MM:zg} mm; inertias: {section_inertias(diameter_mm, web_mm, Izz_m4, Iyy_m4)[2]}"
     )
-ch4.warn_outside_table(rpm, force_N, lam)
+ch4.warn_outside_table(rpm, imbalance_N, lam)
 
 # %% [markdown]
 # ## Section 4.5 — the simulation parameters, derived
@@ -119,14 +119,14 @@ ch4.warn_outside_table(rpm, force_N, lam)
 
 # %%
 kts = torsion.drill_torsional_stiffness(diameter_mm, kt_Nm_per_rad)
-given = {"alpha": alpha, "k_N_mm": k_N_mm, "omega_n_rad_s": omega_n_rad_s}
+given = {"alpha": alpha, "k_N_per_mm": k_N_per_mm, "omega_n_rad_per_s": omega_n_rad_per_s}
 try:
-    der = orbit.derived_parameters(drill, density=density_kg_m3, kt=kts.kt)
+    der = orbit.derived_parameters(drill, kt=kts.kt)  # the drill's material gives the mass per length
 except ValueError as e:
     if any(v is None for v in given.values()):
         raise
     der = None
-    print(f"not derived ({e}); alpha, k_N_mm and omega_n_rad_s are given")
+    print(f"not derived ({e}); alpha, k_N_per_mm and omega_n_rad_per_s are given")
 if der is not None:
     rec.set("derived", der.to_record())
     print(ch4.derived_table(der, thesis_drill, kts.note))
@@ -137,14 +137,14 @@ sim, source, said, src_word = ch4.simulation_values(given, der, use_derived or n
 print(said)
 base = OrbitParams.from_thesis_units(
     rpm=rpm,
-    force_N=force_N,
+    imbalance_N=imbalance_N,
     lam=lam,
     delta_mm=delta_mm,
     mu=mu,
     xi=xi,
     alpha=sim["alpha"],
-    k_N_mm=sim["k_N_mm"],
-    omega_n=sim["omega_n_rad_s"],
+    k_N_per_mm=sim["k_N_per_mm"],
+    omega_n_rad_per_s=sim["omega_n_rad_per_s"],
     phi=phi_rad,
 )
 print(
@@ -199,7 +199,7 @@ print(
 # `tests/test_notebooks_ch04.py` and, at 100× tighter tolerance, `tests/test_orbit.py`).
 
 # %%
-cs = ch4.thesis_cases(base, rpm, force_N, lam)  # the sweeps of section 4.6 (and the 9000 rpm whirl)
+cs = ch4.thesis_cases(base, rpm, imbalance_N, lam)  # the sweeps of section 4.6 (and the 9000 rpm whirl)
 runner = ch4.CaseRunner(tau_end, tol, check_convergence, R_lip, lip_angle)  # each orbit once
 all_params = cs.all() if figures_mode else [base]  # cases = "single": the one orbit below
 print(runner.run_all(all_params))
@@ -240,7 +240,7 @@ opts = ch4f.FigureOptions(radius=R_lip, lip_angle=lip_angle, true_scale=true_sca
 
 # %% [markdown]
 # ## One orbit (`cases = "single"`)
-# The orbit at the parameters cell's `rpm`, `force_N`, `lam` (and every other parameter above): its trajectory,
+# The orbit at the parameters cell's `rpm`, `imbalance_N`, `lam` (and every other parameter above): its trajectory,
 # the lip locus, the hole profile of its last revolution and the hole metrics, in a few seconds. The plots are
 # shown here, not written as thesis figures; the numbers go to the record under `single`. (Nothing happens here
 # when `cases = "figures"`, the thesis's sweeps below.)
@@ -334,7 +334,7 @@ if figures_mode:  # cases = "single": the one orbit above instead
     ch4f.trajectory_figure("B4.1", res_w, opts)
     r_stop = abs(res_w.evaluate([res_w.tau_stop])[0][0])
     print(f"{cs.whirl.label()}: bounded = {res_w.bounded}, stopped at tau = {res_w.tau_stop:z.2f} (r = {r_stop:z.1f})")
-    scan = ch4.bounded_scan(base.replace(force=force_N, lam=lam), np.arange(1000.0, 25001.0, 1000.0))
+    scan = ch4.bounded_scan(base.replace(force=imbalance_N, lam=lam), np.arange(1000.0, 25001.0, 1000.0))
     print("bounded over tau = 0..600 by speed (F, lambda of the speed sweep):")
     print("  unbounded at " + (", ".join(f"{N:z.0f}" for N, b in scan if not b) or "none") + " rpm")
     rec.set("bounded_scan_rpm", scan)

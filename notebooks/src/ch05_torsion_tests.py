@@ -63,9 +63,9 @@ rec = report.Record(run.stem, run=run)
 # your drill's K_t (given, measured at a tested diameter, or the chapter-5 fit at its D); at the thesis's
 # parameters the measured 13 mm, cutting direction (eq 5.4)
 own = torsion.drill_torsional_stiffness(diameter_mm, kt_Nm_per_rad)
-own_drill = any(name in runs.DRILL_PARAMETERS for name, _, _ in run.differs)  # the drill is not the thesis's
+own_drill = run.own_drill  # a drill parameter differs from the thesis's
 print(drill.describe())
-print(f"G = E / 2(1 + nu) = {torsion.shear_modulus(drill.E, nu) / GPA:z.2f} GPa (nu = {nu:z.2f})")
+print(f"G = E / 2(1 + nu) = {drill.G / GPA:z.2f} GPa (nu = {drill.material.nu:z.2f})")
 print(f"this run's drill: {own.note}")
 
 
@@ -175,7 +175,7 @@ plotting.save(fig)
 # diameter, or the chapter-5 fit), not the 13 mm measurement.
 
 # %%
-strip = torsion.strip_comparison(drill, own, nu)  # beside this drill's K_t: measured (eq 5.4 here), fitted or given
+strip = torsion.strip_comparison(drill, own)  # beside this drill's K_t: measured (eq 5.4 here), fitted or given
 assert abs(strip.J_roark - strip.J_series) <= 2e-3 * strip.J_series  # two routes to the torsion constant
 print(strip.table())
 rec.set_all(strip)  # strip_stiffness_Nm_rad, equivalent_strip_thickness_mm, ...

@@ -35,7 +35,7 @@
 # comparisons with the thesis apply only at the thesis's own values. **Your own drill** (`-p diameter_mm 10 -p web_mm 1.5
 # -p pitch_mm 45 -p length_mm 80`): K_t is `kt_Nm_per_rad` if given, else measured at a tested diameter, else the
 # chapter-5 fit K_t = c Dⁿ at its D (printed); J follows its section; the orbits of figs 6.10–6.21 use the
-# chapter-4 parameters derived from it (`orbit.derived_parameters`: K_d of chapter 2, ω_n of chapter 3, K_w of eq 4.6)
+# chapter-4 parameters derived from it (`lumped.lumped_parameters`: K_d of chapter 2, ω_n of chapter 3, K_w of eq 4.6)
 # instead of Table 4.1, and its lip radius D/2.
 
 # %% tags=["parameters"]
@@ -44,13 +44,13 @@ rpm = 100.0  # spindle speed N of figures 6.2-6.14
 revolutions = 3.0  # time span of every time plot, in spindle revolutions (the thesis does not state it)
 stiffness_model = "half-sine"  # the nonlinear model of figs 6.7, 6.9, 6.12-6.21: half-sine or bilinear
 kt_Nm_per_rad = None  # drill torsional stiffness; None: measured at a tested D (13 mm: eq 5.4), else the ch-5 fit c D^n
-Kc_Nm_rad = 100.0  # stiffness added by the work in the cutting direction (eq 6.1, the thesis's choice)
+kc_Nm_per_rad = 100.0  # stiffness added by the work in the cutting direction (eq 6.1, the thesis's choice)
 J_kg_m2 = None  # tip inertia; None: the drill lumped at its tip (inertia_section below)
 inertia_section = "strip"  # section for J: strip (D x b, as chapters 2-4) or cylinder (solid bar, upper bound)
 zeta = 0.07  # torsional damping ratio (Table 4.1's lateral value, reused)
 torque_Nm = None  # mean cutting torque T; None: the specific-cutting-force estimate below
-feed_mm_rev = 0.2  # feed per revolution of the 13 mm drill
-kc1_N_mm2 = 1350.0  # specific cutting force at a 1 mm chip thickness (ISCAR's material group 1, DIN/ISO 513 and VDI 3323: non-alloy steel < 0.25 % C)
+feed_mm_per_rev = 0.2  # feed per revolution of the 13 mm drill
+kc1_N_per_mm2 = 1350.0  # specific cutting force at a 1 mm chip thickness (ISCAR's material group 1, DIN/ISO 513 and VDI 3323: non-alloy steel < 0.25 % C)
 mc = 0.21  # its chip-thickness exponent (same ISCAR table)
 point_angle_deg = 118.0  # drill point angle
 rake_deg = 0.0  # effective rake angle for the (1 - gamma/100) correction
@@ -64,9 +64,9 @@ pitch_mm = 56.0  # flute pitch P (K_d and omega_n of the orbit at another drill)
 E_GPa = 210.0  # Young's modulus (ditto)
 Izz_m4 = None  # weak principal second moment; None: 8.0e-12 (thesis) at 13 x 2 mm, else the D x b strip's
 Iyy_m4 = None  # strong principal second moment; None: 357e-12 (thesis) at 13 x 2 mm, else the strip's
-density_kg_m3 = 7850.0  # steel
-force_N = 0.2  # orbit imbalance force of figs 6.10-6.14
-lam_orbit = 1.0  # orbit force modulation of figs 6.10-6.14
+density_kg_per_m3 = 7850.0  # steel
+imbalance_N = 0.2  # orbit imbalance force of figs 6.10-6.14
+lam = 1.0  # orbit force modulation of figs 6.10-6.14
 coupled_cases = [[200.0, 0.3, 1.5], [200.0, 0.2, 2.0], [200.0, 0.2, 3.0]]  # [rpm, F_N, lambda]: 6.15-17, 6.18-20, 6.21
 n_out = 4001  # output samples per time plot
 
@@ -80,45 +80,44 @@ import math
 
 import numpy as np
 
-from drillcore import torsion
+from drillcore import coupling, torsion
 from drillcore.params import MM, rpm_to_rad_s, section_inertias
 from drillcore.repro import plotting, report, thesis
 
 plotting.use_style()
 
 drill = run.drill()
-own_drill = any(name in runs.DRILL_PARAMETERS for name, _, _ in run.differs)  # the drill is not the thesis's
+own_drill = run.own_drill  # a drill parameter differs from the thesis's
 omega = float(rpm_to_rad_s(rpm))
 revs = float(revolutions)
 t_end = revs * 2 * math.pi / omega
 cutting = torsion.CuttingConditions(  # the inputs of the two torque formulas, SI
-    feed=feed_mm_rev * MM,
-    kc1=kc1_N_mm2 * 1e6,
+    feed=feed_mm_per_rev * MM,
+    kc1=kc1_N_per_mm2 * 1e6,
     mc=mc,
     point_angle=math.radians(point_angle_deg),
     rake=math.radians(rake_deg),
     catalogue_K=catalogue_K,
 )
-setup = torsion.DrillTorsion(  # J, C_d and T derived in the open where not given
+setup = coupling.DrillTorsion(  # J, C_d and T derived in the open where not given
     drill,
     torsion.drill_torsional_stiffness(diameter_mm, kt_Nm_per_rad),  # given, measured at a tested D, or the fit
-    kc=float(Kc_Nm_rad),
+    kc=float(kc_Nm_per_rad),
     J_given=J_kg_m2,
     inertia_section=inertia_section,
-    density=density_kg_m3,
     zeta=zeta,
     torque_given=torque_Nm,
     cutting=cutting,
     omega=omega,
 )
-lam = {"A": float(lam_A), "B": float(lam_B)}
-params = setup.params(lam["A"], stiffness_model)  # eq 6.6: torque type A, the nonlinear stiffness
+torque_lam = {"A": float(lam_A), "B": float(lam_B)}
+params = setup.params(torque_lam["A"], stiffness_model)  # eq 6.6: torque type A, the nonlinear stiffness
 kt, kc, T, R = params.kt, params.kc, params.mean_torque, drill.diameter / 2
 # the chapter-4 orbit of figs 6.10-6.21: Table 4.1 at the thesis drill, else derived from this drill and its K_t
-orbit_choice = torsion.chapter4_orbit(drill, kt, density_kg_m3, derived=own_drill)
+orbit_choice = coupling.chapter4_orbit(drill, kt, derived=own_drill)
 
 # %%
-print(setup.table(lam, orbit_choice))  # every parameter, its value, and where it comes from
+print(setup.table(torque_lam, orbit_choice))  # every parameter, its value, and where it comes from
 rec = report.Record(run.stem, run=run)
 rec.set("derived", setup.to_record(t_end))
 if own_drill:
@@ -173,8 +172,8 @@ print(
 
 # %%
 for number, typ in (("6.4", "A"), ("6.5", "B")):
-    fig, ax = plotting.figure(number, note=f"T = {T:z.2f} N m, λ = {lam[typ]:z.2f}, N = {rpm:zg} rpm")
-    torsion.plot_torque(ax, params.replace(lam=lam[typ]), tt, typ, T * (1 + max(lam.values())) * 1.1)
+    fig, ax = plotting.figure(number, note=f"T = {T:z.2f} N m, λ = {torque_lam[typ]:z.2f}, N = {rpm:zg} rpm")
+    torsion.plot_torque(ax, params.replace(lam=torque_lam[typ]), tt, typ, T * (1 + max(torque_lam.values())) * 1.1)
     plotting.save(fig)
 
 # %% [markdown]
@@ -184,9 +183,11 @@ for number, typ in (("6.4", "A"), ("6.5", "B")):
 # thin for comparison.
 
 # %%
-study = torsion.response_study(params, lam, stiffness_model, t_end, n_out)  # eq 6.6, extremes through the ringing
+study = torsion.response_study(
+    params, torque_lam, stiffness_model, t_end, n_out
+)  # eq 6.6, extremes through the ringing
 for number, typ, model in zip(("6.6", "6.7", "6.8", "6.9"), "AABB", ("linear", stiffness_model) * 2):
-    note = f"torque type {typ} (λ = {lam[typ]:z.2f}), {model} stiffness, N = {rpm:zg} rpm"
+    note = f"torque type {typ} (λ = {torque_lam[typ]:z.2f}), {model} stiffness, N = {rpm:zg} rpm"
     fig, ax = plotting.figure(number, note=note)
     study.plot_response(ax, typ, model)
     plotting.save(fig)
@@ -220,9 +221,9 @@ rec.set_all(study)  # section_6_4, phase_lag_rad, phase_lag_s
 # %%
 ring = torsion.ringing_study(params, t_end, study.decay, n_out)
 fig, (a1, a2) = plotting.figure("B6.1", note=ring.note(), ncols=2, figsize=(8.4, 4.0))
-ring.plot(a1, a2)
+ring.plot((a1, a2))
 plotting.save(fig)
-print(ring.summary())
+print(ring.table())
 
 # %% [markdown]
 # ## The coupled model (section 6.5): the orbit of chapter 4 and θ_c = S/R
@@ -233,18 +234,18 @@ print(ring.summary())
 # Since the coupling is one-way, the orbits are those of chapter 4.
 
 # %%
-cases = {"6.14": (rpm, force_N, lam_orbit)}
+cases = {"6.14": (rpm, imbalance_N, lam)}
 for number, case in zip(("6.17", "6.20", "6.21"), coupled_cases):
     cases[number] = tuple(float(v) for v in case)
 coupled = {}
 for number, (n_rpm, F, lo) in cases.items():
     p = orbit_choice.params.replace(rpm=n_rpm, force=F, lam=lo)
-    coupled[number] = torsion.simulate_coupled(params, p, revs * 60.0 / n_rpm, radius=R, n_out=n_out, warn=False)
+    coupled[number] = coupling.simulate_coupled(params, p, revs * 60.0 / n_rpm, radius=R, n_out=n_out, warn=False)
     if not coupled[number].bounded:
         print(
             f"fig {number}: the orbit at N = {n_rpm:zg} rpm, F = {F:zg} N, λ = {lo:zg} is unbounded (friction-driven "
             f"whirl, chapter 4): no coupled torsional response; its lip-locus and θ figures are skipped "
-            f"(change coupled_cases / force_N, lam_orbit)"
+            f"(change coupled_cases / imbalance_N, lam)"
         )
 
 
@@ -253,8 +254,8 @@ def coupled_figure(number, cr, kind):
     if kind != "trajectory" and not cr.bounded:
         print(f"figure {number} skipped: unbounded orbit")
         return
-    fig, ax = plotting.figure(number, note=cr.figure_note(kind), **torsion.COUPLED_LAYOUT[kind])
-    cr.plot(kind, ax)
+    fig, ax = plotting.figure(number, note=cr.figure_note(kind), **coupling.COUPLED_LAYOUT[kind])
+    cr.plot(ax, kind)
     plotting.save(fig)
 
 
@@ -294,7 +295,7 @@ coupled_figure("6.21", coupled["6.21"], "overlap")
 # *by construction* (θ_c ≥ 0 enters with the sign of the mean torque's twist) — to within the inertial term
 # Δθ + θ_c ≈ (J θ̈_c + C_d θ̇_c)/K_s. That term is largest where the orbit passes near the hole centre (the modulated
 # force vanishes for λ ≥ 1): there θ_c is smallest and most sharply curved, and it can exceed θ_c, so Δθ briefly
-# turns *positive*. Sampled plots cannot show this; `torsion.coupling_difference` integrates Δθ directly (exact
+# turns *positive*. Sampled plots cannot show this; `coupling.coupling_difference` integrates Δθ directly (exact
 # θ_c from the orbit) at the integrator's step and at 1 µs around every centre passage. We measure after the first
 # lateral transient (t > 20 ms): the bound on |Δθ + θ_c|, the largest Δθ and where, and the mean shift relative to
 # the mean twist.
@@ -302,7 +303,7 @@ coupled_figure("6.21", coupled["6.21"], "overlap")
 
 # %%
 summaries = {number: cr.summary(t_from=0.02) for number, cr in coupled.items()}
-print(torsion.coupling_table(summaries))
+print(coupling.coupling_table(summaries))
 rec.set("coupling", {number: s.to_record() for number, s in summaries.items()})
 
 # %% [markdown]
@@ -312,7 +313,7 @@ rec.set("coupling", {number: s.to_record() for number, s in summaries.items()})
 # static twist under the mean torque lags the rotation; the induced twist θ_c = S/R points with ω and reduces it.
 
 # %%
-sketch = torsion.coupling_sketch(coupled["6.14"])  # the largest S of the 100 rpm case
+sketch = coupling.coupling_sketch(coupled["6.14"])  # the largest S of the 100 rpm case
 fig, ax = plotting.figure("6.22", note=sketch.note(), figsize=(6.4, 6.0))
 sketch.plot(ax)
 plotting.save(fig)

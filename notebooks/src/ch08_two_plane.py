@@ -47,17 +47,17 @@ web_mm = 2.0  # web thickness b (strip thickness)
 E_GPa = 210.0  # Young's modulus
 Izz_m4 = None  # weak principal second moment; None: 8.0e-12 (thesis) at 13 x 2 mm, else the D x b strip's
 Iyy_m4 = None  # strong principal second moment; None: 357e-12 (thesis) at 13 x 2 mm, else the strip's
-density_kg_m3 = 7850.0  # strip density for the mass per length (the thesis does not state its mass)
+density_kg_per_m3 = 7850.0  # strip density for the mass per length (the thesis does not state its mass)
 kt_Nm_per_rad = None  # torsional stiffness K_t; None: measured (chapter 5) at a tested diameter, else the ch-5 fit
-force_N = 1.0  # tip load for the stiffness (eq 4.43 uses 1 N)
+load_N = 1.0  # tip load for the stiffness (eq 4.43 uses 1 N)
 phase_deg = 0.0  # root phase for K_d and the single-plane omega_n (eq 4.43 uses fig 2.6: Phi 0)
 n_modes = 4  # two-plane modes shown
 model = "two-plane"  # whose K_d, omega_n feed the chapter-4 rerun: "two-plane" or "single-plane"
 # the chapter-4 orbit case (Table 4.1)
-orbit_rpm = 100.0  # spindle speed N
-orbit_force_N = 0.2  # imbalance force, F_imbx and F_imby (the case of fig 4.6)
-orbit_lambda = 1.0  # amplitude modulation factor
-orbit_revs = 6.0  # revolutions simulated
+rpm = 100.0  # spindle speed N
+imbalance_N = 0.2  # imbalance force, F_imbx and F_imby (the case of fig 4.6)
+lam = 1.0  # amplitude modulation factor
+revolutions = 6.0  # revolutions simulated
 
 # %%
 from drillcore.repro import runs
@@ -67,7 +67,7 @@ run = runs.start("ch08_two_plane", globals())  # checks every parameter above; p
 # %%
 import numpy as np
 
-from drillcore import orbit, torsion
+from drillcore import lumped, orbit, torsion
 from drillcore import twisted as tw
 from drillcore.params import MM, section_inertias
 from drillcore.repro import plotting, report, thesis
@@ -76,9 +76,9 @@ plotting.use_style()
 np.set_printoptions(precision=5)
 
 drill = run.drill()
-F, phase = float(force_N), np.radians(phase_deg)
+F, phase = float(load_N), np.radians(phase_deg)
 n_modes = run["n_modes"]  # as checked (an integer)
-m_strip = drill.mass_per_length(density_kg_m3)
+m_strip = drill.mass_per_length()
 kt_drill = torsion.drill_torsional_stiffness(diameter_mm, kt_Nm_per_rad)  # measured, the chapter-5 fit, or given
 rec = report.Record(run.stem, run=run)
 thesis_label = "thesis" if run.compare else "thesis drill"  # thesis numbers beside another drill are the thesis drill's
@@ -118,7 +118,7 @@ rec.set_all(check)
 # chapter 4's parameters of both models (section 4.5), printed below; here so that a drill whose K_w = K_t/r^2 - K_d
 # is not positive (no lumped model) stops before the figures, with the inputs to change
 r_lip = drill.diameter / 2.0  # the lips reach the drill's radius D/2
-pair = tw.model_pair(drill, kt_drill.kt, check.f_chapter3[0], check.f_ritz[0], r_lip, phase)
+pair = lumped.model_pair(drill, kt_drill.kt, phase, f1_single_Hz=check.f_chapter3[0], f1_two_Hz=check.f_ritz[0])
 
 # %% [markdown]
 # The thesis's own numbers come out of the single-plane switch (the thesis drill at Φ = 0…135°, figs 2.6–2.9);
@@ -263,7 +263,7 @@ fig, (ax, ax2) = plotting.figure("B8.7", note=note, ncols=2, figsize=(9.0, 4.4))
 err.plot_map(ax)
 err.plot_anisotropy(ax2)
 plotting.save(fig)
-print(err.summary(check.tip_error, check.f1_error))
+print(err.table(check.tip_error, check.f1_error))
 rec.set_all(err)
 
 # %% [markdown]
@@ -280,9 +280,9 @@ rec.set_all(err)
 rec.set("chapter4_parameters", pair.to_record())
 rec.set("Kt_Nm_per_rad", kt_drill.kt)
 rec.set("adopted_model", model)
-rec.set("adopted_Kd_N_per_m", pair.model(model).Kd_N_per_m)
-rec.set("adopted_omega_n_rad_s", pair.model(model).omega_n_rad_s)
-Kd_ch4 = pair.single.Kd_N_per_m * MM
+rec.set("adopted_Kd_N_per_m", pair.model(model).Kd)
+rec.set("adopted_omega_n_rad_per_s", pair.model(model).omega_n)
+Kd_ch4 = pair.single.Kd * MM
 rec.check("4.43-single-plane", Kd_ch4, 1e-4, number_id="4.43", label="4.43 K_d, single-plane switch", unit="N/mm")
 refs = [thesis.value(n) for n in ("4.43", "4.45")] + [thesis.value("4.44") * MM]
 refs += [thesis.value("4.46"), thesis.value("4.47"), float("nan")]  # in the table's units; no lumped mass stated
@@ -292,13 +292,15 @@ print(pair.table(refs, thesis_label))
 ranges = tw.phase_ranges(drill, m_strip, check.f_ritz[0])
 print(ranges)
 rec.set_all(ranges)
-print("the thesis's omega_n = 333 Hz (eq 4.45) used a mass it does not state (chapter 3);", end=" ")
-print("Table 4.1 rounds it to 2000 rad/s")
+print(
+    f"the thesis's omega_n = {thesis.value('3.3a'):zg} Hz (eq 4.45) used a mass it does not state (chapter 3);", end=" "
+)
+print(f"Table 4.1 rounds it to {thesis.value('T4.1-wn'):zg} rad/s")
 
 # %% [markdown]
 # ### The orbit case rerun
 #
-# One chapter-4 case (`orbit_rpm`, `orbit_force_N`, `orbit_lambda`; the rest from Table 4.1) with the thesis's
+# One chapter-4 case (`rpm`, `imbalance_N`, `lam`; the rest from Table 4.1) with the thesis's
 # Table 4.1 parameters (α = 200, k = 129.9 N/mm, ω_n = 2000 rad/s) and with α, k, ω_n from the `model` chosen in the
 # parameters cell (the other model's rerun is recorded too). `drillcore.orbit.simulate` integrates eqs 4.40/4.41;
 # the hole metrics are chapter 4's.
@@ -309,12 +311,12 @@ print("Table 4.1 rounds it to 2000 rad/s")
 t41 = orbit.OrbitParams()  # the Table 4.1 set: OrbitParams' defaults
 table41 = dict(alpha=t41.alpha, k=t41.k, omega_n=t41.omega_n)
 sets = [("thesis Table 4.1", "thesis Table 4.1" if run.compare else "thesis drill, Table 4.1", table41)]
-sets += [(name, name, pair.model(name).orbit_fields()) for name in tw.MODEL_NAMES]
-radius = {"thesis Table 4.1": orbit.THESIS_LIP_RADIUS, **{n: r_lip for n in tw.MODEL_NAMES}}
-rerun = dict(rpm=orbit_rpm, force=orbit_force_N, lam=orbit_lambda)
-reruns = tw.orbit_reruns([(n, lab, orbit.OrbitParams(**rerun, **s), radius[n]) for n, lab, s in sets], orbit_revs)
-note = f"N = {orbit_rpm:zg} rpm, F = {orbit_force_N:zg} N, λ = {orbit_lambda:zg}, "
-note += f"{orbit_revs:zg} revolutions; carried model: {model}"
+sets += [(name, name, pair.model(name).orbit_fields()) for name in lumped.MODELS]
+radius = {"thesis Table 4.1": orbit.THESIS_LIP_RADIUS, **{n: r_lip for n in lumped.MODELS}}
+rerun = dict(rpm=rpm, force=imbalance_N, lam=lam)
+reruns = orbit.orbit_reruns([(n, lab, orbit.OrbitParams(**rerun, **s), radius[n]) for n, lab, s in sets], revolutions)
+note = f"N = {rpm:zg} rpm, F = {imbalance_N:zg} N, λ = {lam:zg}, "
+note += f"{revolutions:zg} revolutions; carried model: {model}"
 fig, ax = plotting.figure("B8.8", note=note, figsize=(6.4, 6.6))
 reruns.plot(ax, model)
 plotting.save(fig)

@@ -37,7 +37,7 @@ run = runs.start("ch09_regime_maps", globals())  # checks every parameter above;
 import time
 
 from drillcore import regimes
-from drillcore.repro import plotting, report
+from drillcore.repro import ch04_cases, ch09_claims, plotting, report
 
 plotting.use_style()
 rec = report.Record(run.stem, run=run)
@@ -53,7 +53,7 @@ for name, (grid, base, caption) in regimes.standard_maps(n_rpm, n_other).items()
     maps[name] = regimes.load_map(
         name, grid, base, caption, store, workers=workers or None, boundary_steps=boundary_steps
     )
-    print(maps[name].summary())
+    print(maps[name].line())
 print(f"all maps: {time.perf_counter() - t_all:z.1f} s")
 rec.set("maps", {n: m.to_record() for n, m in maps.items()})
 
@@ -77,7 +77,7 @@ for number, name, note in (
     ("B9.4", "rpm_mu", "F = 1 N, λ = 1"),
 ):
     fig, axs = plotting.figure(number, note=maps[name].note + note, nrows=2, ncols=2, figsize=(10, 8))
-    maps[name].plot_panels(axs.ravel())
+    maps[name].plot_panels(axs.ravel(), marks=ch04_cases.thesis_marks(maps[name].y))
     plotting.save(fig)
 
 # %% [markdown]
@@ -91,14 +91,15 @@ for number, name, note in (
 #
 # On the map's F = 1 N, λ = 1 row, the class at a speed N is the class of the cell whose side of the bisected
 # boundary N lies on ("boundary" when N lies within a boundary's final bisection bracket: the map cannot tell).
-# Each claim is also checked by `classify` at the speeds themselves (single runs): `regimes.check_speed_claims`.
+# Each claim is also checked by `classify` at the speeds themselves (single runs): `repro.ch09_claims.check_speed_claims`.
 
 # %%
 # NBVAL_IGNORE_OUTPUT
 # (the numbers read off the map depend on whether `make maps` ran)
-speed_claims = regimes.check_speed_claims(maps["rpm_force"].dataset)
+speed_claims = ch09_claims.check_speed_claims(maps["rpm_force"].dataset)
 print(speed_claims.table())
 rec.set_all(speed_claims)
+rec.claims(speed_claims.records())
 
 # %% [markdown]
 # ## Figure B9.5 — single-plane against two-plane stiffness
@@ -116,7 +117,7 @@ moved = {}
 for k, name in enumerate(("rpm_force_single", "rpm_force_two")):
     d, label = maps[name].dataset, name.split("_")[-1] + "-plane"
     title = f"{label}: ω_n = {float(d.omega_n):z.0f} rad/s, α = {float(d.alpha):z.0f}"
-    maps[name].plot_panels(axs[k], panels=(("contact", title), ("ron", title)), marks=False)
+    maps[name].plot_panels(axs[k], panels=(("contact", title), ("ron", title)))
     moved[label] = maps[name].force_summary()
 plotting.save(fig)
 for label, m in moved.items():

@@ -22,7 +22,7 @@
 # **Running every other chapter on the fluted section** (issue 14, item 6): `drillcore.fluted.section_drill`
 # (or `drill_from_section`) gives the `Drill`; the notebooks take it through the drill parameters every
 # chapter shares. The cell after the section table prints the exact flags, e.g. for the circular flutes
-# `-p Izz_m4 2.5143e-10 -p Iyy_m4 1.1324e-09 -p density_kg_m3 19570` (the last makes the chapters' mass per
+# `-p Izz_m4 2.5143e-10 -p Iyy_m4 1.1324e-09 -p density_kg_per_m3 19570` (the last makes the chapters' mass per
 # length density × D × b equal to 7850 kg/m³ × the fluted area). Pass them with the same diameter, web and pitch.
 #
 # Run headless with other parameters, e.g. `papermill -k python3 notebooks/ch10_fluted_section.ipynb out.ipynb
@@ -40,14 +40,14 @@ nu = 0.3  # Poisson ratio (G is E / 2(1 + nu))
 flute = "both"  # flute forms computed downstream: "both", "circular" or "straight-lip"
 point_angle_deg = 118.0  # point angle of the straight-lip flute (DIN 338 type N)
 test_length_mm = None  # twisted length of the torsion tests; None: the DIN 338 flute length of each diameter
-density_kg_m3 = 7850.0  # steel (mass per length: density x section area)
+density_kg_per_m3 = 7850.0  # steel (mass per length: density x section area)
 kt_Nm_per_rad = None  # K_t of the chapter-4 chain; None: measured (chapter 5) at a tested diameter, else the fit
 phase_deg = 0.0  # root phase of K_d and the single-plane omega_n (eq 4.43 uses fig 2.6: 0)
 # the chapter-4 orbit case of fig 4.6 (Table 4.1 for the rest)
-orbit_rpm = 100.0  # spindle speed N
-orbit_force_N = 0.2  # imbalance force (F_imbx and F_imby)
-orbit_lambda = 1.0  # amplitude modulation factor
-orbit_revs = 2.0  # revolutions simulated; the hole is the last full one
+rpm = 100.0  # spindle speed N
+imbalance_N = 0.2  # imbalance force (F_imbx and F_imby)
+lam = 1.0  # amplitude modulation factor
+revolutions = 2.0  # revolutions simulated; the hole is the last full one
 
 # %%
 from drillcore.repro import runs
@@ -61,17 +61,15 @@ import numpy as np
 
 from drillcore import fluted, torsion
 from drillcore.params import MM, THESIS_DRILL
-from drillcore.repro import plotting, report, thesis
+from drillcore.repro import ch10_claims, plotting, report, thesis
 
 plotting.use_style()
 rec = report.Record(run.stem, run=run)
 thesis_label = "thesis" if run.compare else "thesis drill"
 rename = {} if run.compare else {"Table 4.1": "thesis drill, T4.1"}  # how the Table 4.1 set is printed
 flutes = fluted.FLUTES if flute == "both" else (flute,)
-spec = fluted.SectionParams.from_thesis_units(
-    diameter_mm, web_mm, length_mm, pitch_mm, E_GPa, nu, point_angle_deg, density_kg_m3
-)
-sections = fluted.compare_sections(spec, flutes)
+drill = run.drill()  # geometry and material; the sections follow
+sections = fluted.compare_sections(drill, flutes)
 print(sections.table())
 rec.set("sections", sections.to_record())
 
@@ -81,9 +79,10 @@ rec.set("sections", sections.to_record())
 # on the length, so they also apply to chapter 3's 100 mm drill). Without them a chapter uses the strip.
 
 # %%
-for s, flags in sections.run_flags().items():
-    print(f"{s:<13s} papermill -k python3 notebooks/<chapter>.ipynb out.ipynb {flags}")
-rec.set("run_flags", sections.run_flags())
+flags = ch10_claims.run_flags(sections)
+for s, f in flags.items():
+    print(f"{s:<13s} papermill -k python3 notebooks/<chapter>.ipynb out.ipynb {f}")
+rec.set("run_flags", flags)
 
 # %% [markdown]
 # ## B10.1 — the sections
@@ -93,7 +92,7 @@ rec.set("run_flags", sections.run_flags())
 # %%
 fig, axs = plotting.figure(
     "B10.1",
-    note=f"D = {diameter_mm:zg} mm, b = {web_mm:zg} mm, psi = {math.degrees(spec.helix_angle):z.1f} deg",
+    note=f"D = {diameter_mm:zg} mm, b = {web_mm:zg} mm, psi = {math.degrees(drill.helix_angle):z.1f} deg",
     ncols=len(sections.names),
     figsize=(3.6 * len(sections.names), 4.5),
 )
@@ -108,7 +107,7 @@ plotting.save(fig)
 # %%
 ratios = sorted({0.08, 0.12, 0.16, 0.2, 0.3, 0.4, round(web_mm / diameter_mm, 6)})
 # a mesh twice as coarse as the default for the sweep: J within about 1e-3 of the converged value, 3x faster
-sweep = fluted.web_sweep(diameter_mm * MM, ratios, flutes, spec.point_angle, spec.helix_angle, mesh_size=0.08)
+sweep = fluted.web_sweep(diameter_mm * MM, ratios, flutes, drill.point_angle, drill.helix_angle, mesh_size=0.08)
 fig, axs = plotting.figure("B10.2", note=f"D = {diameter_mm:zg} mm", ncols=4, figsize=(13.0, 3.6))
 sweep.plot_properties(axs, web_mm / diameter_mm)
 plotting.save(fig)
@@ -123,7 +122,7 @@ rec.set("web_sweep", sweep.to_record())
 # the small-twist formula E β²(I₄ − I_p²/A) (upper) and its helical-fibre weighting (lower); "none" is G J / L.
 
 # %%
-kt = fluted.compare_torsion_tests(spec, flutes, test_length_mm)
+kt = fluted.compare_torsion_tests(drill, flutes, test_length_mm)
 print(kt.table())
 rec.set_all(kt)  # kt_table, kt_exponents, kt_strip_13mm
 
@@ -135,7 +134,7 @@ rec.set_all(kt)  # kt_table, kt_exponents, kt_strip_13mm
 # %%
 fig, axs = plotting.figure(
     "B10.3",
-    note=f"web/D = {web_mm / diameter_mm:z.4f}, psi = {math.degrees(spec.helix_angle):z.1f} deg",
+    note=f"web/D = {web_mm / diameter_mm:z.4f}, psi = {math.degrees(drill.helix_angle):z.1f} deg",
     ncols=2,
     figsize=(11.0, 4.2),
 )
@@ -154,12 +153,12 @@ plotting.save(fig)
 kts = torsion.drill_torsional_stiffness(diameter_mm, kt_Nm_per_rad)
 print(kts.note)
 delta = thesis.value("T4.1-delta") * MM
-c4 = fluted.chapter4_table(sections, kts.kt, math.radians(phase_deg), orbit_force_N, delta)
+c4 = fluted.chapter4_table(sections, kts.kt, math.radians(phase_deg), imbalance_N, delta)
 sp = c4.get("strip", "single-plane")
-rec.check("4.43", sp.Kd_N_per_m / 1e3, 1e-4, label="4.43  strip K_d [N/mm] (single-plane)")
-rec.check("4.44", sp.Kw_N_per_m, 1e-4, label="4.44  strip K_w [N/m]")
-rec.check("4.46", sp.alpha, 1e-4, label="4.46  strip alpha")
-rec.check("4.47", sp.k_N_per_m / 1e3, 1e-4, label="4.47  strip k [N/mm]")
+rec.check("4.43", sp.lumped.Kd / 1e3, 1e-4, label="4.43  strip K_d [N/mm] (single-plane)")
+rec.check("4.44", sp.lumped.Kw, 1e-4, label="4.44  strip K_w [N/m]")
+rec.check("4.46", sp.lumped.alpha, 1e-4, label="4.46  strip alpha")
+rec.check("4.47", sp.lumped.k / 1e3, 1e-4, label="4.47  strip k [N/mm]")
 print(c4.table(thesis_label, {nid: thesis.value(nid) for nid in ("4.43", "4.44", "4.45", "4.46", "4.47")}))
 print(
     f"Table 4.1 (thesis): alpha {thesis.value('T4.1-alpha'):zg}, k {thesis.value('T4.1-k'):zg} N/mm, omega_n "
@@ -178,7 +177,7 @@ plotting.save(fig)
 
 # %% [markdown]
 # ## B10.5 — the orbit of fig 4.6 and its hole, on the real section
-# `drillcore.orbit.simulate` (eqs 4.40/4.41; ξ, δ, μ of Table 4.1) at `orbit_rpm`, `orbit_force_N`, `orbit_lambda`
+# `drillcore.orbit.simulate` (eqs 4.40/4.41; ξ, δ, μ of Table 4.1) at `rpm`, `imbalance_N`, `lam`
 # with α, k, ω_n of each section and model, beside the thesis's Table 4.1 set; the hole is the last full
 # revolution cut by lips of radius D/2 across the force (section 4.2). The largest force of the thesis's force
 # sweep (3 N, figs 4.26–4.29) is tabulated too: does the drill still reach the wall?
@@ -193,14 +192,14 @@ table41 = fluted.OrbitSet(
 )
 sets = (table41, *c4.orbit_sets())
 F_max = thesis.value("T4.1-F", 1)
-holes = fluted.orbit_holes(sets, orbit_rpm, (orbit_force_N, F_max), orbit_lambda, orbit_revs)
+holes = fluted.orbit_holes(sets, rpm, (imbalance_N, F_max), lam, revolutions)
 print(holes.table(rename))
 rec.set("orbit_holes", holes.to_record())
 
 # %%
 fig, axs = plotting.figure(
     "B10.5",
-    note=f"N = {orbit_rpm:zg} rpm, F = {orbit_force_N:zg} N, lambda = {orbit_lambda:zg}",
+    note=f"N = {rpm:zg} rpm, F = {imbalance_N:zg} N, lambda = {lam:zg}",
     ncols=2,
     figsize=(11.5, 5.0),
 )
@@ -237,14 +236,13 @@ plotting.save(fig)
 # model above), the speed claims read off the regime boundaries just computed.
 
 # %%
-claims = fluted.surviving_claims(holes, regime_sets, c4, kt)
-print(claims.summary())
+claims = ch10_claims.surviving_claims(holes, regime_sets, c4, kt)
+print(claims.table())
 if run.compare:
-    print(claims.table())
-    rec.set("claims", claims.to_record())
+    rec.set_all(claims)  # claim_counts, lobe_amplitude_ratio
 else:
-    print("claim verdicts: evaluated only at the thesis's parameters (" + run.differs_text() + ")")
-rec.set("lobe_amplitude_ratio", list(claims.lobe_amplitude_ratio))
+    rec.set("lobe_amplitude_ratio", list(claims.lobe_amplitude_ratio))
+rec.claims(claims.records())  # a claim survives when it holds in every real-section case
 
 # %% [markdown]
 # ### What changes (the thesis drill; `discrepancies/ch10.md`)

@@ -23,10 +23,10 @@ E_GPa = 210.0  # Young's modulus
 Izz_m4 = None  # None: 8.0e-12 (thesis) at 13 x 2 mm, else the D x b strip's
 Iyy_m4 = None  # None: 357e-12 (thesis) at 13 x 2 mm, else the D x b strip's
 phase_deg = 0.0  # root phase Phi
-force_N = 1.0  # tip load
+load_N = 1.0  # tip load
 # The orbit (chapter 4 view), Table 4.1 otherwise
 rpm = 100.0  # spindle speed
-orbit_force_N = 1.0  # imbalance force
+imbalance_N = 1.0  # imbalance force
 lam = 1.0  # force modulation lambda
 delta_mm = 0.04  # radial clearance
 
@@ -47,7 +47,7 @@ from drillcore.repro import report
 drill = Drill.from_thesis_units(
     **{k: p[k] for k in ("length_mm", "pitch_mm", "diameter_mm", "web_mm", "E_GPa", "Izz_m4", "Iyy_m4")}
 )
-orbit_params = OrbitParams.from_thesis_units(rpm=rpm, force_N=orbit_force_N, lam=lam, delta_mm=delta_mm)
+orbit_params = OrbitParams.from_thesis_units(rpm=rpm, imbalance_N=imbalance_N, lam=lam, delta_mm=delta_mm)
 print(drill.describe())
 print(orbit_params.label())
 
@@ -55,14 +55,14 @@ print(orbit_params.label())
 # ## The drill: tip deflection and deflection curve
 
 # %%
-view = explore.drill_view(drill, math.radians(phase_deg), force_N)
+view = explore.drill_view(drill, math.radians(phase_deg), load_N)
 print(f"tip deflection {report.fmt(view.tip, 6)} m (negative: downward, as chapter 2 plots it)")
 fig, ax = plt.subplots(figsize=(6.4, 3.6))
 explore.draw_drill(view, ax)
 fig.tight_layout()
 
 # %% tags=["nbval-ignore-output"]
-explore.drill_explorer(drill, phase_deg, force_N)
+explore.drill_explorer(drill, phase_deg, load_N)
 
 # %% [markdown]
 # ## The orbit in its hole: trajectory, hole profile, metrics

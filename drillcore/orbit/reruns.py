@@ -1,7 +1,7 @@
 """One chapter-4 orbit case rerun with each model's alpha, k and omega_n (section 4.5, eqs 4.40/4.41).
 
 :func:`orbit_reruns` integrates the case with :func:`drillcore.orbit.simulate` for each parameter set
-(Table 4.1's, and the lumped parameters of :mod:`.lumped` of either model) and measures the hole the lips
+(Table 4.1's, and the lumped parameters of either bending model, :mod:`drillcore.lumped`) and measures the hole the lips
 leave in the last full revolution (chapter 4's hole metrics). :class:`OrbitReruns` draws the orbits
 (figure B8.8), prints the table and gives the rows of the table of differences.
 """
@@ -13,7 +13,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..numerics.axes import axes_or_new
 from ..params import MM
+from .hole import hole_profile, revolutions
+from .integrate import simulate
+from .metrics import hole_metrics
+from .params import UnboundedOrbitWarning
 
 __all__ = ["OrbitMetrics", "OrbitCase", "OrbitReruns", "orbit_reruns", "ORBIT_STYLES"]
 
@@ -91,8 +96,9 @@ class OrbitReruns:
     def case(self, name: str) -> OrbitCase:
         return next(c for c in self.cases if c.name == name)
 
-    def plot(self, ax, model: str) -> None:
+    def plot(self, ax=None, model: str | None = None) -> None:
         """Orbits in um (``model``'s drawn thicker) and the clearance circle of the first set."""
+        ax = axes_or_new(ax)
         for c in self.cases:
             col, ls = ORBIT_STYLES[c.name]
             p, res = c.params, c.result
@@ -134,15 +140,13 @@ class OrbitReruns:
 def orbit_reruns(sets, revs: float) -> OrbitReruns:
     """Simulate ``revs`` revolutions for each (name, label, OrbitParams, lip radius [m]) in ``sets`` and measure
     the hole of the last full revolution; an unbounded orbit is reported in its metrics, not warned about."""
-    from .. import orbit
-
     cases = []
     for name, label, p, radius in sets:
         with warnings.catch_warnings():
-            warnings.simplefilter("ignore", orbit.UnboundedOrbitWarning)  # reported in the metrics, not hidden
-            res = orbit.simulate(p, revs * p.tau_per_rev)
-        last = orbit.revolutions(res)[-1]  # the last full revolution: the hole left behind
-        hm = orbit.hole_metrics(orbit.hole_profile(res, *last, radius=radius))
+            warnings.simplefilter("ignore", UnboundedOrbitWarning)  # reported in the metrics, not hidden
+            res = simulate(p, revs * p.tau_per_rev)
+        last = revolutions(res)[-1]  # the last full revolution: the hole left behind
+        hm = hole_metrics(hole_profile(res, *last, radius=radius))
         metrics = OrbitMetrics(
             max_r=float(res.r.max()),
             contact_fraction=res.contact_fraction(),

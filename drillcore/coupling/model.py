@@ -17,11 +17,13 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.interpolate import CubicSpline
 
+from .. import orbit
+from ..numerics.axes import axes_or_new, axes_row_or_new
 from ..numerics.magnus import ForcedOscillator
 from ..params import THESIS_DRILL, require_nonnegative, require_positive, rpm_to_rad_s
-from .integrators import dense_windows, merge_windows, stiffness_fun, switch_times
-from .parameters import Solver, TorsionParams
-from .vibration import TorsionResult, simulate
+from ..torsion.integrators import dense_windows, merge_windows, stiffness_fun, switch_times
+from ..torsion.parameters import Solver, TorsionParams
+from ..torsion.vibration import TorsionResult, simulate
 
 __all__ = [
     "coupling_twist",
@@ -115,7 +117,7 @@ class CoupledInputs:
             "radius_m": self.radius,
             "rpm": p.rpm,
             "force_N": p.force,
-            "lam_orbit": p.lam,
+            "lam": p.lam,
         }
 
 
@@ -152,7 +154,6 @@ class CoupledResult:
         return f"N = {p.rpm:zg} rpm, F = {p.force:zg} N, λ = {p.lam:zg}"
 
     def _locus(self):
-        from .. import orbit
 
         p, R = self.inputs.orbit_params, self.inputs.radius
         tau_cut = TAU_TRANSIENT_DECAYS / p.xi
@@ -178,8 +179,9 @@ class CoupledResult:
             return f"{self.case()}; {torque}, {model} stiffness"
         raise ValueError(f"kind must be one of {tuple(COUPLED_LAYOUT)}, got {kind!r}")
 
-    def plot(self, kind: str, ax) -> None:
-        """Draw one figure kind of :data:`COUPLED_LAYOUT` on ``ax`` (a pair of axes for "overlap")."""
+    def plot(self, ax=None, kind: str = "trajectory") -> None:
+        """Draw one figure kind of :data:`COUPLED_LAYOUT` on ``ax`` (a pair of axes for "overlap"; None: a new
+        figure's)."""
         if kind != "trajectory" and not self.bounded:
             raise ValueError(f"the orbit is unbounded: no {kind} figure (check CoupledResult.bounded)")
         if kind == "trajectory":
@@ -190,27 +192,29 @@ class CoupledResult:
             r = self.coupled if kind == "coupled" else self.uncoupled
             r.plot_theta(ax, color="tab:red" if kind == "coupled" else "tab:blue", label=f"θ(t), {kind}")
         elif kind == "overlap":
-            self.plot_overlap(*ax)
+            self.plot_overlap(ax)
         else:
             raise ValueError(f"kind must be one of {tuple(COUPLED_LAYOUT)}, got {kind!r}")
 
-    def plot_trajectory(self, ax) -> None:
+    def plot_trajectory(self, ax=None) -> None:
         """Figures 6.10, 6.15, 6.18: the centre orbit (x, y) = (X, Y)/delta with the wall, drawn as chapter 4
         draws its orbits (:meth:`drillcore.orbit.OrbitResult.plot_trajectory`)."""
+        ax = axes_or_new(ax)
         self.orbit.plot_trajectory(ax)
 
-    def plot_lip_locus(self, ax) -> float:
+    def plot_lip_locus(self, ax=None) -> float:
         """Figures 6.11, 6.16, 6.19: both lips' radial deviation from R = D/2 after the start-up transient
         (14 decay times 1/xi), drawn as chapter 4 draws its loci
         (:meth:`drillcore.orbit.OrbitResult.plot_lip_locus`); returns the magnification."""
-        from .. import orbit
+        ax = axes_or_new(ax)
 
         tau_cut = TAU_TRANSIENT_DECAYS / self.inputs.orbit_params.xi
         return self.orbit.plot_lip_locus(ax, radius=self.inputs.radius, lip_angle=orbit.LIP_ANGLE, t0=tau_cut)
 
-    def plot_overlap(self, a1, a2) -> None:
-        """Figures 6.14, 6.17, 6.20, 6.21: theta with and without the coupling (top), their difference against
-        -theta_c (bottom) [mrad]."""
+    def plot_overlap(self, axs=None) -> None:
+        """Figures 6.14, 6.17, 6.20, 6.21 on a pair of axes: theta with and without the coupling (top), their
+        difference against -theta_c (bottom) [mrad]."""
+        a1, a2 = axes_row_or_new(axs, 2)
         u, c = self.uncoupled, self.coupled
         a1.plot(u.t, 1e3 * u.theta, color="tab:blue", lw=1.1, label="uncoupled (eq 6.6)")
         a1.plot(c.t, 1e3 * c.theta, color="tab:red", lw=1.1, label="coupled (eq 6.11)")
@@ -262,7 +266,6 @@ def simulate_coupled(
     orbit's force modulation is ``orbit_params.lam``). An unbounded orbit (chapter 4: friction-driven whirl)
     gives ``coupled = None`` and ``bounded = False``, with one RuntimeWarning (``warn=False``: none).
     """
-    from .. import orbit
 
     t_end = require_positive("t_end", t_end)
     wn = float(orbit_params.omega_n)
@@ -371,7 +374,7 @@ class CouplingSummary:
 
     rpm: float
     force_N: float
-    lam_orbit: float
+    lam: float
     bounded: bool
     max_r: float = math.nan  #: largest |z| of the orbit (< 1: no wall contact)
     max_theta_c_mrad: float = math.nan
@@ -393,7 +396,7 @@ class CouplingSummary:
         )
 
     def to_record(self) -> dict:
-        head = {"rpm": self.rpm, "force_N": self.force_N, "lam_orbit": self.lam_orbit, "bounded": self.bounded}
+        head = {"rpm": self.rpm, "force_N": self.force_N, "lam": self.lam, "bounded": self.bounded}
         if not self.bounded:
             return head
         cd = self.difference
@@ -413,7 +416,7 @@ class CouplingSummary:
         }
 
     def row(self, number: str) -> str:
-        head = f"{number:>5s} {self.rpm:z5.0f} {self.force_N:z6.2f} {self.lam_orbit:z4.1f}"
+        head = f"{number:>5s} {self.rpm:z5.0f} {self.force_N:z6.2f} {self.lam:z4.1f}"
         if not self.bounded:
             return f"{head}  unbounded orbit: no coupled response"
         cd = self.difference

@@ -12,9 +12,11 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from .. import orbit
+from ..lumped import lumped_parameters
+from ..numerics.records import fields_record
 from ..params import (
     MM,
-    STEEL_DENSITY,
     THESIS_DRILL,
     Drill,
     require_choice,
@@ -22,9 +24,15 @@ from ..params import (
     require_positive,
     rpm_to_rad_s,
 )
-from .cutting import CuttingConditions
-from .parameters import TorsionParams
-from .stiffness import INERTIA_SECTIONS, DrillStiffness, damping_coefficient, drill_torsional_stiffness, tip_inertia
+from ..torsion.cutting import CuttingConditions
+from ..torsion.parameters import TorsionParams
+from ..torsion.stiffness import (
+    INERTIA_SECTIONS,
+    DrillStiffness,
+    damping_coefficient,
+    drill_torsional_stiffness,
+    tip_inertia,
+)
 
 __all__ = ["DrillTorsion", "OrbitChoice", "chapter4_orbit"]
 
@@ -35,7 +43,7 @@ class DrillTorsion:
 
     stiffness : the drill's K_t and its source; kc : the work's K_c [Nm/rad] (eq 6.1: 100); J : tip inertia
     [kg m^2], None: the drill lumped at its tip (:func:`~drillcore.torsion.stiffness.tip_inertia` of
-    ``inertia_section`` at ``density``); zeta : damping ratio; mean_torque : T [N m], None: Sandvik
+    ``inertia_section`` at the drill material's density); zeta : damping ratio; mean_torque : T [N m], None: Sandvik
     Coromant's formula (``cutting``); omega : spindle speed [rad/s].
     """
 
@@ -44,7 +52,6 @@ class DrillTorsion:
     kc: float = 100.0
     J_given: float | None = None
     inertia_section: str = "strip"
-    density: float = STEEL_DENSITY
     zeta: float = 0.07
     torque_given: float | None = None
     cutting: CuttingConditions = CuttingConditions()
@@ -53,7 +60,6 @@ class DrillTorsion:
     def __post_init__(self):
         require_nonnegative("kc", self.kc)
         require_choice("inertia_section", self.inertia_section, INERTIA_SECTIONS)
-        require_positive("density", self.density)
         require_nonnegative("zeta", self.zeta)
         require_positive("omega", self.omega)
         if self.J_given is not None:
@@ -66,17 +72,22 @@ class DrillTorsion:
         return self.stiffness.kt
 
     @property
+    def density(self) -> float:
+        """The drill material's density [kg/m^3] (the tip inertia's)."""
+        return self.drill.material.density
+
+    @property
     def J(self) -> float:
         """The tip inertia used [kg m^2]."""
         if self.J_given is not None:
             return float(self.J_given)
-        return tip_inertia(self.drill, self.density, self.inertia_section)
+        return tip_inertia(self.drill, None, self.inertia_section)
 
     @property
     def J_other(self) -> float:
         """The tip inertia of the other section (strip <-> cylinder) [kg m^2]."""
         other = "cylinder" if self.inertia_section == "strip" else "strip"
-        return tip_inertia(self.drill, self.density, other)
+        return tip_inertia(self.drill, None, other)
 
     @property
     def C(self) -> float:
@@ -185,18 +196,20 @@ class OrbitChoice:
     name: str  #: "Table 4.1" or "derived"
     note: str
 
+    def to_record(self) -> dict:
+        return fields_record(self)
 
-def chapter4_orbit(drill: Drill, kt: float, density: float = STEEL_DENSITY, derived: bool = False) -> OrbitChoice:
-    """Table 4.1 (``derived`` False: the thesis drill), else alpha, k, omega_n derived from ``drill`` and its
-    K_t ``kt`` (eqs 4.6, 4.26, 4.27, chapter 3; xi, delta, mu of Table 4.1)."""
-    from .. import orbit
 
+def chapter4_orbit(drill: Drill, kt: float, derived: bool = False) -> OrbitChoice:
+    """Table 4.1 (``derived`` False: the thesis drill), else alpha, k, omega_n of ``drill``'s lumped model with
+    its K_t ``kt`` [N m/rad] (:func:`drillcore.lumped.lumped_parameters`: eqs 4.6, 4.26, 4.27, chapter 3, the
+    drill material's density; xi, delta, mu of Table 4.1)."""
     if not derived:
         note = "xi, alpha, k, delta, mu, omega_n of chapter 4 (drillcore.orbit.OrbitParams defaults)"
         return OrbitChoice(orbit.OrbitParams(), "Table 4.1", note)
-    der = orbit.derived_parameters(drill, density=density, kt=kt)
+    der = lumped_parameters(drill, kt)
     note = (
         f"derived from this drill (eqs 4.6, 4.26, 4.27, ch. 3): alpha = {der.alpha:z.4g}, "
         f"k = {der.k / 1e3:z.4g} N/mm, omega_n = {der.omega_n:z.4g} rad/s; xi, delta, mu of Table 4.1"
     )
-    return OrbitChoice(orbit.OrbitParams(alpha=der.alpha, k=der.k, omega_n=der.omega_n), "derived", note)
+    return OrbitChoice(orbit.OrbitParams.from_lumped(der), "derived", note)
