@@ -9,6 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..numerics.axes import axes_or_new
 from ..numerics.printing import bracket
 from .steady import CONTACT_CLASSES
 
@@ -29,7 +30,7 @@ class SpeedEdge:
     below: str
     above: str
 
-    def text(self) -> str:
+    def line(self) -> str:
         """``2620±130``: the middle rounded to two significant digits of the half-bracket, which is rounded up
         (so the printed range holds the bracket): digits beyond it are not determined."""
         return bracket(self.lo, self.hi)
@@ -125,7 +126,7 @@ class SpeedRegimes:
 
     @staticmethod
     def _show(x) -> str:
-        return x.text() if isinstance(x, SpeedEdge) else f"{x:z.0f}"
+        return x.line() if isinstance(x, SpeedEdge) else f"{x:z.0f}"
 
     @property
     def sensitive_cells(self) -> tuple | None:
@@ -160,7 +161,7 @@ class SpeedRegimes:
     def last_contact_text(self) -> str:
         """The last contact edge as its bracket, 'never', or '>= top speed'."""
         if self.last_contact is not None:
-            return self.last_contact.text()
+            return self.last_contact.line()
         return "never" if all(c == "free" for c in self.contact) else f">= {self.rpm[-1]:z.0f}"
 
     @property
@@ -203,10 +204,7 @@ class SpeedRegimes:
     def plot(self, ax=None, y: float = 0.0, height: float = 0.8):
         """The classes along the speed axis as one bar at ``y`` on ``ax`` (log speed; colours of
         :data:`CONTACT_COLORS`, sensitive bands hatched), each edge's bracket drawn."""
-        if ax is None:
-            import matplotlib.pyplot as plt
-
-            ax = plt.figure().add_subplot()
+        ax = axes_or_new(ax)
         pts = [float(self.rpm[0])] + [e.rpm for e in self.edges] + [float(self.rpm[-1])]
         classes = [self.contact[0]] + [e.above for e in self.edges]
         for a, b, c in zip(pts[:-1], pts[1:], classes):
