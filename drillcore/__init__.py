@@ -16,6 +16,7 @@ Subjected to Cutting Loads", one package per physical model, in SI units.
     numerics  shared numerics: Gauss-Legendre quadrature, the DOP853 table, the Magnus step, printing at precision
     delay     stability of delay-differential equations by semi-discretization (beyond the thesis)
     params    the Drill with its Material and Section, units and validation
+    standards standard drills: a DIN 338 (ISO 235) jobber drill from its diameter (standard_drill)
     repro     the reproduction bookkeeping, above the physics (which never imports it): the thesis's
               data, every notebook's parameters and run, results records and claims, the figure
               style and save path, the catalogue, chapters 4 and 7's bookkeeping
@@ -24,6 +25,7 @@ Subjected to Cutting Loads", one package per physical model, in SI units.
 from importlib import import_module
 
 from .params import STEEL, THESIS_DRILL, Drill, Material, Section  # noqa: F401
+from .standards import standard_drill  # noqa: F401  (light: params only)
 
 __version__ = "0.1.0"
 
@@ -43,9 +45,10 @@ _SUBMODULES = (
     "numerics",
     "delay",
     "params",
+    "standards",
     "repro",
 )
-__all__ = ["Drill", "Material", "Section", "STEEL", "THESIS_DRILL", *_SUBMODULES]
+__all__ = ["Drill", "Material", "Section", "STEEL", "THESIS_DRILL", "standard_drill", *_SUBMODULES]
 
 
 def __getattr__(name):

@@ -71,6 +71,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from .numerics.records import fields_record
 from .params import MM, THESIS_SECTION_MM, Drill, deg, require_finite, section_inertias
 
 __all__ = [
@@ -111,6 +112,9 @@ class Din338Row:
                 "a row needs 0 < flute_length_mm < overall_length_mm, "
                 f"got {self.flute_length_mm!r}, {self.overall_length_mm!r}"
             )
+
+    def to_record(self) -> dict:
+        return fields_record(self)
 
     def contains(self, diameter_mm: float) -> bool:
         """over_mm < diameter_mm <= up_to_mm (the table's "over ... up to and including")."""
@@ -305,6 +309,7 @@ class StandardDrill:
             pitch_mm=self.pitch / MM,
             diameter_mm=self.diameter / MM,
             web_mm=self.web / MM,
+            point_angle_deg=math.degrees(self.point_angle),
         )
 
     def to_record(self) -> dict:
@@ -338,8 +343,12 @@ class StandardDrill:
             f"point {math.degrees(self.point_angle):.4g} deg"
         )
 
-    def __str__(self) -> str:
+    def table(self) -> str:
+        """The drill in one line, then each assumption with its source."""
         return "\n".join([self.describe(), *(f"  - {a}" for a in self.assumptions)])
+
+    def __str__(self) -> str:
+        return self.table()
 
 
 def standard_drill(
