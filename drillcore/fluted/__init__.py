@@ -60,7 +60,7 @@ from .geometry import (
     section_polygon,
     semicircular_flute,
 )
-from .stiffness import PRETWIST_MODELS, KtRow, KtTable, drill_from_section, predict_torsion_tests
+from .stiffness import PRETWIST_MODELS, KtRow, KtTable, drill_from_section, predict_torsion_tests, torsional_stiffness
 from .study import KtComparison, SectionComparison, compare_sections, compare_torsion_tests
 
 __all__ = [
@@ -81,6 +81,7 @@ __all__ = [
     "KtRow",
     "KtTable",
     "predict_torsion_tests",
+    "torsional_stiffness",
     "SECTIONS",
     "MODELS",
     "SectionDrill",

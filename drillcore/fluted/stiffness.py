@@ -13,7 +13,7 @@ from ..torsion import PRETWIST_MODELS, TORSION_TESTS, power_law_fit, pretwist_st
 from .downstream import drill_section
 from .geometry import DEFAULT_MESH_SIZE, DIN338_FLUTE_LENGTH_MM, FLUTES
 
-__all__ = ["PRETWIST_MODELS", "drill_from_section", "KtRow", "KtTable", "predict_torsion_tests"]
+__all__ = ["PRETWIST_MODELS", "drill_from_section", "KtRow", "KtTable", "torsional_stiffness", "predict_torsion_tests"]
 
 
 def drill_from_section(
@@ -30,6 +30,19 @@ def drill_from_section(
     straight-lip flute at the pitch's helix angle, tan psi = pi D / P, and 118 degrees)."""
     d = Drill.from_thesis_units(length_mm, pitch_mm, diameter_mm, web_mm, E_GPa)
     return d.replace(section=drill_section(d, flute, mesh_size)[0])
+
+
+def torsional_stiffness(
+    drill: Drill, flute: str, pretwist: str = "small-twist", mesh_size: float = DEFAULT_MESH_SIZE
+) -> tuple[float, float, float, float]:
+    """(J [m^4], G J / L, pre-twist gain / L, K_t = (G J + gain) / L) [N m/rad] of ``drill`` over its length
+    with the fluted section ``flute``: St Venant's J by finite elements (:func:`~drillcore.fluted.drill_section`)
+    and the gain of :func:`drillcore.torsion.pretwist_stiffening` with the mesh's moments (chapter 10)."""
+    require_choice("pretwist", pretwist, PRETWIST_MODELS)
+    _, s = drill_section(drill, flute, mesh_size)
+    gain = pretwist_stiffening(drill, pretwist, moments=s.moments)
+    L = drill.length
+    return s.J, drill.G * s.J / L, gain / L, (drill.G * s.J + gain) / L
 
 
 @dataclass(frozen=True)
@@ -112,7 +125,7 @@ def predict_torsion_tests(
         raise ValueError(f"drill must be a drillcore.Drill, got {type(drill).__name__}")
     require_choice("pretwist", pretwist, PRETWIST_MODELS)
     br, helix_angle, point_angle = drill.web_ratio, drill.helix_angle, drill.point_angle
-    E, nu, G = drill.E, drill.material.nu, drill.G
+    E, nu = drill.E, drill.material.nu
     rows = []
     for t in (t for t in TORSION_TESTS if t.direction == "cutting"):
         if test_length_mm is None:
@@ -126,20 +139,6 @@ def predict_torsion_tests(
         P = math.pi * D / math.tan(helix_angle) if helix_angle > 0 else math.inf
         tested = drill.replace(diameter=D, web=br * D, length=L, pitch=math.copysign(P, drill.pitch))
         for flute in flutes:
-            sec, s = drill_section(tested, flute, mesh_size)
-            gain = pretwist_stiffening(tested, pretwist, moments=s.moments)
-            rows.append(
-                KtRow(
-                    t.diameter_mm,
-                    flute,
-                    br * D / MM,
-                    L / MM,
-                    P / MM,
-                    s.J,
-                    G * s.J / L,
-                    gain / L,
-                    (G * s.J + gain) / L,
-                    t.stiffness,
-                )
-            )
+            J, kt_sv, kt_gain, kt = torsional_stiffness(tested, flute, pretwist, mesh_size)
+            rows.append(KtRow(t.diameter_mm, flute, br * D / MM, L / MM, P / MM, J, kt_sv, kt_gain, kt, t.stiffness))
     return KtTable(tuple(rows), br, float(helix_angle), float(point_angle), float(nu), E, pretwist)
