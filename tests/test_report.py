@@ -26,7 +26,15 @@ def test_record_stores_claims_by_key(capsys):
 
 
 def test_claims_are_not_evaluated_at_your_parameters(capsys):
-    run = SimpleNamespace(compare=False, values={}, is_thesis=False, name="mine", differs_text=lambda: "rpm 5000")
+    run = SimpleNamespace(
+        compare=False,
+        values={},
+        is_thesis=False,
+        name="mine",
+        differs_text=lambda: "rpm 5000",
+        unused=(),
+        drill_file=None,
+    )
     rec = Record("chX", run=run)
     rec.claims([Claim("a", "1", "t", "e", True)])
     assert "claims" not in rec.data

@@ -39,7 +39,10 @@ def isolated(tmp_path, monkeypatch):
         (dict(web_mm=13), "web_mm must be < diameter_mm (13), got 13"),
         (dict(Izz_m4=-1e-12), "Izz_m4 must be > 0, got -1e-12"),
         (dict(run_name="../elsewhere"), "run_name must be letters"),
-        (dict(lenght_mm=80), "unknown parameter lenght_mm for ch02_static_bending; it takes: run_name, length_mm"),
+        (
+            dict(lenght_mm=80),
+            "unknown parameter lenght_mm for ch02_static_bending; it takes: run_name, drill_file, length_mm",
+        ),
     ],
 )
 def test_bad_parameters_are_named_in_the_units_typed(given, message):

@@ -102,6 +102,10 @@ class Record:
         self.data = {"notebook": stem, "parameters": plain(parameters or {}), "values": {}, "checks": {}}
         if run is not None and not run.is_thesis:
             self.data["run_name"] = run.name
+        if run is not None and run.unused:
+            self.data["unused_parameters"] = list(run.unused)  # given (a flag or the drill file), not used here
+        if run is not None and run.drill_file is not None:
+            self.data["drill_file"] = run.drill_file.to_record()
 
     def set(self, key: str, value) -> None:
         """Store a computed value (number, array, dict) under ``key``.

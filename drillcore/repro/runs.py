@@ -42,7 +42,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..params import Drill
-from .specs import DRILL_FIELDS, DRILL_PARAMETERS, SPECS, Param, aliases, as_typed, check_parameters
+from .drills import DrillFile, drill_of, read_drill_file
+from .specs import DRILL_PARAMETERS, SPECS, Param, aliases, as_typed, check_parameters, unused_parameters
 
 __all__ = [
     "Param",
@@ -155,6 +156,8 @@ class Run:
     values: dict
     name: str
     differs: tuple
+    unused: tuple = ()  #: drill parameters (and process values of a drill file) given that this chapter does not use
+    drill_file: DrillFile | None = None  #: the drill file the drill parameters came from
 
     @property
     def compare(self) -> bool:
@@ -210,15 +213,18 @@ class Run:
             if self.compare
             else f"thesis comparisons skipped: {self.differs_text()}"
         )
+        if self.drill_file is not None and not self.drill_file.is_thesis:
+            lines.append(self.drill_file.table())  # what the drill file set, and each assumption behind it
+        if self.unused:
+            lines.append(f"given but not used by this chapter (listed in its record): {', '.join(self.unused)}")
         return "\n".join(lines)
 
     # -- the drill of this run --------------------------------------------------------------------
     def drill(self) -> Drill:
         """The :class:`~drillcore.params.Drill` of this run's drill parameters (:data:`DRILL_PARAMETERS` the
-        notebook takes; inertias per ``Izz_m4``'s rule, the material's nu and density, the point angle), the
-        thesis drill's for the rest."""
-        names = DRILL_FIELDS
-        return Drill.from_thesis_units(**{n: self.values[n] for n in names if n in self.values})
+        notebook takes; inertias per ``Izz_m4``'s rule or the fluted ``section``, the material's nu and density,
+        the point angle), the thesis drill's for the rest (:func:`drillcore.repro.drills.drill_of`)."""
+        return drill_of(self.values)
 
     # -- status of your run ----------------------------------------------------------------------
     def _update_status(self, **entry) -> None:
@@ -316,6 +322,46 @@ def _rename_in(namespace: dict, stem: str, given: dict, checked: dict) -> None:
             namespace.pop(old, None)
 
 
+def _drill_file_path(text: str) -> Path:
+    """A drill file as typed: absolute, else relative to the working directory, else to the project."""
+    path = Path(text)
+    if path.is_absolute() or path.is_file():
+        return path
+    return project_root() / path
+
+
+def _apply_drill_file(stem: str, given: dict) -> tuple[dict, DrillFile | None, list]:
+    """``given`` with the values of its ``drill_file`` (if any) for the parameters it does not set itself, the
+    drill file, and the names of the file's values this chapter does not take. A value set both ways,
+    differently, is an error; the thesis drill's file sets nothing (running it is the thesis run)."""
+    if not given.get("drill_file"):
+        return given, None, []
+    if not isinstance(given["drill_file"], str):
+        raise ValueError(f"drill_file must be a text (a path), got {given['drill_file']!r}")
+    df = read_drill_file(_drill_file_path(given["drill_file"]))
+    if df.is_thesis:
+        return given, df, []
+    spec = {p.name: p for p in SPECS[stem]}
+    out, extra = dict(given), []
+    values = dict(df.parameters)
+    if "flute" in spec and df.section in ("circular", "straight-lip"):
+        values["flute"] = df.section  # chapter 10 studies the drill's own flute form
+    for k, v in values.items():
+        if k not in spec and k not in DRILL_PARAMETERS:
+            extra.append(k)  # a process value this chapter does not take
+            continue
+        p = spec.get(k) or DRILL_PARAMETERS[k]
+        if k in given:
+            typed = p.check(given[k])
+            if not same_value(typed, p.default) and not same_value(typed, p.check(v)):
+                raise ValueError(
+                    f"{k} is set by the drill file {df.path} ({_show(v)}) and as a parameter ({_show(given[k])}): "
+                    "set it in one place"
+                )
+        out[k] = v
+    return out, df, extra
+
+
 def parameters(stem: str, namespace: dict) -> dict:
     """Check the papermill parameters of notebook ``stem`` in its ``globals()`` (as :func:`start` does) and
     return them, without starting a run: for notebooks that write no outputs (the explorer)."""
@@ -332,10 +378,15 @@ def start(stem: str, namespace: dict | None = None, **values) -> Run:
     tests). Prints the run's folder, and what differs from the thesis, first.
     """
     global _CURRENT
-    given = _parameters_in(namespace, stem) if namespace is not None else dict(values)
+    typed = _parameters_in(namespace, stem) if namespace is not None else dict(values)
+    given, df, extra = _apply_drill_file(stem, typed)
+    unused = tuple(sorted({*unused_parameters(stem, given), *extra}))
     checked = check_parameters(stem, given, stacklevel=3)
     if namespace is not None:
         _rename_in(namespace, stem, given, checked)
+        for k in given:
+            if k in checked and (k not in typed or typed[k] is not given[k]):
+                namespace[k] = checked[k]  # what the drill file set, under the name the notebook's code reads
     spec = SPECS[stem]
     differs = tuple(
         (p.name, checked[p.name], p.default)
@@ -344,8 +395,8 @@ def start(stem: str, namespace: dict | None = None, **values) -> Run:
     )
     name = checked.get("run_name", "")
     if not name and differs:
-        name = f"{stem}-{_hash(checked)}"
-    run = Run(stem, checked, name, differs)
+        name = df.name if df is not None else f"{stem}-{_hash(checked)}"
+    run = Run(stem, checked, name, differs, unused, df)
     if not run.is_thesis:
         _clear_previous(run)
         run._update_status(

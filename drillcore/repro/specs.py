@@ -31,7 +31,10 @@ __all__ = [
     "SPECS",
     "DRILL_PARAMETERS",
     "DRILL_FIELDS",
+    "DRILL_FILE",
+    "FLUTE_FORMS",
     "aliases",
+    "unused_parameters",
     "check_parameters",
 ]
 
@@ -213,6 +216,15 @@ def renamed(p: Param, *old: str) -> Param:
 
 
 RUN_NAME = text("run_name", "", doc="name of your run: outputs go to build/runs/<run_name>/ (empty: automatic)")
+DRILL_FILE = text(
+    "drill_file",
+    "",
+    neutral=True,  # what it changes are the drill parameters it sets, which count themselves
+    doc="a drill file (drills/<name>.toml, drillcore.repro.drills): its values set the drill parameters",
+)
+#: the flute forms of :mod:`drillcore.fluted` (its FLUTES; tests check they agree), named here so that checking
+#: a parameter does not import the finite-element section
+FLUTE_FORMS = ("circular", "straight-lip")
 
 # The one drill, the same names and meanings in every chapter (thesis section 2.3).
 DRILL_PARAMETERS = {
@@ -249,6 +261,13 @@ DRILL_PARAMETERS = {
         "density_kg_m3",
     ),
     "point_angle_deg": number("point_angle_deg", 118.0, gt=0, lt=180, doc="point angle [deg] (DIN 338 type N)"),
+    "section_kind": choice(
+        "section_kind",
+        "strip",
+        ("strip", *FLUTE_FORMS),
+        doc="the section: the thesis's D x b strip, or a fluted one of drillcore.fluted (its area, "
+        "inertias by finite elements)",
+    ),
     "kt_Nm_per_rad": number(
         "kt_Nm_per_rad",
         None,
@@ -260,7 +279,7 @@ DRILL_PARAMETERS = {
 }
 #: the drill parameters that are arguments of :meth:`drillcore.params.Drill.from_thesis_units` (K_t is not the
 #: Drill's: it is the torsional stiffness a chapter gives it)
-DRILL_FIELDS = tuple(n for n in DRILL_PARAMETERS if n != "kt_Nm_per_rad")
+DRILL_FIELDS = tuple(n for n in DRILL_PARAMETERS if n not in ("kt_Nm_per_rad", "section_kind"))
 
 
 def _drill(*names, **changed) -> tuple[Param, ...]:
@@ -272,13 +291,14 @@ def _drill(*names, **changed) -> tuple[Param, ...]:
     return tuple(out)
 
 
-_ALL_DRILL = ("length_mm", "pitch_mm", "diameter_mm", "web_mm", "E_GPa", "Izz_m4", "Iyy_m4")
+_ALL_DRILL = ("length_mm", "pitch_mm", "diameter_mm", "web_mm", "E_GPa", "Izz_m4", "Iyy_m4", "section_kind")
 
 #: every chapter notebook's parameters, with the thesis's values as defaults (tests check that each
 #: notebook's parameters cell states the same defaults)
 SPECS: dict[str, tuple[Param, ...]] = {
     "ch01_introduction": (
         RUN_NAME,
+        DRILL_FILE,
         *_drill("length_mm", "pitch_mm", "diameter_mm", "web_mm"),
         number("phase_deg", 30.0, doc="phase angle drawn [deg]"),
         number("elev_deg", 28.0, doc="3-D view elevation [deg]"),
@@ -287,12 +307,14 @@ SPECS: dict[str, tuple[Param, ...]] = {
     ),
     "ch02_static_bending": (
         RUN_NAME,
+        DRILL_FILE,
         *_drill(*_ALL_DRILL),
         number("phase_deg", 0.0, doc="phase angle Phi at the fixed end [deg]"),
         renamed(number("load_N", 1.0, gt=0, doc="tip load [N], downward"), "force_N"),
     ),
     "ch03_modal": (
         RUN_NAME,
+        DRILL_FILE,
         *_drill(*_ALL_DRILL, "density_kg_per_m3", length_mm=100.0),
         number("phase_deg", 0.0, doc="phase angle Phi at the fixed end [deg]"),
         renamed(
@@ -309,6 +331,7 @@ SPECS: dict[str, tuple[Param, ...]] = {
     ),
     "ch04_orbit": (
         RUN_NAME,
+        DRILL_FILE,
         choice(
             "cases",
             "figures",
@@ -370,6 +393,7 @@ SPECS: dict[str, tuple[Param, ...]] = {
     ),
     "ch05_torsion_tests": (
         RUN_NAME,
+        DRILL_FILE,
         number("torque_max_Nm", 10.0, gt=0, doc="torque range drawn [N m]"),
         choice("difference_base", "cutting", ("cutting", "opposite", "mean"), doc="base of the direction difference"),
         *_drill("length_mm", "pitch_mm", "diameter_mm", "web_mm", "E_GPa", "kt_Nm_per_rad", "nu"),
@@ -377,6 +401,7 @@ SPECS: dict[str, tuple[Param, ...]] = {
     ),
     "ch06_torsional_vibration": (
         RUN_NAME,
+        DRILL_FILE,
         number("rpm", 100.0, gt=0, doc="spindle speed N [rev/min] of figs 6.2-6.14"),
         number("revolutions", 3.0, gt=0, doc="time span of every time plot [spindle revolutions]"),
         choice("stiffness_model", "half-sine", ("half-sine", "bilinear"), doc="nonlinear stiffness model"),
@@ -401,7 +426,8 @@ SPECS: dict[str, tuple[Param, ...]] = {
         number("catalogue_K", 2.22, gt=0, doc="material constant of the catalogue torque formula"),
         number("lam_A", 0.5, ge=0, le=1, doc="torque type A fluctuation: T (1 - lam_A sin wt)"),
         number("lam_B", 0.2, ge=0, le=1, doc="torque type B fluctuation"),
-        *_drill("diameter_mm", "web_mm", "length_mm", "pitch_mm", "E_GPa", "Izz_m4", "Iyy_m4", "density_kg_per_m3"),
+        *_drill("diameter_mm", "web_mm", "length_mm", "pitch_mm", "E_GPa", "Izz_m4", "Iyy_m4", "section_kind"),
+        *_drill("density_kg_per_m3"),
         renamed(number("imbalance_N", 0.2, gt=0, doc="orbit imbalance force [N] of figs 6.10-6.14"), "force_N"),
         renamed(number("lam", 1.0, ge=0, doc="orbit force modulation lambda of figs 6.10-6.14"), "lam_orbit"),
         table(
@@ -415,11 +441,12 @@ SPECS: dict[str, tuple[Param, ...]] = {
     ),
     "ch07_conclusions": (
         RUN_NAME,
+        DRILL_FILE,
         text("results_path", "", doc="folder of the results records (empty: the thesis run's, or your run's)"),
         text("figures_path", "", doc="folder of the figures (empty: the thesis run's, or your run's)"),
     ),
     "explore": (  # writes nothing: runs.parameters checks it, no run folder
-        *_drill(*_ALL_DRILL),
+        *_drill(*_ALL_DRILL[:-1]),  # the strip's section (the explorer's sliders change D and b)
         number("phase_deg", 0.0, doc="root phase Phi of the static view [deg]"),
         renamed(number("load_N", 1.0, gt=0, doc="tip load of the static view [N]"), "force_N"),
         number("rpm", 100.0, gt=0, doc="spindle speed of the orbit view [rev/min]"),
@@ -429,6 +456,7 @@ SPECS: dict[str, tuple[Param, ...]] = {
     ),
     "ch08_two_plane": (
         RUN_NAME,
+        DRILL_FILE,
         *_drill(*_ALL_DRILL, "density_kg_per_m3", "kt_Nm_per_rad"),
         renamed(number("load_N", 1.0, gt=0, doc="tip load for the stiffness K_d = F / delta [N]"), "force_N"),
         number("phase_deg", 0.0, doc="root phase for K_d and the single-plane omega_n [deg]"),
@@ -441,6 +469,7 @@ SPECS: dict[str, tuple[Param, ...]] = {
     ),
     "ch10_fluted_section": (
         RUN_NAME,
+        DRILL_FILE,
         *_drill("diameter_mm", "web_mm", "length_mm", "pitch_mm", "E_GPa", "nu"),
         choice("flute", "both", ("both", "circular", "straight-lip"), doc="flute forms computed downstream"),
         *_drill("point_angle_deg"),
@@ -464,6 +493,8 @@ SPECS: dict[str, tuple[Param, ...]] = {
     ),
     "ch09_regime_maps": (
         RUN_NAME,
+        DRILL_FILE,
+        *_drill(*_ALL_DRILL, "nu", "density_kg_per_m3", "kt_Nm_per_rad"),
         integer("n_rpm", 20, ge=3, doc="speeds 100-25000 rpm (geometric) of the notebook's own maps"),
         integer("n_other", 4, ge=2, doc="values of each map's second axis (plus the thesis's value)"),
         integer("boundary_steps", 2, ge=1, le=10, doc="bisections per boundary: located to spacing / 2**steps"),
@@ -478,6 +509,21 @@ SPECS: dict[str, tuple[Param, ...]] = {
 def aliases(stem: str) -> dict:
     """{old name: new name} of notebook ``stem``'s renamed parameters (:attr:`Param.aliases`)."""
     return {a: p.name for p in SPECS[stem] for a in p.aliases}
+
+
+def unused_parameters(stem: str, values) -> list[str]:
+    """The drill parameters (:data:`DRILL_PARAMETERS`) among ``values`` that chapter ``stem`` does not use: every
+    chapter takes them (one set of flags or one drill file describes the drill everywhere) and lists them as
+    unused in its record."""
+    if not stem.startswith("ch"):
+        return []
+    spec = {p.name for p in SPECS[stem]} | set(aliases(stem))
+    return sorted(n for n in values if _drill_name(n) in DRILL_PARAMETERS and n not in spec)
+
+
+def _drill_name(name: str) -> str:
+    """A drill parameter's name for ``name`` (itself, or the new name of an old one)."""
+    return next((p.name for p in DRILL_PARAMETERS.values() if name in p.aliases), name)
 
 
 def check_parameters(stem: str, values: dict, stacklevel: int = 2) -> dict:
@@ -511,6 +557,8 @@ def check_parameters(stem: str, values: dict, stacklevel: int = 2) -> dict:
             stacklevel=stacklevel,
         )
         values[new] = v
+    for name in unused_parameters(stem, values):  # a drill parameter this chapter does not use: recorded, not refused
+        dataclasses.replace(DRILL_PARAMETERS[_drill_name(name)], name=name).check(values.pop(name))
     unknown = sorted(set(values) - set(spec))
     if unknown:
         raise ValueError(
@@ -521,6 +569,11 @@ def check_parameters(stem: str, values: dict, stacklevel: int = 2) -> dict:
     if "web_mm" in out and "diameter_mm" in out and not out["web_mm"] < out["diameter_mm"]:
         raise ValueError(
             f"web_mm must be < diameter_mm ({as_typed(values.get('diameter_mm', 13.0))}), got {as_typed(values.get('web_mm'))}"
+        )
+    if out.get("section_kind", "strip") != "strip" and (out.get("Izz_m4") is not None or out.get("Iyy_m4") is not None):
+        raise ValueError(
+            f"section_kind = {out['section_kind']!r} has its own inertias: give Izz_m4/Iyy_m4 (given inertias) or a fluted "
+            "section, not both"
         )
     if "lam_A" in out and "lam_B" in out and not out["lam_A"] > out["lam_B"]:
         raise ValueError(

@@ -19,6 +19,7 @@
 
 # %% tags=["parameters"]
 run_name = ""  # your run's name: outputs go to build/runs/<run_name>/ (empty: the thesis run, or automatic)
+drill_file = ""  # a drill file (drills/<name>.toml): its values set the drill parameters (tools/nb.py run --drill)
 # The drill, in the thesis's units (section 2.3)
 length_mm = 96.0  # fluted length L
 pitch_mm = 56.0  # flute pitch P; float("inf") for an untwisted strip, negative for a left-hand twist

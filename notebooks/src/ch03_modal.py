@@ -37,6 +37,7 @@
 
 # %% tags=["parameters"]
 run_name = ""  # your run's name: outputs go to build/runs/<run_name>/ (empty: the thesis run, or automatic)
+drill_file = ""  # a drill file (drills/<name>.toml): its values set the drill parameters (tools/nb.py run --drill)
 # The drill, in the thesis's units (section 2.3; figs 3.2, 3.3 state L = 100 mm)
 length_mm = 100.0  # fluted length L (chapter 4 uses 96 mm)
 pitch_mm = 56.0  # flute pitch P; float("inf") for an untwisted strip, negative for a left-hand twist
@@ -46,6 +47,7 @@ web_mm = 2.0  # web thickness b
 E_GPa = 210.0  # Young's modulus
 Izz_m4 = None  # weak principal second moment; None: 8.0e-12 (thesis) at 13 x 2 mm, else the D x b strip's
 Iyy_m4 = None  # strong principal second moment; None: 357e-12 (thesis) at 13 x 2 mm, else the strip's
+section_kind = "strip"  # the section: "strip" (the thesis), "circular" or "straight-lip" (fluted, drillcore.fluted)
 # The mass per unit length (not stated in the thesis)
 density_kg_per_m3 = 7850.0  # steel; the strip has m: density x D x b
 mass_per_length_kg_per_m = 0.0  # m [kg/m]; 0 means the D x b strip at density_kg_per_m3

@@ -40,6 +40,7 @@
 
 # %% tags=["parameters"]
 run_name = ""  # your run's name: outputs go to build/runs/<run_name>/ (empty: the thesis run, or automatic)
+drill_file = ""  # a drill file (drills/<name>.toml): its values set the drill parameters (tools/nb.py run --drill)
 cases = "figures"  # "figures": the thesis's 102 figure cases; "single": one orbit at rpm, imbalance_N, lam (fast)
 show_inline = True  # show every figure in the notebook too (False: only write the figures, a little faster)
 # Simulation parameters in the units of Table 4.1
@@ -71,6 +72,7 @@ web_mm = 2.0
 E_GPa = 210.0
 Izz_m4 = None  # None: 8.0e-12 (thesis) at 13 x 2 mm, else the D x b strip's
 Iyy_m4 = None  # None: 357e-12 (thesis) at 13 x 2 mm, else the strip's
+section_kind = "strip"  # the section: "strip" (the thesis), "circular" or "straight-lip" (fluted, drillcore.fluted)
 density_kg_per_m3 = 7850.0
 kt_Nm_per_rad = None  # torsional stiffness K_t; None: measured (chapter 5: 5.6992 N m/deg at 13 mm), else the D^n fit
 

@@ -31,6 +31,7 @@
 
 # %% tags=["parameters"]
 run_name = ""  # your run's name: outputs go to build/runs/<run_name>/ (empty: the thesis run, or automatic)
+drill_file = ""  # a drill file (drills/<name>.toml): its values set the drill parameters (tools/nb.py run --drill)
 # Reconstructed torque-twist lines (figures 5.5-5.12)
 torque_max_Nm = 10.0  # torque range drawn: 0 .. this (the order of a 13 mm drill's cutting torque, ch. 6)
 difference_base = "cutting"  # base of the cutting/opposite difference: cutting, opposite or mean

@@ -40,6 +40,7 @@
 
 # %% tags=["parameters"]
 run_name = ""  # your run's name: outputs go to build/runs/<run_name>/ (empty: the thesis run, or automatic)
+drill_file = ""  # a drill file (drills/<name>.toml): its values set the drill parameters (tools/nb.py run --drill)
 rpm = 100.0  # spindle speed N of figures 6.2-6.14
 revolutions = 3.0  # time span of every time plot, in spindle revolutions (the thesis does not state it)
 stiffness_model = "half-sine"  # the nonlinear model of figs 6.7, 6.9, 6.12-6.21: half-sine or bilinear
@@ -64,6 +65,7 @@ pitch_mm = 56.0  # flute pitch P (K_d and omega_n of the orbit at another drill)
 E_GPa = 210.0  # Young's modulus (ditto)
 Izz_m4 = None  # weak principal second moment; None: 8.0e-12 (thesis) at 13 x 2 mm, else the D x b strip's
 Iyy_m4 = None  # strong principal second moment; None: 357e-12 (thesis) at 13 x 2 mm, else the strip's
+section_kind = "strip"  # the section: "strip" (the thesis), "circular" or "straight-lip" (fluted, drillcore.fluted)
 density_kg_per_m3 = 7850.0  # steel
 imbalance_N = 0.2  # orbit imbalance force of figs 6.10-6.14
 lam = 1.0  # orbit force modulation of figs 6.10-6.14

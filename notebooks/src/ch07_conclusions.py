@@ -29,6 +29,7 @@
 
 # %% tags=["parameters"]
 run_name = ""  # your run's name: read build/runs/<run_name>/results/ and write there (empty: the thesis run)
+drill_file = ""  # a drill file (drills/<name>.toml): its values set the drill parameters (tools/nb.py run --drill)
 results_path = ""  # folder of the results records (empty: the thesis run's build/results, or your run's)
 figures_path = ""  # folder of the figures (empty: the thesis run's figures/, or your run's)
 
@@ -128,6 +129,7 @@ print(conclusions.conclusion_v(evidence))
 score = conclusions.scorecard(evidence, figdir)
 print(score)
 rec.set_all(score)
+rec.set("conclusions", {c.number: c.verdict for c in (f(evidence) for f in conclusions.CONCLUSIONS)})
 
 # %% [markdown]
 # ## Results record

@@ -39,6 +39,7 @@
 
 # %% tags=["parameters"]
 run_name = ""  # your run's name: outputs go to build/runs/<run_name>/ (empty: the thesis run, or automatic)
+drill_file = ""  # a drill file (drills/<name>.toml): its values set the drill parameters (tools/nb.py run --drill)
 # The drill, in the thesis's units (section 2.3)
 length_mm = 96.0  # fluted length L
 pitch_mm = 56.0  # flute pitch P; float("inf") for an untwisted strip, negative for a left-hand twist
@@ -47,6 +48,7 @@ web_mm = 2.0  # web thickness b (strip thickness)
 E_GPa = 210.0  # Young's modulus
 Izz_m4 = None  # weak principal second moment; None: 8.0e-12 (thesis) at 13 x 2 mm, else the D x b strip's
 Iyy_m4 = None  # strong principal second moment; None: 357e-12 (thesis) at 13 x 2 mm, else the strip's
+section_kind = "strip"  # the section: "strip" (the thesis), "circular" or "straight-lip" (fluted, drillcore.fluted)
 density_kg_per_m3 = 7850.0  # strip density for the mass per length (the thesis does not state its mass)
 kt_Nm_per_rad = None  # torsional stiffness K_t; None: measured (chapter 5) at a tested diameter, else the ch-5 fit
 load_N = 1.0  # tip load for the stiffness (eq 4.43 uses 1 N)

@@ -22,11 +22,24 @@
 
 # %% tags=["parameters"]
 run_name = ""  # your run's name: outputs go to build/runs/<run_name>/ (empty: the thesis run, or automatic)
+drill_file = ""  # a drill file (drills/<name>.toml): its values set the drill parameters (tools/nb.py run --drill)
 n_rpm = 20  # speeds 100-25000 rpm (geometric) of the notebook's own maps
 n_other = 4  # values of each map's second axis (plus the thesis's value)
 boundary_steps = 2  # bisections per boundary: located to (cell spacing) / 2**boundary_steps
 use_maps = True  # use the full-resolution maps of `make maps` (build/maps/) when complete
 workers = 1  # process-pool workers; 1: in this process (make figures runs two notebooks at once); 0: every core
+# the drill: the maps' alpha, k and omega_n follow from it (section 4.5, drillcore.lumped) at a drill not the thesis's
+length_mm = 96.0  # fluted length L
+pitch_mm = 56.0  # flute pitch P
+diameter_mm = 13.0  # drill diameter D (the lip radius D/2)
+web_mm = 2.0  # web thickness b
+E_GPa = 210.0  # Young's modulus
+Izz_m4 = None  # weak principal second moment; None: 8.0e-12 (thesis) at 13 x 2 mm, else the strip's
+Iyy_m4 = None  # strong principal second moment; None: 357e-12 (thesis) at 13 x 2 mm, else the strip's
+section_kind = "strip"  # the section: "strip" (the thesis), "circular" or "straight-lip" (fluted, drillcore.fluted)
+nu = 0.3  # Poisson's ratio
+density_kg_per_m3 = 7850.0  # steel
+kt_Nm_per_rad = None  # torsional stiffness K_t; None: measured (chapter 5) at a tested diameter, else the ch-5 fit
 
 # %%
 from drillcore.repro import runs
@@ -41,14 +54,15 @@ from drillcore.repro import ch04_cases, ch09_claims, plotting, report
 
 plotting.use_style()
 rec = report.Record(run.stem, run=run)
-store_dir = runs.project_root() / "build" / "maps"
+drill = run.drill() if run.own_drill else None  # None: the thesis drill, Table 4.1's alpha, k, omega_n
+store_dir = runs.project_root() / "build" / "maps" / (run.name if run.own_drill else "")
 
 # %%
 # NBVAL_IGNORE_OUTPUT
 # (wall times; and the maps come from `make maps` when its stores are complete)
 t_all = time.perf_counter()
 maps = {}
-for name, (grid, base, caption) in regimes.standard_maps(n_rpm, n_other).items():
+for name, (grid, base, caption) in regimes.standard_maps(n_rpm, n_other, drill=drill, kt=kt_Nm_per_rad).items():
     store = store_dir / f"{name}.zarr" if use_maps else None
     maps[name] = regimes.load_map(
         name, grid, base, caption, store, workers=workers or None, boundary_steps=boundary_steps

@@ -30,6 +30,7 @@
 
 # %% tags=["parameters"]
 run_name = ""  # your run's name: outputs go to build/runs/<run_name>/ (empty: the thesis run, or automatic)
+drill_file = ""  # a drill file (drills/<name>.toml): its values set the drill parameters (tools/nb.py run --drill)
 # The drill, in the thesis's units (section 2.3)
 diameter_mm = 13.0  # drill diameter D
 web_mm = 2.0  # web thickness b
