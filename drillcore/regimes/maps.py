@@ -41,23 +41,34 @@ PANELS = (
 )
 
 
-def stiffness_base(model: str, drill: Drill | None = None, phase: float = 0.0, **fields) -> OrbitParams:
+def stiffness_base(
+    model: str, drill: Drill | None = None, phase: float = 0.0, kt: float | None = None, **fields
+) -> OrbitParams:
     """Table 4.1's OrbitParams with alpha, k and omega_n of the drill's lumped model (section 4.5,
     :func:`drillcore.lumped.lumped_parameters`: K_d and f_1 in the ``model`` 'single-plane' (chapters 2 and 3) or
-    'two-plane' (:mod:`drillcore.twisted`), K_t measured at the thesis diameter or the chapter-5 fit; default the
-    thesis drill). ``fields`` set other OrbitParams fields."""
-    lp = lumped_parameters(THESIS_DRILL if drill is None else drill, None, model, phase)
+    'two-plane' (:mod:`drillcore.twisted`); ``kt`` [N m/rad], else measured at a tested diameter or the chapter-5
+    fit; default the thesis drill). ``fields`` set other OrbitParams fields."""
+    lp = lumped_parameters(THESIS_DRILL if drill is None else drill, kt, model, phase)
     return OrbitParams.from_lumped(lp, **fields)
 
 
-def standard_maps(n_rpm: int = 100, n_other: int = 100, n_model: int | None = None, n_force: int | None = None) -> dict:
+def standard_maps(
+    n_rpm: int = 100,
+    n_other: int = 100,
+    n_model: int | None = None,
+    n_force: int | None = None,
+    drill: Drill | None = None,
+    kt: float | None = None,
+) -> dict:
     """{name: (grid, base, caption)} of the chapter-9 maps: rpm 100-25000 (geometric) against the force
     0.1-3 N (geometric, lambda = 1), lambda 0-5 (F = 1 N), the clearance 10-100 um (geometric) and the
     friction 0-0.5 (F = 1 N, lambda = 1: the speed sweep's case), and rpm x force with the single-plane and the
     two-plane stiffness (:func:`stiffness_base`; ``n_model`` force values, default ``n_other``; ``n_force`` that
     of the rpm x force map, default ``n_other``). Each second
     axis also holds the thesis's value (F = 1 N, lambda = 1, delta = 40 um, mu = 0.25), so the chapter-4 speed
-    sweep is a row of every map (n_other + 1 values)."""
+    sweep is a row of every map (n_other + 1 values). At a ``drill`` (and ``kt``) of your own, Table 4.1's alpha,
+    k and omega_n, which belong to the thesis drill, are replaced in every map by the drill's single-plane lumped
+    model, and the two model maps are the drill's."""
     n_rpm, n_other = require_int("n_rpm", n_rpm, minimum=2), require_int("n_other", n_other, minimum=2)
     n_model = n_other if n_model is None else require_int("n_model", n_model, minimum=2)
     n_force = n_other if n_force is None else require_int("n_force", n_force, minimum=2)
@@ -66,11 +77,12 @@ def standard_maps(n_rpm: int = 100, n_other: int = 100, n_model: int | None = No
     def axis(values, thesis):
         return np.union1d(values, [thesis])
 
-    case = OrbitParams(force=1.0, lam=1.0)  # the speed sweep's case; Table 4.1 for the rest
+    own = {} if drill is None else lumped_parameters(drill, kt, "single-plane").orbit_fields()
+    case = OrbitParams(force=1.0, lam=1.0, **own)  # the speed sweep's case; Table 4.1 (or the drill's) for the rest
     force = axis(np.geomspace(0.1, 3.0, n_force), case.force)
     force_m = axis(np.geomspace(0.1, 3.0, n_model), case.force)
     return {
-        "rpm_force": ({"rpm": rpm, "force": force}, OrbitParams(lam=1.0), "rpm x force, lambda = 1"),
+        "rpm_force": ({"rpm": rpm, "force": force}, OrbitParams(lam=1.0, **own), "rpm x force, lambda = 1"),
         "rpm_lam": ({"rpm": rpm, "lam": axis(np.linspace(0.0, 5.0, n_other), case.lam)}, case, "rpm x lambda, F = 1 N"),
         "rpm_delta": (
             {"rpm": rpm, "delta": axis(np.geomspace(10e-6, 100e-6, n_other), case.delta)},
@@ -84,12 +96,12 @@ def standard_maps(n_rpm: int = 100, n_other: int = 100, n_model: int | None = No
         ),
         "rpm_force_single": (
             {"rpm": rpm, "force": force_m},
-            stiffness_base("single-plane", lam=1.0),
+            stiffness_base("single-plane", drill, kt=kt, lam=1.0),
             "rpm x force, single-plane K_d, omega_n",
         ),
         "rpm_force_two": (
             {"rpm": rpm, "force": force_m},
-            stiffness_base("two-plane", lam=1.0),
+            stiffness_base("two-plane", drill, kt=kt, lam=1.0),
             "rpm x force, two-plane K_d, omega_n",
         ),
     }
