@@ -34,11 +34,15 @@ $(STAMP): pyproject.toml
 
 venv: $(STAMP)  ## create .venv and install drillcore with its notebook/test tools
 
-figures: $(STAMP)  ## the thesis run: every notebook headless at the thesis's parameters (staged, swapped in when all succeed); figures/ (+ gallery), build/results/, REPRODUCTION.md
+figures: $(STAMP)  ## the thesis run: every notebook headless at the thesis's parameters (staged, swapped in when all succeed); figures/ (+ gallery), build/results/, REPRODUCTION.md. DRILL=drills/<name>.toml: every chapter at that drill into build/runs/<name>/ (+ REPORT.md, gallery)
+ifdef DRILL
+	$(PY) tools/nb.py run --drill $(DRILL)
+else
 	$(PY) tools/nb.py run
 	$(PY) tools/catalogue.py
 	$(PY) tools/gallery.py
 	$(PY) tools/report.py
+endif
 
 report: $(STAMP)  ## regenerate REPRODUCTION.md from build/results (needs `make figures` first)
 	$(PY) tools/report.py
@@ -68,8 +72,8 @@ unit: $(STAMP)  ## unit tests of drillcore only (fast; tests needing `make figur
 bench: $(STAMP)  ## benchmarks (timings live here, never in tests)
 	@for b in benchmarks/bench_*.py; do echo "== $$b"; $(PY) $$b || exit 1; done
 
-maps: $(STAMP)  ## full-resolution regime maps (drillcore.regimes) cached in build/maps/*.zarr; resumes if interrupted; ch09 uses them
-	$(PY) tools/maps.py
+maps: $(STAMP)  ## full-resolution regime maps (drillcore.regimes) cached in build/maps/*.zarr; resumes if interrupted; ch09 uses them. DRILL=drills/<name>.toml: at that drill, in build/maps/<name>/
+	$(PY) tools/maps.py $(if $(DRILL),--drill $(DRILL))
 
 docs: $(STAMP)  ## the documentation site build/docs/html/ from the committed notebooks, nothing re-executed (after `make figures`, for the gallery's images)
 	$(PY) tools/docs.py

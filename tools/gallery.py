@@ -26,7 +26,7 @@ import sys
 import unicodedata
 from pathlib import Path
 
-from drillcore.repro import catalogue
+from drillcore.repro import catalogue, runs
 from drillcore.repro.report import figures_dir, project_root, results_dir
 
 KIND_LABEL = {
@@ -495,14 +495,32 @@ def render(notebooks: Path | None = None, figdir: Path | None = None) -> tuple[s
     return "\n".join(out) + "\n", n_img
 
 
+def write_run_gallery(name: str) -> Path:
+    """build/runs/<name>/figures/index.html: the gallery of your run (its figures, its executed notebooks)."""
+    folder = runs.runs_dir() / name
+    if not (folder / "figures").is_dir():
+        raise SystemExit(f"tools/gallery.py: error: no figures in {folder}/figures (run tools/nb.py run --drill first)")
+    write_thumbnails(folder / "figures")
+    page, _ = render(folder / "notebooks", folder / "figures")
+    out = folder / "figures" / "index.html"
+    out.write_text(page.replace("every figure of the thesis", f"every figure at the drill '{name}'"), encoding="utf-8")
+    return out
+
+
 def main(argv) -> int:
     import argparse
 
-    argparse.ArgumentParser(
+    ap = argparse.ArgumentParser(
         prog="tools/gallery.py",
         description="Write figures/index.html and figures/thumbs/: "
         "every catalogued figure of the thesis run on one page.",
-    ).parse_args(argv)
+    )
+    ap.add_argument("--run", metavar="NAME", help="the gallery of your run build/runs/<NAME>/ instead")
+    args = ap.parse_args(argv)
+    if args.run:
+        page = write_run_gallery(args.run)
+        print(f"gallery: {page}")
+        return 0
     out = figures_dir()
     out.mkdir(parents=True, exist_ok=True)
     n_thumbs = write_thumbnails(out)

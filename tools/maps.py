@@ -34,16 +34,30 @@ def main(argv=None) -> int:
     ap.add_argument("--n-model", type=int, default=40, help="forces of the single/two-plane maps (+ 1 N)")
     ap.add_argument("--workers", type=int, default=None, help="process-pool workers (default: every core)")
     ap.add_argument("--dask", type=int, default=0, metavar="N", help="run on a dask LocalCluster of N workers")
-    ap.add_argument("--out", default=str(ROOT / "build" / "maps"))
+    ap.add_argument(
+        "--out", default=None, help="where the stores go (default build/maps/, at a drill build/maps/<name>/)"
+    )
+    ap.add_argument("--drill", metavar="FILE", help="the maps at a drill file's drill (what ch09 reads at that drill)")
     a = ap.parse_args(argv)
-    out = Path(a.out)
+    drill = kt = None
+    out = Path(a.out or ROOT / "build" / "maps")
+    if a.drill:
+        from drillcore.repro import drills
+
+        try:
+            df = drills.read_drill_file(a.drill)
+        except ValueError as e:
+            ap.error(str(e))
+        if not df.is_thesis:
+            drill, kt = drills.drill_of(df.parameters), df.parameters.get("kt_Nm_per_rad")
+            out = Path(a.out or ROOT / "build" / "maps" / df.name)
     out.mkdir(parents=True, exist_ok=True)
     client = None
     if a.dask:
         from distributed import Client, LocalCluster
 
         client = Client(LocalCluster(n_workers=a.dask, threads_per_worker=1, dashboard_address=None))
-    maps = regimes.standard_maps(a.n_rpm, a.n_other, a.n_model, a.n_force)
+    maps = regimes.standard_maps(a.n_rpm, a.n_other, a.n_model, a.n_force, drill=drill, kt=kt)
     for name in a.maps:
         grid, base, caption = maps[name]
         t0 = time.perf_counter()

@@ -251,11 +251,12 @@ def expected_seconds(stem: str) -> float:
 
 
 def _task(task: tuple) -> tuple:
-    """Execute one notebook in a worker of :func:`run_pool`: ``task`` = (stem, src, dst, env, log, inplace).
+    """Execute one notebook in a worker of :func:`run_pool`: ``task`` = (stem, src, dst, env, log, inplace,
+    parameters: papermill's, or None).
     ``env`` is set in this process (every kernel it starts inherits it: the staging folders, the figure log,
     the rounding); the kernel's own output goes to ``log`` (shown if the notebook fails). Returns (stem, None
     or the error, seconds)."""
-    stem, src, dst, env, log, inplace = task
+    stem, src, dst, env, log, inplace, parameters = task
     os.environ.update(env)
     t0 = time.perf_counter()
     saved = os.dup(1), os.dup(2)
@@ -263,7 +264,7 @@ def _task(task: tuple) -> tuple:
         os.dup2(out.fileno(), 1)
         os.dup2(out.fileno(), 2)
         try:
-            execute(src, dst, progress=False)
+            execute(src, dst, progress=False, parameters=parameters)
             if inplace:
                 strip_metadata(dst)
             error = None
@@ -322,28 +323,44 @@ def cmd_run(names, inplace=False, jobs=None):
     # the thesis run writes into the staging folder; inherited by every kernel
     os.environ["DRILLCORE_FIGURES"] = str(STAGING / "figures")
     os.environ["DRILLCORE_RESULTS"] = str(STAGING / "results")
+    failed = run_waves(todo, jobs, BUILD, inplace, None, _record_written)
+    if failed:
+        sys.exit(
+            f"failed: {', '.join(failed)}; figures/ and build/results/ are unchanged "
+            f"(this run's outputs are in {STAGING.relative_to(ROOT)}/)"
+        )
+    del os.environ["DRILLCORE_FIGURES"], os.environ["DRILLCORE_RESULTS"]
+    swap_in(todo, everything=set(todo) == set(stems(None)))
+    print("thesis outputs swapped in: figures/, build/results/")
+
+
+def run_waves(todo: list, jobs: int, out_dir: Path, inplace: bool, parameters: dict | None, written) -> list:
+    """Execute ``todo`` on :func:`run_pool`, those in LAST after the rest (into ``out_dir``, or in place), at
+    papermill ``parameters``; ``written(stem, figure log)`` returns the figures a notebook wrote. Prints each
+    notebook as it finishes and the wall times; returns the failed stems."""
     # longest first (longest processing time first: two workers finish close together), by the last run's
     # times on this machine, else by COST_S
     first = sorted((s for s in todo if s not in LAST), key=lambda s: -expected_seconds(s))
     waves = [first, [s for s in todo if s in LAST]]
     times, figs, failed, t_all, n_done = {}, {}, [], time.perf_counter(), 0
     print(f"running {len(todo)} notebooks, {jobs} at a time", flush=True)
+    out_dir.mkdir(parents=True, exist_ok=True)
     for wave in waves:
         tasks = []
         for stem in wave:
-            log = BUILD / f"{stem}.figures"
+            log = out_dir / f"{stem}.figures"
             log.unlink(missing_ok=True)
             src = NB_DIR / f"{stem}.ipynb"
-            dst = src if inplace else BUILD / f"{stem}.ipynb"
+            dst = src if inplace else out_dir / f"{stem}.ipynb"
             env = {"DRILLCORE_FIGURE_LOG": str(log)}  # inherited by the kernel
-            tasks.append((stem, src, dst, env, BUILD / f"{stem}.log", inplace))
+            tasks.append((stem, src, dst, env, out_dir / f"{stem}.log", inplace, parameters))
         for stem, error, seconds in run_pool(tasks, jobs):
             n_done += 1
             times[stem] = seconds
-            figs[stem] = len(_record_written(stem, BUILD / f"{stem}.figures"))
+            figs[stem] = len(written(stem, out_dir / f"{stem}.figures"))
             if error:
                 failed.append(stem)
-                chatter = (BUILD / f"{stem}.log").read_text(encoding="utf-8", errors="replace")[-3000:]
+                chatter = (out_dir / f"{stem}.log").read_text(encoding="utf-8", errors="replace")[-3000:]
                 print(f"{chatter}\n{stem} FAILED:\n{error}", flush=True)
             print(
                 f"[{n_done}/{len(todo)}] {stem} {'FAILED' if error else 'done'} in {seconds:z.1f} s, "
@@ -358,14 +375,68 @@ def cmd_run(names, inplace=False, jobs=None):
         if stem in times:
             print(f"  {stem:<28s} {times[stem]:z7.1f} s  {figs[stem]:4d} figures")
     print(f"  {'total (wall)':<28s} {total:z7.1f} s  {sum(figs.values()):4d} figures")
+    return failed
+
+
+def cmd_run_drill(path: str, jobs=None) -> None:
+    """Every chapter notebook at the drill of drill file ``path`` (``-p drill_file``), as your run named after the
+    drill: staged in build/runs/.staging/<name>/ and moved to build/runs/<name>/ only when all succeed, then its
+    REPORT.md. The thesis drill's file is the thesis run."""
+    import shutil
+
+    from drillcore.repro import drills, runs
+
+    try:
+        df = drills.read_drill_file(path)
+    except ValueError as e:
+        sys.exit(f"error: {e}")  # nothing was written
+    chapters = [s for s in stems(None) if s.startswith("ch")]
+    if df.is_thesis:
+        print(f"{path} is the thesis drill: the thesis run")
+        return cmd_run(None, jobs=jobs)
+    jobs = jobs or max(1, min(2, os.cpu_count() or 1))
+    final, stage_root = runs.runs_dir() / df.name, runs.runs_dir() / ".staging"
+    stage = stage_root / df.name
+    shutil.rmtree(stage, ignore_errors=True)
+    os.environ["DRILLCORE_RUNS"] = str(stage_root)  # every kernel writes its run there
+    print(df.table(), flush=True)
+    params = {"run_name": df.name, "drill_file": _rel(Path(path))}  # the project's drills/ by their relative path
+    t0 = time.perf_counter()
+    failed = run_waves(chapters, jobs, stage / "notebooks", False, params, lambda stem, log: _figures_of(stage, stem))
+    del os.environ["DRILLCORE_RUNS"]
     if failed:
-        sys.exit(
-            f"failed: {', '.join(failed)}; figures/ and build/results/ are unchanged "
-            f"(this run's outputs are in {STAGING.relative_to(ROOT)}/)"
-        )
-    del os.environ["DRILLCORE_FIGURES"], os.environ["DRILLCORE_RESULTS"]
-    swap_in(todo, everything=set(todo) == set(stems(None)))
-    print("thesis outputs swapped in: figures/, build/results/")
+        sys.exit(f"failed: {', '.join(failed)}; {_rel(final)}/ is unchanged (this run's outputs are in {_rel(stage)}/)")
+    old = stage_root / f"previous-{df.name}"
+    shutil.rmtree(old, ignore_errors=True)
+    if final.exists():
+        os.replace(final, old)
+    os.replace(stage, final)
+    shutil.rmtree(old, ignore_errors=True)
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    import gallery as gallery_tool
+    import report as report_tool
+
+    sys.path.pop(0)
+    out = report_tool.write_run_report(df.name)
+    page = gallery_tool.write_run_gallery(df.name)
+    print(
+        f"your drill '{df.name}': {_rel(final)}/ in {time.perf_counter() - t0:z.0f} s; report {_rel(out)}, "
+        f"gallery {_rel(page)}"
+    )
+
+
+def _figures_of(stage: Path, stem: str) -> list:
+    """The figures a notebook of a drill run wrote (its entry of the run's status.json)."""
+    status = stage / "status.json"
+    data = json.loads(status.read_text(encoding="utf-8")) if status.is_file() else {}
+    return data.get(stem, {}).get("figures", [])
+
+
+def _rel(path: Path) -> str:
+    try:
+        return str(path.resolve().relative_to(ROOT))
+    except ValueError:
+        return str(path)
 
 
 def _compared_text(cell, patterns) -> dict:
@@ -445,7 +516,7 @@ def cmd_diff(names, mode: str, jobs=None) -> int:
     diffs, failed = [], []
     print(f"executing {len(todo)} notebooks rounding {mode}, {jobs} at a time, into {out_dir.relative_to(ROOT)}/")
     tasks = [
-        (stem, NB_DIR / f"{stem}.ipynb", out_dir / f"{stem}.ipynb", env, out_dir / f"{stem}.log", False)
+        (stem, NB_DIR / f"{stem}.ipynb", out_dir / f"{stem}.ipynb", env, out_dir / f"{stem}.log", False, None)
         for stem in todo
     ]
     for stem, error, _ in run_pool(tasks, jobs):
@@ -498,6 +569,13 @@ def main(argv):
         p.add_argument("names", nargs="*", help="notebook stems or paths (default: every chapter notebook)")
         if name != "build":
             p.add_argument("--jobs", type=int, default=None, help="notebooks at a time (default: 2)")
+        if name == "run":
+            p.add_argument(
+                "--drill",
+                default=None,
+                metavar="FILE",
+                help="a drill file (drills/<name>.toml): every chapter at that drill, into build/runs/<name>/",
+            )
     sub.add_parser("check", help="fail if any notebook's cells differ from its text twin")
     what = "execute the committed notebooks rounding another way and show every cell whose text changes"
     p = sub.add_parser("diff", help=what, description=what)
@@ -514,6 +592,10 @@ def main(argv):
     if args.cmd == "build":
         for stem in stems(names):
             print("built", build(stem).relative_to(ROOT))
+    elif args.cmd == "run" and args.drill:
+        if names:
+            ap.error("--drill runs every chapter: give no notebook names")
+        cmd_run_drill(args.drill, jobs=args.jobs)
     elif args.cmd == "run":
         cmd_run(names, jobs=args.jobs)
     elif args.cmd == "refresh":

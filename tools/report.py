@@ -18,9 +18,10 @@ from __future__ import annotations
 
 import re
 import sys
+from pathlib import Path
 
 from drillcore.numerics.printing import rel_err_text
-from drillcore.repro import catalogue
+from drillcore.repro import catalogue, drill_report, runs
 from drillcore.repro.catalogue import (
     DIFFERS_EXPLAINED,
     DIFFERS_UNEXPLAINED,
@@ -281,6 +282,14 @@ def build() -> str:
     return "\n".join(L).rstrip("\n") + "\n"
 
 
+def write_run_report(name: str) -> Path:
+    """build/runs/<name>/REPORT.md: your drill chapter by chapter beside the thesis drill
+    (:func:`drillcore.repro.drill_report.drill_report`)."""
+    path = runs.runs_dir() / name / "REPORT.md"
+    path.write_text(drill_report.drill_report([name, "thesis"]), encoding="utf-8")
+    return path
+
+
 def main(argv) -> int:
     import argparse
 
@@ -290,7 +299,19 @@ def main(argv) -> int:
         "run's records (build/results/*.json), the catalogue and discrepancies/*.md.",
     )
     ap.add_argument("--check", action="store_true", help="change nothing; exit 1 if REPRODUCTION.md is out of date")
+    ap.add_argument(
+        "--runs",
+        nargs="+",
+        metavar="RUN",
+        help="print your drills side by side instead ('thesis' is the thesis run; others: build/runs/<RUN>/)",
+    )
     args = ap.parse_args(argv)
+    if args.runs:
+        try:
+            print(drill_report.drill_report(args.runs))
+        except ValueError as e:
+            ap.exit(2, f"tools/report.py: error: {e}\n")
+        return 0
     text = build()
     path = project_root() / OUT
     if args.check:
