@@ -79,10 +79,11 @@ def _speeds(records: dict) -> str:
     regimes = _get(records, "ch10_fluted_section", "speed_regimes") or {}
     out = []
     for name, g in regimes.items():
-        windows = ", ".join(f"{a:z.0f}–{b:z.0f}" for a, b in g.get("unbounded_rpm", [])) or "none"
+        windows = ", ".join(f"{a:z.0f}–{b:z.0f}" for a, b in g.get("unbounded_rpm", []))
+        windows = f"whirl {windows} rpm" if windows else "no whirl"
         last = g.get("last_contact_rpm")
         last = "never touches" if last is None or last == "nan" else f"last contact {_g(last, 3)} rpm"
-        out.append(f"{name}: whirl {windows} rpm; {last}")
+        out.append(f"{name}: {windows}; {last}")
     return "<br>".join(out) or "—"
 
 
@@ -111,7 +112,7 @@ def _section(records: dict) -> str:
 
 def _conclusions(records: dict) -> str:
     c = _get(records, "ch07_conclusions", "conclusions") or {}
-    return "<br>".join(f"{k}: {v.removeprefix('verdict: ')}" for k, v in c.items()) or "—"
+    return "<br>".join(f"{k}: {v.removeprefix('verdict: ') or 'no verdict stated'}" for k, v in c.items()) or "—"
 
 
 #: (chapter, quantity, function of a run's records -> the cell)
