@@ -101,13 +101,16 @@ def test_conclusion_i_at_the_thesis_parameters(tmp_path):
     assert c.lines[0].startswith("chapter-2 numbers: 1 reproduced")
 
 
-def test_conclusion_i_at_other_parameters_gives_no_verdict(tmp_path):
+def test_conclusion_i_at_other_parameters_is_a_verdict_on_that_drill(tmp_path):
     ev = evidence(tmp_path, chapter2_record(diameter_mm=10.0))
     assert ev.other_parameters == [2]
     c = conclusions.conclusion_i(ev)
     assert c.lines[0].startswith("  [chapter 2: this record is at other parameters than the thesis's (diameter_mm 10")
-    assert c.verdict == conclusions.not_evaluated(2)
-    assert "the run's drill" in str(c) and "SUPPORTED" not in str(c)
+    assert c.verdict.startswith("verdict: for this run's drill (diameter_mm 10")  # the same test, on that drill
+    (tmp_path / "t").mkdir()
+    thesis = conclusions.conclusion_i(evidence(tmp_path / "t", chapter2_record()))
+    assert c.verdict.split("): ", 1)[1] == thesis.verdict.removeprefix("verdict: ")
+    assert "the run's drill" in str(c)
     assert "at other parameters than the thesis's" in str(conclusions.scorecard(ev, tmp_path))
 
 

@@ -30,6 +30,7 @@ __all__ = [
     "Evidence",
     "Conclusion",
     "not_evaluated",
+    "verdict",
     "conclusion_i",
     "conclusion_ii",
     "conclusion_iii",
@@ -218,6 +219,12 @@ def not_evaluated(chapter: int) -> str:
     return f"verdict: not evaluated — the chapter-{chapter} evidence is not at the thesis's parameters"
 
 
+def verdict(r: ChapterRecord, text: str) -> str:
+    """The verdict line: on the thesis's conclusion at the thesis's parameters; at a run's own parameters (your
+    drill) the same test on that run's evidence, said to be about that drill: does the conclusion hold for it."""
+    return f"verdict: {text}" if r.thesis_evidence else f"verdict: for this run's drill ({r.differs}): {text}"
+
+
 def _start(ev: Evidence, chapter: int, ids=None) -> tuple[ChapterRecord | None, list[str]]:
     r = ev.record(chapter)
     if r is None:
@@ -272,20 +279,17 @@ def conclusion_i(ev: Evidence) -> Conclusion:
             "end deflection at the characteristic phase strictly increasing with length: "
             + ", ".join(f"{k} reading: {'yes' if v else 'no'}" for k, v in sorted(mono.items()))
         )
-        if not r2.thesis_evidence:
-            out.append(not_evaluated(2))
-        elif mono.get("physical") and not mono.get("thesis"):
+        if mono.get("physical") and not mono.get("thesis"):
             out.append(
-                "verdict: SUPPORTED that stiffness depends on pitch and length; QUALIFIED on length: with the load fixed "
-                "to the lips (physical reading) a shorter drill is always stiffer — the 'critical lengths' of section "
-                "2.6 come from the thesis's reading of the characteristic phase (discrepancies/ch02.md)"
+                verdict(
+                    r2,
+                    "SUPPORTED that stiffness depends on pitch and length; QUALIFIED on length: with the load fixed "
+                    "to the lips (physical reading) a shorter drill is always stiffer — the 'critical lengths' of "
+                    "section 2.6 come from the thesis's reading of the characteristic phase (discrepancies/ch02.md)",
+                )
             )
     elif r2 is not None:
-        out.append(
-            "verdict: SUPPORTED on pitch; the length evidence is not recorded"
-            if r2.thesis_evidence
-            else not_evaluated(2)
-        )
+        out.append(verdict(r2, "SUPPORTED on pitch; the length evidence is not recorded"))
     return _done("I", 2, out)
 
 
@@ -312,16 +316,16 @@ def conclusion_ii(ev: Evidence, spindle_rpm: float = SPINDLE_RPM) -> Conclusion:
             f"{n1 / 4:z.0f} rpm and {n1 / 2:z.0f} rpm"
         )
         out.append(f"f2 as a spindle speed: {60 * f2:z.0f} rpm (4x component: {60 * f2 / 4:z.0f} rpm)")
-        if not r3.thesis_evidence:
-            out.append(not_evaluated(3))
-        else:
-            f2_reach = "is out of reach even for the 4x component" if 60 * f2 / 4 > spindle_rpm else None
-            out.append(
-                f"verdict: {'SUPPORTED' if n1 < spindle_rpm < 60 * f2 / 4 else 'QUALIFIED'} — f1 ({n1:z.0f} rpm) "
+        f2_reach = "is out of reach even for the 4x component" if 60 * f2 / 4 > spindle_rpm else None
+        out.append(
+            verdict(
+                r3,
+                f"{'SUPPORTED' if n1 < spindle_rpm < 60 * f2 / 4 else 'QUALIFIED'} — f1 ({n1:z.0f} rpm) "
                 f"{'is' if n1 < spindle_rpm else 'is not'} within reach of a high-speed spindle (up to "
                 f"~{spindle_rpm:z.0f} rpm) and its 4x resonance ({n1 / 4:z.0f} rpm) is an ordinary drilling speed; f2 "
-                f"{f2_reach or 'is reachable by the 4x component'}"
+                f"{f2_reach or 'is reachable by the 4x component'}",
             )
+        )
     return _done("II", 3, out)
 
 
@@ -399,17 +403,18 @@ def conclusion_v(ev: Evidence) -> Conclusion:
                 f"{fig:>6s} {c['rpm']:z8.0f} {c['force_N']:z6.2f} {c['lam']:z6.1f} {str(c['always_smaller']):>37s} "
                 f"{100 * c['mean_shift_relative']:z10.2f}% {-c['diff_min_mrad']:z21.3f}"
             )
-    if (claims or coupling) and not r6.thesis_evidence:
-        out.append(not_evaluated(6))
-    elif claims and coupling:
+    if claims and coupling:
         cuts = [c["peak_suppression"] for k, c in claims.items() if not k.endswith("_linear")]
         always = all(c["always_smaller"] for c in coupling.values())
         out.append(
-            f"verdict: {'SUPPORTED' if always and min(cuts) > 0 else 'QUALIFIED'} — the nonlinear stiffness lowers the "
-            f"peak twist by {100 * min(cuts):z.1f}-{100 * max(cuts):z.1f} % and the coupled twist is "
-            f"{'below the uncoupled at every instant' if always else 'not always below the uncoupled'}; both follow "
-            "from the quasi-static balance T(1 - lambda sin wt)/K_s(t) with theta_c = S/R >= 0, so they hold by "
-            "construction (discrepancies/ch06.md)"
+            verdict(
+                r6,
+                f"{'SUPPORTED' if always and min(cuts) > 0 else 'QUALIFIED'} — the nonlinear stiffness lowers the "
+                f"peak twist by {100 * min(cuts):z.1f}-{100 * max(cuts):z.1f} % and the coupled twist is "
+                f"{'below the uncoupled at every instant' if always else 'not always below the uncoupled'}; both "
+                "follow from the quasi-static balance T(1 - lambda sin wt)/K_s(t) with theta_c = S/R >= 0, so they "
+                "hold by construction (discrepancies/ch06.md)",
+            )
         )
     return _done("V", 6, out)
 

@@ -23,9 +23,10 @@
 #
 # **Your run.** With `run_name` set (`-p run_name mydrill`) the notebook reads the records your chapter runs of that
 # name wrote, `build/runs/<run_name>/results/` (and counts the figures in `build/runs/<run_name>/figures/`), and
-# writes its own record there. A conclusion of the thesis is evaluated only on evidence computed at the thesis's
-# parameters: a record at other parameters (another drill, another load) has its numbers shown, but no verdict —
-# whether a conclusion holds for your drill is yours to judge from them.
+# writes its own record there. At the thesis's parameters a verdict is on the thesis's conclusion; on a record at
+# other parameters (another drill, another load) the same test is made on that evidence and the verdict says so
+# ("verdict: for this run's drill (diameter_mm 10 ...)"): whether the conclusion holds for your drill. Conclusion IV
+# is about the four drills measured in chapter 5, whatever the run.
 
 # %% tags=["parameters"]
 run_name = ""  # your run's name: read build/runs/<run_name>/results/ and write there (empty: the thesis run)
