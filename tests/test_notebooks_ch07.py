@@ -81,9 +81,10 @@ def test_ch07_with_one_chapter(run_notebook):
 
 
 @pytest.mark.notebook
-def test_ch07_on_your_run_evaluates_no_thesis_conclusion(run_notebook):
+def test_ch07_on_your_run_judges_the_conclusions_for_your_drill(run_notebook):
     """run_name: the records of build/runs/<run_name>/results (here a chapter-2 record of the 10 mm drill) are read
-    and said to be; their numbers are shown, no verdict is given, and the record goes to that run's folder."""
+    and said to be; their numbers are shown, the verdict is said to be about that drill, and the record goes to
+    that run's folder."""
     results = run_notebook.tmp_path / "runs" / "mine" / "results"
     results.mkdir(parents=True)
     other = chapter2_record(diameter_mm=10.0, pitch_mm=45.0, length_mm=80.0, web_mm=1.5)
@@ -94,7 +95,7 @@ def test_ch07_on_your_run_evaluates_no_thesis_conclusion(run_notebook):
     line = next(ln for ln in text.splitlines() if "chapter 2: this record is at other parameters" in ln)
     assert "length_mm 80 (thesis 96), pitch_mm 45 (thesis 56), diameter_mm 10 (thesis 13)" in line
     assert "tip deflection of the run's drill at phase 0" in text and "thesis drill at phase 0" not in text
-    assert "verdict: not evaluated — the chapter-2 evidence is not at the thesis's parameters" in text
-    assert "SUPPORTED" not in text
+    assert "verdict: for this run's drill (length_mm 80 (thesis 96), pitch_mm 45 (thesis 56)" in text
+    assert rec["values"]["conclusions"]["I"].startswith("verdict: for this run's drill (")
     assert rec["run_name"] == "mine" and 2 not in rec["values"]["chapters_missing_results"]
     assert (results / f"{STEM}.json").is_file()
