@@ -369,6 +369,7 @@ def run_waves(todo: list, jobs: int, out_dir: Path, inplace: bool, parameters: d
             )
     total = time.perf_counter() - t_all
     last = json.loads(SECONDS.read_text(encoding="utf-8")) if SECONDS.is_file() else {}
+    BUILD.mkdir(parents=True, exist_ok=True)
     SECONDS.write_text(json.dumps({**last, **{k: round(v, 1) for k, v in times.items()}}, indent=1), encoding="utf-8")
     print("\nwall time per notebook:")
     for stem in todo:
