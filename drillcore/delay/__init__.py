@@ -12,6 +12,10 @@ A bottom layer beside :mod:`drillcore.numerics` (numpy, scipy and :mod:`drillcor
   the boundary rho = 1 traced by scanning and bisecting (:func:`stability_boundary`).
 - :mod:`~drillcore.delay.steps`: the independent time-domain route, the method of steps with
   ``solve_ivp`` (:func:`method_of_steps`), for checks.
+- :mod:`~drillcore.delay.roots`: the exact route for a constant system, a characteristic root refined by Newton's
+  method (:func:`characteristic_root`).
+- :mod:`~drillcore.delay.validation`: the engine's checks against exact results as printable results (the Hayes
+  equation's spectral radius, the turning lobe minimum; :func:`hayes_check`, :func:`turning_check`).
 
 **The discretisation.** The period T (for a constant system T = tau, the delay) is cut into k = ``steps``
 steps h = T / k; the delay spans r = int(tau / h + 1/2) of them, the integer nearest tau / h. A delay that is
@@ -36,9 +40,11 @@ delayed coordinates, k = 20 / 50 / 100 gives N = 44 / 104 / 204 and about 0.5 / 
 """
 
 from .boundary import Crossing, StabilityBoundary, StabilityChart, stability_boundary, stability_chart
+from .roots import characteristic_residual, characteristic_root
 from .semidiscretization import DEFAULT_STEPS, ORDERS, Monodromy, monodromy, monodromy_matrix, spectral_radius
 from .steps import Trajectory, method_of_steps
 from .system import DelaySystem, as_system
+from .validation import ConvergenceCheck, hayes_check, turning_check
 
 __all__ = [
     "DelaySystem",
@@ -56,4 +62,9 @@ __all__ = [
     "stability_boundary",
     "Trajectory",
     "method_of_steps",
+    "characteristic_root",
+    "characteristic_residual",
+    "ConvergenceCheck",
+    "hayes_check",
+    "turning_check",
 ]

@@ -26,7 +26,7 @@ of the multipliers for order 1 and first order for order 0, so order 1 is the de
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.linalg
@@ -160,6 +160,11 @@ class Monodromy:
     ``frequency`` omega >= 0 [rad/s] (resolved from the eigenvector, :func:`monodromy`); ``period`` T [s] of the
     monodromy (the delay for a constant system), ``delay`` tau [s], ``steps`` k per period, ``order`` 0 or 1,
     ``size`` N of Phi.
+
+    The critical mode itself: ``mode``, the eigenvector of Phi for ``dominant`` (conjugated with it, so the mode
+    turns at +``frequency``; ordered as the discretised state (x_0, y_{-1}, ..., y_{-r})), and
+    :meth:`mode_history`, its delayed coordinates sampled over [-tau, 0] (None for a monodromy built without
+    them).
     """
 
     multipliers: np.ndarray
@@ -172,6 +177,28 @@ class Monodromy:
     steps: int
     order: int
     size: int
+    mode: np.ndarray | None = field(default=None, repr=False)
+    dimension: int = 0  #: n, the dimension of the state x (0 when built without the mode)
+    delayed: tuple[int, ...] = ()  #: the delayed coordinates (the non-zero columns of B)
+    step: float = 0.0  #: the step h = T / steps
+
+    @property
+    def head(self) -> np.ndarray:
+        """The critical mode's state x at t = 0 (the first n entries of ``mode``): complex amplitudes such that
+        the real solution Re(head e^{lambda t}) turns at +``frequency``."""
+        if self.mode is None:
+            raise ValueError("head needs a monodromy built with its mode (from monodromy())")
+        return self.mode[: self.dimension]
+
+    def mode_history(self) -> tuple[np.ndarray, np.ndarray]:
+        """(t, y): the critical mode's delayed coordinates at t = -r h, ..., -h, 0 (ascending; y shape (r + 1, d),
+        complex, column j the coordinate ``delayed[j]``): the samples ``frequency`` is resolved from."""
+        if self.mode is None or not self.delayed:
+            raise ValueError("mode_history needs a monodromy with its mode and delayed coordinates (from monodromy())")
+        d, n = len(self.delayed), self.dimension
+        r = (self.size - n) // d
+        hist = np.vstack([self.mode[list(self.delayed)][None, :], self.mode[n:].reshape(r, d)])[::-1]
+        return self.step * np.arange(-r, 1), hist
 
     @property
     def exponent(self) -> complex:
@@ -243,6 +270,7 @@ def monodromy(A, B, delay, period=None, steps=DEFAULT_STEPS, order=1) -> Monodro
     i = by_modulus[0]
     omega = _frequency(complex(mu[i]), V[:, i], system.n, g)
     dominant = complex(mu[i]) if omega >= 0.0 else complex(mu[i]).conjugate()
+    vec = V[:, i] if omega >= 0.0 else V[:, i].conj()
     rho = float(abs(mu[i]))
     return Monodromy(
         multipliers=mu[by_modulus],
@@ -255,6 +283,10 @@ def monodromy(A, B, delay, period=None, steps=DEFAULT_STEPS, order=1) -> Monodro
         steps=g.steps,
         order=int(order),
         size=phi.shape[0],
+        mode=vec / np.linalg.norm(vec),
+        dimension=system.n,
+        delayed=tuple(int(c) for c in g.delayed),
+        step=g.h,
     )
 
 
