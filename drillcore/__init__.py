@@ -15,6 +15,7 @@ Subjected to Cutting Loads", one package per physical model, in SI units.
     explore   the explorer's views and sliders (notebooks/explore.ipynb)
     numerics  shared numerics: Gauss-Legendre quadrature, the DOP853 table, the Magnus step, printing at precision
     delay     stability of delay-differential equations by semi-discretization (beyond the thesis)
+    regen     the regenerative drill: lobed holes from the lips' delayed cutting force (beyond the thesis)
     params    the Drill with its Material and Section, units and validation
     standards standard drills: a DIN 338 (ISO 235) jobber drill from its diameter (standard_drill)
     repro     the reproduction bookkeeping, above the physics (which never imports it): the thesis's
@@ -44,6 +45,7 @@ _SUBMODULES = (
     "explore",
     "numerics",
     "delay",
+    "regen",
     "params",
     "standards",
     "repro",
