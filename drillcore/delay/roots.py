@@ -45,9 +45,9 @@ def characteristic_root(A, B, delay, guess: complex, tol: float = 1e-13, max_ite
     max_iter : int
         Steps before giving up (RuntimeError).
     """
-    system = DelaySystem(A, B, delay)
-    if not system.constant:
+    if callable(A) or callable(B):
         raise ValueError("A and B must be constant arrays for a characteristic root (got a callable)")
+    system = DelaySystem(A, B, delay)
     require_positive("tol", tol)
     max_iter = require_int("max_iter", max_iter, minimum=1)
     n, tau = system.n, system.delay

@@ -152,6 +152,12 @@ def fixed_frame_components(m: delay.Monodromy, rho: float) -> tuple[float, float
     z = (X + i Y)/2 + conj(X - i Y)/2 (growth removed), projected on e^{i w tau} for the frequencies the
     multiplier allows, w = +-(arg mu + 2 pi q)/tau_d; the largest is rho +- omega_r, and both components are
     returned (amplitude at rho + omega_r, at rho - omega_r)."""
+    if not m.delayed:  # no lip force: an ordinary equation, the mode's state at t = 0 has both components
+        X, Y = m.head[0], m.head[1]
+        w, fwd, bwd = m.frequency, 0.5 * abs(X + 1j * Y), 0.5 * abs(X - 1j * Y)
+        best = w if fwd >= bwd else -w
+        omega_r = abs(best - rho)
+        return (omega_r, fwd, bwd) if best == rho + omega_r else (omega_r, bwd, fwd)
     t, y = m.mode_history()
     T = m.period
     sigma = math.log(m.spectral_radius) / T

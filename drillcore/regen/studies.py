@@ -30,7 +30,15 @@ from .linear import LinearStability, stability
 from .params import RegenParams
 from .simulate import simulate
 
-__all__ = ["LinearCheck", "linear_checks", "MechanismRow", "MechanismComparison", "compare_mechanisms", "KC_GRID"]
+__all__ = [
+    "LinearCheck",
+    "linear_checks",
+    "MechanismRow",
+    "MechanismComparison",
+    "compare_mechanisms",
+    "KC_GRID",
+    "ROUND",
+]
 
 #: the cutting stiffnesses [N/m] the boundary is searched on (1 to 1000 N/mm)
 KC_GRID = np.geomspace(1e3, 1e6, 7)
@@ -133,7 +141,7 @@ class MechanismComparison:
         """One line per speed: the thesis model's lobes (lambda and 0) beside the regenerative model's predicted and
         cut lobes, its whirl (signed, in spindle orders) and the revolution it reached the wall."""
         head = (
-            f"{'rpm':>7s} {'k_c N/mm':>9s} | thesis: lobes (lam {self.lam:zg})  lobes (lam 0) RON[um] | "
+            f"{'rpm':>7s} {'k_c N/mm':>9s} | thesis: lobes (lam {self.lam:zg})  lobes (lam 0), RON[um] | "
             "regen: n/lip pred  cut amp[um] whirl/Om  wall at rev  stays"
         )
         lines = [head]
@@ -141,11 +149,7 @@ class MechanismComparison:
             W = r.linear.spindle_frequency
             contact = f"{r.first_contact:z11.1f}" if r.first_contact is not None else f"{'none':>11s}"
             t1 = f"{r.thesis.lobes:17d}" if r.thesis is not None else f"{'(left the hole)':>17s}"
-            t0 = (
-                f"{r.thesis_round.lobes:14d} {r.thesis_round.ron_lsc / 1e-6:7.1e}"
-                if r.thesis_round is not None
-                else f"{'(left)':>22s}"
-            )
+            t0 = _round_text(r.thesis_round)
             lines.append(
                 f"{r.rpm:z7.0f} {r.cutting_stiffness * MM:z9.2f} | {t1} {t0} | {r.linear.lip_lobes:z10.2f} {r.linear.hole_lobes:4d} "
                 f"{r.regen.lobes:4d} {r.regen.lobe_amplitude / 1e-6:z7.2f} {r.whirl_frequency / W:+z8.2f} {contact} "
@@ -177,6 +181,18 @@ class MechanismComparison:
             ax.set_title(f"{r.rpm:z.0f} rpm", fontsize="small")
             ax.legend(loc="lower center", fontsize="x-small", bbox_to_anchor=(0.5, -0.32))
         return M
+
+
+#: a hole whose out-of-roundness is below this [m] is round (the lobe count of rounding noise means nothing)
+ROUND = 1e-9
+
+
+def _round_text(m: orbit.HoleMetrics | None) -> str:
+    if m is None:
+        return f"{'(left the hole)':>22s}"
+    if m.ron_lsc < ROUND:
+        return f"{'round (RON < 1 nm)':>22s}"
+    return f"{m.lobes:14d} {m.ron_lsc / 1e-6:7.2g}"
 
 
 def _thesis_hole(p: orbit.OrbitParams, revs: int, radius: float, lip_angle: float):
