@@ -205,10 +205,10 @@ class StabilityBoundary:
 
 
 def stability_boundary(
-    base: RegenParams, rpms, kc_grid, steps_per_cycle: int = 6, xtol: float = 1e-4
+    base: RegenParams, rpms, kc_grid, steps_per_cycle: int = 6, xtol: float = 1e-8
 ) -> StabilityBoundary:
     """The :class:`StabilityBoundary` of ``base`` at ``rpms``: at each speed the first sign change of ln rho_s on
-    ``kc_grid`` [N/m] (increasing), located by Brent's method to ``xtol`` relative."""
+    ``kc_grid`` [N/m] (increasing), located by Brent's method on ln k_c to ``xtol`` (relative in k_c)."""
     r = values("rpms", rpms)
     grid = values("kc_grid", kc_grid)
     spc = require_int("steps_per_cycle", steps_per_cycle, minimum=2)

@@ -192,6 +192,64 @@ class RegenResult:
         ax.set_ylabel("y = Y/delta")
         return ax
 
+    def plot_growth(self, ax=None, predicted: float | None = None):
+        """ln of the largest |z| in each half revolution against the revolutions, the wall (ln 1 = 0) and, with
+        ``predicted`` (ln growth per revolution), the line of that slope through the first contact's half
+        revolution (or the last). Returns ``ax``."""
+        if ax is None:
+            import matplotlib.pyplot as plt
+
+            ax = plt.figure().add_subplot()
+        p = self.params
+        k = int((self.tau_stop - self.tau_start) // p.tau_d)
+        mid = self.tau_start + (np.arange(k) + 0.5) * p.tau_d
+        peaks = [np.abs(self.evaluate(np.linspace(m - 0.5 * p.tau_d, m + 0.5 * p.tau_d, 129))[0]).max() for m in mid]
+        revs = (mid - self.tau_start) / p.tau_per_rev
+        ax.plot(revs, np.log(peaks), "o-", ms=3, lw=0.8, label="simulated: ln max|z| per half revolution")
+        if predicted is not None and k:
+            end = self.first_contact if self.first_contact is not None else self.tau_stop
+            j = int(np.clip((end - self.tau_start) // p.tau_d - 1, 0, k - 1))
+            ax.plot(revs, np.log(peaks[j]) + predicted * (revs - revs[j]), "k--", lw=0.8, label="predicted growth")
+        ax.axhline(0.0, color="0.4", lw=0.8, ls=":", label="the wall, r = 1")
+        if self.first_contact is not None:
+            ax.axvline((self.first_contact - self.tau_start) / p.tau_per_rev, color="C3", lw=0.8, label="first contact")
+        ax.set_xlabel("revolutions")
+        ax.set_ylabel("ln r")
+        ax.legend(loc="lower right", fontsize="x-small")
+        return ax
+
+    def plot_spectrum(self, ax=None, tau0: float | None = None, tau1: float | None = None, marks: dict | None = None):
+        """|Z(omega)| of z over [tau0, tau1] (default: the revolution before the first contact) against omega/Omega
+        (signed: > 0 forward), growth removed as in :meth:`whirl_spectrum`; ``marks`` {label: omega/Omega} draws
+        vertical lines. Returns ``ax``."""
+        if ax is None:
+            import matplotlib.pyplot as plt
+
+            ax = plt.figure().add_subplot()
+        p = self.params
+        if tau0 is None:
+            h = self.hole()
+            tau0, tau1 = h.tau0, h.tau1
+        tau1 = self.tau_stop if tau1 is None else tau1
+        n = max(256, int(256 * (tau1 - tau0) / p.tau_per_rev))
+        t = np.linspace(tau0, tau1, n)
+        z, _ = self.evaluate(t)
+        slope = np.polyfit(t, np.log(np.maximum(np.abs(z), 1e-300)), 1)[0]
+        z = z * np.exp(-slope * (t - t[0]))
+        z = z - z.mean()
+        F = np.abs(np.fft.fftshift(np.fft.fft(z * np.hanning(n), 8 * n)))
+        w = np.fft.fftshift(np.fft.fftfreq(8 * n, d=t[1] - t[0])) * 2.0 * math.pi / p.rho
+        ax.plot(w, F / F.max(), lw=0.9)
+        for i, (label, x) in enumerate((marks or {}).items()):
+            ax.axvline(x, color=f"C{i + 1}", ls="--", lw=0.8, label=label)
+        top = max([abs(x) for x in (marks or {}).values()] + [abs(w[np.argmax(F)])])
+        ax.set_xlim(-1.5 * top - 1.0, 1.5 * top + 1.0)
+        ax.set_xlabel("omega / Omega (signed: > 0 forward)")
+        ax.set_ylabel("|Z| (normalised)")
+        if marks:
+            ax.legend(loc="upper right", fontsize="x-small")
+        return ax
+
     def plot(self, ax=None, **kwargs):
         """:meth:`plot_trajectory` over the whole run."""
         return self.plot_trajectory(ax, **kwargs)

@@ -45,7 +45,7 @@ KC_GRID = np.geomspace(1e3, 1e6, 7)
 
 
 def _critical(base: RegenParams, rpms) -> np.ndarray:
-    crit = stability_boundary(base, rpms, KC_GRID, xtol=1e-6).critical
+    crit = stability_boundary(base, rpms, KC_GRID).critical
     if np.isnan(crit).any():
         bad = np.asarray(rpms)[np.isnan(crit)]
         raise ValueError(f"no stability boundary between 1 and 1000 N/mm at {bad.tolist()} rpm")
@@ -159,6 +159,54 @@ class MechanismComparison:
 
     def to_record(self) -> dict:
         return {"rows": [r.to_record() for r in self.rows], "lam": self.lam, "revolutions": self.revolutions}
+
+    def plot_lobes(self, ax=None, boundary=None):
+        """The lobe count against the speed: the thesis model's (lambda as given: squares; at lambda = 0 its hole is
+        round, drawn at 0), the regenerative model's cut in the time domain (red dots) and, from ``boundary``
+        (:class:`~drillcore.regen.StabilityBoundary`), predicted at the onset (line: the hole's dominant harmonic;
+        thin: n per lip). Returns ``ax``."""
+        if ax is None:
+            import matplotlib.pyplot as plt
+
+            ax = plt.figure().add_subplot()
+        if boundary is not None:
+            ok = np.isfinite(boundary.critical)
+            ax.plot(
+                boundary.rpm[ok],
+                boundary.hole_lobes[ok],
+                "-",
+                color="C3",
+                lw=1.0,
+                drawstyle="steps-mid",
+                label="regenerative: predicted hole lobes at the onset",
+            )
+            ax.plot(
+                boundary.rpm[ok],
+                boundary.lip_lobes[ok],
+                "-",
+                color="C3",
+                lw=0.5,
+                alpha=0.6,
+                label="regenerative: n = omega_r / Omega per lip",
+            )
+        rpm = np.array([r.rpm for r in self.rows])
+        ax.plot(rpm, [r.regen.lobes for r in self.rows], "o", color="C3", label="regenerative: cut (time domain)")
+        thesis = [(r.rpm, r.thesis.lobes) for r in self.rows if r.thesis is not None]
+        if thesis:
+            ax.plot(*zip(*thesis), "s", mfc="none", color="C0", ms=7, label=f"thesis model, lambda = {self.lam:zg}")
+        flat = [
+            (r.rpm, 0.0 if r.thesis_round.ron_lsc < ROUND else r.thesis_round.lobes)
+            for r in self.rows
+            if r.thesis_round is not None
+        ]
+        if flat:
+            ax.plot(*zip(*flat), "v", color="C0", label="thesis model, lambda = 0 (0: round)")
+        ax.set_xscale("log")
+        ax.set_yscale("symlog", linthresh=10.0)
+        ax.set_xlabel("spindle speed [rpm]")
+        ax.set_ylabel("lobes")
+        ax.legend(loc="upper right", fontsize="x-small")
+        return ax
 
     def plot_holes(self, axes, magnification: float | None = None):
         """Each speed's two holes on a polar axes of ``axes`` (one per row): the thesis model's (lambda as given,
