@@ -18,7 +18,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from ..params import MM, require_int
-from .linear import LinearStability, stability
+from .linear import LinearStability, default_steps, stability
 from .params import RegenParams
 
 __all__ = ["RegenChart", "stability_chart", "StabilityBoundary", "stability_boundary", "values"]
@@ -40,8 +40,6 @@ def values(name: str, v, positive: bool = True) -> np.ndarray:
 
 
 def _at(base: RegenParams, rpm: float, kc: float, spc: int) -> LinearStability:
-    from .linear import default_steps
-
     p = base.replace(rpm=float(rpm), cutting_stiffness=float(kc))
     return stability(p, steps=default_steps(p, spc), refine=True)
 
