@@ -208,10 +208,15 @@ class MechanismComparison:
         ax.legend(loc="upper right", fontsize="x-small")
         return ax
 
-    def plot_holes(self, axes, magnification: float | None = None):
-        """Each speed's two holes on a polar axes of ``axes`` (one per row): the thesis model's (lambda as given,
-        blue) and the regenerative model's (red), radius - D/2 magnified about a reference circle (one magnification
-        for all, chosen so the largest deviation spans 40 % of it)."""
+    def plot_holes(self, axes=None, magnification: float | None = None):
+        """Each speed's two holes on a polar axes of ``axes`` (one per row; None: a new figure of one row of polar
+        axes): the thesis model's (lambda as given, blue) and the regenerative model's (red), radius - D/2 magnified
+        about a reference circle (one magnification for all, chosen so the largest deviation spans 40 % of it).
+        Returns the magnification."""
+        if axes is None:
+            import matplotlib.pyplot as plt
+
+            _, axes = plt.subplots(1, len(self.rows), subplot_kw={"projection": "polar"}, squeeze=False)
         devs = [np.ptp(h.deviation) for r in self.rows for h in (r.hole, r.thesis_hole) if h is not None]
         M = magnification or 0.4 / max(max(devs), 1e-30)
         for ax, r in zip(np.ravel(axes), self.rows):
