@@ -202,6 +202,10 @@ class StabilityBoundary:
         return ax
 
 
+def _ln_rho(s: LinearStability) -> float:
+    return math.log(s.spectral_radius)
+
+
 def stability_boundary(
     base: RegenParams, rpms, kc_grid, steps_per_cycle: int = 6, xtol: float = 1e-8
 ) -> StabilityBoundary:
@@ -212,14 +216,19 @@ def stability_boundary(
     spc = require_int("steps_per_cycle", steps_per_cycle, minimum=2)
     out = {k: np.full(r.size, np.nan) for k in ("critical", "whirl", "lip", "hole", "forward")}
     for i, rpm in enumerate(r):
-        g = np.array([math.log(_at(base, rpm, k, spc).spectral_radius) for k in grid])
-        cross = np.flatnonzero((g[:-1] < 0.0) & (g[1:] >= 0.0))
-        if not cross.size:
+        seen = {}  # ln k_c -> LinearStability: the grid's ends of the bracket and Brent's last point, computed once
+
+        def at(s, n=rpm, seen=seen):
+            if s not in seen:
+                seen[s] = _at(base, n, math.exp(s), spc)
+            return seen[s]
+
+        logs = [math.log(k) for k in grid]
+        j = next((j for j in range(grid.size - 1) if _ln_rho(at(logs[j])) < 0.0 <= _ln_rho(at(logs[j + 1]))), None)
+        if j is None:
             continue
-        j = cross[0]
-        lo, hi = math.log(grid[j]), math.log(grid[j + 1])
-        x = brentq(lambda s, n=rpm: math.log(_at(base, n, math.exp(s), spc).spectral_radius), lo, hi, xtol=xtol)
-        c = _at(base, rpm, math.exp(x), spc)
+        x = brentq(lambda s: _ln_rho(at(s)), logs[j], logs[j + 1], xtol=xtol)
+        c = at(x)
         out["critical"][i] = math.exp(x)
         out["whirl"][i], out["lip"][i], out["hole"][i], out["forward"][i] = (
             c.whirl_frequency,
