@@ -2,6 +2,10 @@
 imbalance (r < 1: the linear, homogeneous part of the model), its monodromy by :mod:`drillcore.delay`, and the
 critical mode's whirl and the lobes it cuts.
 
+The monodromy is the semi-discretization of Insperger and Stepan (Int. J. Numer. Meth. Engng 55 (2002) 503-518;
+first order: 61 (2004) 117-141), and the critical root is then refined exactly by Newton's method on the
+drill's-frame quasi-polynomial (:func:`drillcore.delay.characteristic_root`).
+
 **Two frames, one equation.** In the fixed frame (z = x + i y, the state (x, y, x', y')) the lips' force is an
 isotropic term plus one that turns at 2 rho, so the coefficients are periodic with tau_d = pi / rho, the delay
 (:func:`linear_system` ``frame="fixed"``). In the drill's frame, w = z e^{-i theta} = u + i v (u along lip 1,
