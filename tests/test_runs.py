@@ -281,6 +281,7 @@ UNITS = (
     "rad_per_s",
     "mm_per_rev",
     "K",
+    "rpm",
 )
 DIMENSIONLESS = {
     "lam",
@@ -297,7 +298,10 @@ DIMENSIONLESS = {
     "revolutions",
     "tau_end",
     "rpm",
-}  # rpm: the unit is the name
+    "r_n",
+    "mu_f",
+    "kc_factor",
+}  # rpm: the unit is the name (and a suffix: min_rpm); r_n, mu_f: force ratios; kc_factor: k_c over the critical k_c
 OLD_SPELLINGS = {
     "lam_orbit",
     "orbit_lambda",

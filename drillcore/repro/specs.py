@@ -506,21 +506,19 @@ SPECS: dict[str, tuple[Param, ...]] = {
     "ch11_regenerative": (
         RUN_NAME,
         number("rpm", 3000.0, gt=0, doc="spindle speed [rev/min] of the detailed time-domain case (figure B11.4)"),
-        number("imbalance_N", 0.2, ge=0, doc="imbalance force F_imb [N] (eqs 4.18/4.19; fig 4.6: 0.2)"),
+        number("imbalance_N", 0.2, gt=0, doc="imbalance force F_imb [N] (eqs 4.18/4.19; fig 4.6: 0.2)"),
         number("lam", 1.0, ge=0, doc="the thesis model's force modulation lambda (the regenerative runs use 0)"),
         number("delta_mm", 0.04, gt=0, doc="radial clearance [mm] (Table 4.1)"),
         number("mu", 0.25, ge=0, doc="friction coefficient at the wall (Table 4.1)"),
         number("xi", 0.07, gt=0, lt=1, doc="damping ratio (Table 4.1)"),
         number("alpha", 200.0, gt=0, doc="stiffness ratio K_w/K_d (Table 4.1)"),
         number("k_N_per_mm", 129.9, gt=0, doc="equivalent stiffness k [N/mm] (Table 4.1)"),
-        number(
-            "omega_n_rad_per_s", None, gt=0, none=True, doc="time scale omega_n [rad/s]; None: Table 4.1's 2000"
-        ),
+        number("omega_n_rad_per_s", None, gt=0, none=True, doc="time scale omega_n [rad/s]; None: Table 4.1's 2000"),
         *_drill("diameter_mm"),
         number("feed_mm_per_rev", 0.2, gt=0, doc="feed per revolution [mm] (the lips' chip, chapter 6's 0.2)"),
         number("kc1_N_per_mm2", 1350.0, gt=0, doc="Kienzle's specific cutting force at h = 1 mm [N/mm^2] (chapter 6)"),
         number("mc", 0.21, ge=0, lt=1, doc="Kienzle's chip-thickness exponent (chapter 6)"),
-        number("point_angle_deg", 118.0, gt=0, lt=180, doc="point angle 2 kappa [deg]"),
+        *_drill("point_angle_deg"),
         number(
             "cutting_stiffness_N_per_mm",
             None,
@@ -529,23 +527,22 @@ SPECS: dict[str, tuple[Param, ...]] = {
             doc="a lip's cutting stiffness k_c [N/mm]; None: from the feed, k_c1, m_c, the point angle and D",
         ),
         number(
-            "cross_coupling",
-            None,
+            "r_n",
+            0.5,
             gt=0,
-            none=True,
-            doc="K_t/K_r of the lips; None: 1/(0.5 cos kappa) (edge-normal/tangential specific force 0.5, assumed)",
+            doc="edge-normal over tangential specific force of a lip (assumed): K_t/K_r = 1/(r_n cos kappa)",
         ),
         number("process_damping_N", 0.0, ge=0, doc="the flank's rubbing force per unit slope of a lip's path [N]"),
-        number("flank_friction", 0.0, ge=0, doc="the flank's tangential over radial rubbing force"),
-        number("rpm_min", 500.0, gt=0, doc="lowest speed of the chart and the boundary [rev/min]"),
-        number("rpm_max", 25000.0, gt=0, doc="highest speed of the chart and the boundary [rev/min]"),
-        integer("n_speeds", 16, ge=2, doc="speeds of the stability chart (geometric)"),
+        number("mu_f", 0.0, ge=0, doc="the flank's tangential over radial rubbing force (its friction coefficient)"),
+        number("min_rpm", 500.0, gt=0, doc="lowest speed of the chart and the boundary [rev/min]"),
+        number("max_rpm", 25000.0, gt=0, doc="highest speed of the chart and the boundary [rev/min]"),
+        integer("n_speeds", 12, ge=2, doc="speeds of the stability chart (geometric)"),
         integer("n_boundary", 24, ge=2, doc="speeds of the stability boundary (geometric)"),
         number("kc_min_N_per_mm", 1.0, gt=0, doc="lowest cutting stiffness of the chart [N/mm]"),
         number("kc_max_N_per_mm", 1000.0, gt=0, doc="highest cutting stiffness of the chart [N/mm]"),
-        integer("n_kc", 10, ge=2, doc="cutting stiffnesses of the chart (geometric)"),
+        integer("n_kc", 8, ge=2, doc="cutting stiffnesses of the chart (geometric)"),
         number("kc_factor", 1.5, gt=1, doc="k_c of the time-domain runs over the critical one at each speed"),
-        integer("sim_revs", 30, ge=4, doc="revolutions of each time-domain run"),
+        integer("sim_revs", 20, ge=4, doc="revolutions of each time-domain run"),
     ),
 }
 
@@ -624,6 +621,9 @@ def check_parameters(stem: str, values: dict, stacklevel: int = 2) -> dict:
             f"lam_A must be > lam_B ({as_typed(values.get('lam_B', 0.2))}): type A fluctuates more than "
             f"type B, got {as_typed(values.get('lam_A'))}"
         )
+    for lo, hi in (("min_rpm", "max_rpm"), ("kc_min_N_per_mm", "kc_max_N_per_mm")):  # ranges: lower end first
+        if lo in out and hi in out and not out[lo] < out[hi]:
+            raise ValueError(f"{lo} must be < {hi} ({as_typed(out[hi])}), got {as_typed(out[lo])}")
     if out.get("run_name"):
         if not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9._-]{0,99}", out["run_name"]):
             raise ValueError(
