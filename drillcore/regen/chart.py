@@ -176,17 +176,22 @@ class StabilityBoundary:
     def plot_whirl(self, ax=None, lobes=(1, 3, 5, 7, 9, 11, 13, 15), free_Hz: float | None = None):
         """The onset mode's whirl frequency |f| [Hz] against the speed (filled: backward, open: forward), with the
         kinematic lines (n - 1) N/60 (backward) and (n + 1) N/60 (forward) for the odd ``lobes`` n, and the free
-        drill's natural frequency ``free_Hz`` (dotted). Returns ``ax``."""
+        drill's natural frequency ``free_Hz`` (dotted), on log-log axes (the kinematic lines parallel). Returns
+        ``ax``."""
         if ax is None:
             import matplotlib.pyplot as plt
 
             ax = plt.figure().add_subplot()
         f = self.whirl_frequency / (2.0 * math.pi)
         rev = self.rpm / 60.0
+        top = 1.3 * np.nanmax(np.abs(f)) if np.isfinite(f).any() else 1.0
         for n in lobes:
-            ax.plot(self.rpm, (n - 1) * rev, color="C0", lw=0.6, alpha=0.7)
             ax.plot(self.rpm, (n + 1) * rev, color="C1", lw=0.6, ls="--", alpha=0.7)
-            ax.annotate(f"{n}", (self.rpm[-1], (n - 1) * rev[-1]), fontsize="x-small", color="C0")
+            if n > 1:  # the (n - 1) line of n = 1 is f = 0
+                ax.plot(self.rpm, (n - 1) * rev, color="C0", lw=0.6, alpha=0.7)
+                x = min(self.rpm[-1], 0.9 * top * 60.0 / (n - 1))  # label where the line leaves the axes
+                if x > self.rpm[0]:
+                    ax.annotate(f"n = {n}", (x, (n - 1) * x / 60.0), fontsize="x-small", color="C0", ha="right")
         back = f < 0
         ax.plot(self.rpm[back], -f[back], "o", color="C3", ms=4, label="backward whirl (onset)")
         ax.plot(self.rpm[~back], f[~back], "o", mfc="none", color="C3", ms=4, label="forward whirl (onset)")
@@ -194,11 +199,18 @@ class StabilityBoundary:
         ax.plot([], [], color="C1", lw=0.6, ls="--", label="(n + 1) N/60, forward")
         if free_Hz is not None:
             ax.axhline(free_Hz, color="0.4", ls=":", label="free drill's frequency")
-        top = np.nanmax(np.abs(f)) if np.isfinite(f).any() else 1.0
-        ax.set_ylim(0.0, 1.3 * top)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlim(self.rpm[0], self.rpm[-1])
+        ax.set_ylim(top / 4.0, top)
         ax.set_xlabel("spindle speed [rpm]")
         ax.set_ylabel("whirl frequency |f| [Hz]")
-        ax.legend(loc="upper left", fontsize="x-small")
+        ax.legend(
+            loc="lower right",
+            fontsize="x-small",
+            title="(n + 1) forward = (n + 2 - 1) backward",
+            title_fontsize="x-small",
+        )
         return ax
 
 
