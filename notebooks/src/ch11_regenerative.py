@@ -22,8 +22,8 @@
 # | coefficient | value (default) | source | parameter |
 # |---|---|---|---|
 # | k_c = K_t, a lip's tangential force per unit radial engagement | (1 − m_c) k_c1 (h/1 mm)^−m_c (D/2) cot κ, h = (f/2) sin κ: 6977 N/mm | Kienzle with chapter 6's k_c1 = 1350 N/mm², m_c = 0.21 (ISCAR), f = 0.2 mm/rev; lip length (D/2)/sin κ, cone projection cos κ | `cutting_stiffness_N_per_mm` (None: this) |
-# | K_t/K_r | 1/(r_n cos κ) = 3.88 with r_n = 0.5 | our assumption (no source we could read gives r_n) | `cross_coupling` |
-# | flank rubbing C_pd, μ_f | 0 | Fujii Part 2, Bayly 2002 name it; no value available | `process_damping_N`, `flank_friction` |
+# | K_t/K_r | 1/(r_n cos κ) = 3.88 with r_n = 0.5 | our assumption (no source we could read gives r_n) | `r_n` |
+# | flank rubbing C_pd, μ_f | 0 | Fujii Part 2, Bayly 2002 name it; no value available | `process_damping_N`, `mu_f` |
 #
 # **What the papers say** (their abstracts: the only text we could read; no number of theirs is used): Fujii, Marui &
 # Ema 1986, Part 1 (J. Eng. Ind. 108: 157–162, asmedigitalcollection.asme.org): an elliptical, self-excited whirl
@@ -53,22 +53,22 @@ k_N_per_mm = 129.9  # equivalent stiffness k (Table 4.1)
 omega_n_rad_per_s = None  # time scale; None: Table 4.1's 2000
 diameter_mm = 13.0  # drill diameter D (lip radius D/2, lip length)
 feed_mm_per_rev = 0.2  # feed per revolution (chapter 6)
-kc1_N_per_mm2 = 1350.0  # Kienzle's specific cutting force at h = 1 mm (chapter 6)
+kc1_N_per_mm2 = 1350.0  # specific cutting force of Kienzle at a 1 mm chip (chapter 6)
 mc = 0.21  # Kienzle's exponent (chapter 6)
 point_angle_deg = 118.0  # point angle 2 kappa
 cutting_stiffness_N_per_mm = None  # a lip's cutting stiffness k_c; None: from the four lines above and D
-cross_coupling = None  # K_t / K_r; None: 1 / (0.5 cos kappa)
+r_n = 0.5  # edge-normal over tangential specific force (assumed), giving K_t over K_r
 process_damping_N = 0.0  # the flank's rubbing force per unit slope of a lip's path
-flank_friction = 0.0  # the flank's tangential over radial rubbing force
-rpm_min = 500.0  # speed range of the chart and the boundary
-rpm_max = 25000.0
-n_speeds = 16  # speeds of the chart (geometric)
+mu_f = 0.0  # the flank's tangential over radial rubbing force
+min_rpm = 500.0  # speed range of the chart and the boundary
+max_rpm = 25000.0
+n_speeds = 12  # speeds of the chart (geometric)
 n_boundary = 24  # speeds of the boundary (geometric)
 kc_min_N_per_mm = 1.0  # cutting-stiffness range of the chart
 kc_max_N_per_mm = 1000.0
-n_kc = 10  # cutting stiffnesses of the chart (geometric)
+n_kc = 8  # cutting stiffnesses of the chart (geometric)
 kc_factor = 1.5  # the time-domain runs' k_c over the critical one at each speed
-sim_revs = 30  # revolutions of each time-domain run
+sim_revs = 20  # revolutions of each time-domain run
 
 # %%
 from drillcore.repro import runs
@@ -86,9 +86,6 @@ from drillcore.repro import plotting, report
 
 plotting.use_style()
 rec = report.Record(run.stem, run=run)
-for lo, hi in (("rpm_min", "rpm_max"), ("kc_min_N_per_mm", "kc_max_N_per_mm")):
-    if not run[lo] < run[hi]:
-        raise ValueError(f"{lo} must be < {hi} ({run[hi]:zg}), got {run[lo]:zg}")
 drill = orbit.OrbitParams.from_thesis_units(
     rpm, imbalance_N, lam, delta_mm, mu, xi, alpha, k_N_per_mm, omega_n_rad_per_s or 2000.0
 )
@@ -98,17 +95,21 @@ kc = kc_est if cutting_stiffness_N_per_mm is None else cutting_stiffness_N_per_m
 base = regen.RegenParams(
     drill,
     kc,
-    cross_coupling or regen.cross_coupling_ratio(2.0 * kappa),
+    regen.cross_coupling_ratio(2.0 * kappa, r_n),
     process_damping_N,
-    flank_friction,
+    mu_f,
     D / 2.0,
 )
 print(
     f"k_c = {kc * MM:z.1f} N/mm ({'Kienzle' if cutting_stiffness_N_per_mm is None else 'given'}), "
     f"K_t/K_r = {base.cross_coupling:z.3f}: kappa_t = k_c/k = {base.kappa_t:z.2f}, kappa_r = {base.kappa_r:z.2f}"
 )
-print(f"the drill itself: K_d = a k = {drill.a * drill.k * MM:z.2f} N/mm, so k_c / K_d = {kc / (drill.a * drill.k):z.0f}")
-print(f"lips stay in the cut for lateral motions up to (f/2) tan kappa = {feed_mm_per_rev / 2 * math.tan(kappa) / delta_mm:z.1f} clearances")
+print(
+    f"the drill itself: K_d = a k = {drill.a * drill.k * MM:z.2f} N/mm, so k_c / K_d = {kc / (drill.a * drill.k):z.0f}"
+)
+print(
+    f"lips stay in the cut for lateral motions up to (f/2) tan kappa = {feed_mm_per_rev / 2 * math.tan(kappa) / delta_mm:z.1f} clearances"
+)
 rec.set("params", base.to_record())
 
 # %% [markdown]
@@ -136,9 +137,9 @@ rec.set("engine_checks", [c.to_record() for c in checks])
 # when |n − m| < 0.744, else twice the nearest even one (`regen.hole_lobes`, tested against the envelope).
 
 # %%
-grid_rpm = np.geomspace(rpm_min, rpm_max, n_speeds)
+grid_rpm = np.geomspace(min_rpm, max_rpm, n_speeds)
 chart = regen.stability_chart(base, grid_rpm, np.geomspace(kc_min_N_per_mm, kc_max_N_per_mm, n_kc) / MM, 4)
-bound = regen.stability_boundary(base, np.geomspace(rpm_min, rpm_max, n_boundary), regen.studies.KC_GRID, 4)
+bound = regen.stability_boundary(base, np.geomspace(min_rpm, max_rpm, n_boundary), regen.studies.KC_GRID, 4)
 rec.set("chart", chart.to_record())
 rec.set("boundary", bound.to_record())
 fig, ax = plotting.figure("B11.1", note=f"Table 4.1 drill, K_t/K_r = {base.cross_coupling:z.2f}", figsize=(8.5, 5.2))
@@ -151,17 +152,26 @@ plotting.save(fig)
 print(f"{'rpm':>8s} {'critical k_c [N/mm]':>20s} {'whirl/Omega':>12s} {'n per lip':>10s} {'hole lobes':>11s}")
 for i in range(0, n_boundary, max(1, n_boundary // 8)):
     r = bound.rpm[i]
-    print(f"{r:z8.0f} {bound.critical[i] * MM:z20.2f} {bound.whirl_frequency[i] / (r * math.pi / 30):+z12.3f} {bound.lip_lobes[i]:z10.3f} {bound.hole_lobes[i]:z11.0f}")
+    print(
+        f"{r:z8.0f} {bound.critical[i] * MM:z20.2f} {bound.whirl_frequency[i] / (r * math.pi / 30):+z12.3f} {bound.lip_lobes[i]:z10.3f} {bound.hole_lobes[i]:z11.0f}"
+    )
 
 # %% [markdown]
 # **At the lips' estimated stiffness** the centred drill is far inside the unstable region at every speed of the
-# chart: the critical k_c is of the order of the drill's own K_d = 37 N/mm, the estimate 6977 N/mm. Its critical mode
-# there is the drill's in-cut chatter (frequency near √(a + 4κ_r)), growing by many e-folds per revolution:
+# chart: the critical k_c (4.8–16 N/mm) is a fraction of the drill's own K_d = 37 N/mm, the estimate 6977 N/mm. Its
+# critical mode there is the drill's in-cut chatter, at about √(a + 2κ_r) ω_n in the drill's frame (1.7 kHz: the lips
+# add 2κ_r to the stiffness along them), growing by many e-folds per revolution — a real drill is held by what this
+# model lacks (the chisel edge, the margins, the flank's process damping), so the lips' stiffness stays uncertain:
 
 # %%
-est = [regen.stability(base.replace(rpm=r), regen.default_steps(base.replace(rpm=r), 4), refine=True) for r in (1000.0, 3000.0, 10000.0)]
+est = [
+    regen.stability(base.replace(rpm=r), regen.default_steps(base.replace(rpm=r), 4), refine=True)
+    for r in (1000.0, 3000.0, 10000.0)
+]
 for s in est:
-    print(f"{s.params.orbit.rpm:z6.0f} rpm: growth e^{s.growth_per_rev:z.1f} per revolution, whirl {s.whirl_frequency / s.spindle_frequency:+z.2f} Omega ({s.whirl}), n = {s.lip_lobes:z.2f} per lip")
+    print(
+        f"{s.params.orbit.rpm:z6.0f} rpm: growth e^{s.growth_per_rev:z.1f} per revolution, whirl {s.whirl_frequency / s.spindle_frequency:+z.2f} Omega ({s.whirl}), n = {s.lip_lobes:z.2f} per lip"
+    )
 rec.set("at_estimated_kc", [s.to_record() for s in est])
 
 # %% [markdown]
@@ -170,6 +180,11 @@ rec.set("at_estimated_kc", [s.to_record() for s in est])
 # whirling modes"), at about the free drill's own frequency √a ω_n (170 Hz; eq 4.37, discrepancy 4.4), so its lobes
 # per lip n = ω_r/Ω fall with the speed: it lies on the (n − 1)Ω lines only where n is an integer. The lips do not lock
 # the frequency to the rotation in this model: the whirl is the drill's, the delay only selects which speeds grow.
+# Between the lines the onset frequency climbs with the speed, and it drops where n per lip passes an odd number
+# (there the two lips cut the same pattern, the chip thickness u + u(τ − τ_d) vanishes and the regeneration is weakest).
+# (Bayly et al. find frequencies near multiples of the rotation frequency, from a quasi-static model in which the
+# cutting and rubbing forces, not the drill's inertia, set the dynamics; with the thesis's K_d and ω_n and no rubbing
+# the onset here is the drill's own mode.)
 
 # %%
 free_Hz = math.sqrt(drill.a) * drill.omega_n / (2.0 * math.pi)
@@ -192,11 +207,15 @@ rec.set("onset_backward_share", float(back))
 
 # %%
 lin = regen.linear_checks(base, [1000.0, 3000.0, 6000.0, 10000.0], kc_factor, 16)
-print(f"{'rpm':>6s} {'k_c N/mm':>9s} | {'growth/rev: pred':>17s} {'sim':>7s} | {'whirl/Om: pred':>15s} {'sim':>8s} | lobes pred  cut")
+print(
+    f"{'rpm':>6s} {'k_c N/mm':>9s} | {'growth/rev: pred':>17s} {'sim':>7s} | {'whirl/Om: pred':>15s} {'sim':>8s} | lobes pred  cut"
+)
 for c in lin:
     L, W = c.linear, c.linear.spindle_frequency
-    print(f"{L.params.orbit.rpm:z6.0f} {L.params.cutting_stiffness * MM:z9.2f} | {L.growth_per_rev:z17.4f} {c.growth_per_rev:z7.4f} | "
-          f"{L.whirl_frequency / W:+z15.4f} {c.whirl_frequency / W:+z8.4f} | {L.hole_lobes:10d} {c.hole_lobes:4d}")
+    print(
+        f"{L.params.orbit.rpm:z6.0f} {L.params.cutting_stiffness * MM:z9.2f} | {L.growth_per_rev:z17.4f} {c.growth_per_rev:z7.4f} | "
+        f"{L.whirl_frequency / W:+z15.4f} {c.whirl_frequency / W:+z8.4f} | {L.hole_lobes:10d} {c.hole_lobes:4d}"
+    )
 rec.set("linear_checks", [c.to_record() for c in lin])
 
 # %% [markdown]
@@ -206,13 +225,20 @@ rec.set("linear_checks", [c.to_record() for c in lin])
 # one). The regenerative hole is the last full revolution before the drill first reaches the wall — the hole the
 # growing whirl cuts while the model is the linear one above; after that the wall's friction drives the thesis's own
 # backward whirl (discrepancy 4.3/4.5), and "stays" says whether the orbit is still in the hole after `sim_revs`.
+# The whirl column is the spectrum's peak over that one revolution (a resolution of about one spindle order: it
+# reads −1.00 at 10000 rpm where the linear prediction, 1.5 × past the boundary, is −1.07).
 
 # %%
 cmp = regen.compare_mechanisms(base, [300.0, 1000.0, 3000.0, 6000.0, 10000.0], kc_factor, sim_revs)
 print(cmp.table())
 rec.set("mechanisms", cmp.to_record())
-fig, axs = plotting.figure("B11.3", note=f"F = {imbalance_N:zg} N; red: regenerative (lambda 0), blue: thesis (lambda {lam:zg})",
-                           ncols=5, figsize=(14.0, 3.9), projection="polar")
+fig, axs = plotting.figure(
+    "B11.3",
+    note=f"F = {imbalance_N:zg} N; red: regenerative (lambda 0), blue: thesis (lambda {lam:zg})",
+    ncols=5,
+    figsize=(14.0, 3.9),
+    projection="polar",
+)
 M = cmp.plot_holes(axs)
 print(f"deviation magnified x{M:z.3g} (1 = the nominal circle)")
 plotting.save(fig)
@@ -228,14 +254,24 @@ crit = regen.stability_boundary(base.replace(lam=0.0), [rpm], regen.studies.KC_G
 one = base.replace(rpm=rpm, lam=0.0, cutting_stiffness=kc_factor * crit)
 pred = regen.stability(one, refine=True)
 res = regen.simulate(one, sim_revs * one.tau_per_rev)
-fig, axs = plotting.figure("B11.4", note=f"{rpm:zg} rpm, k_c = {one.cutting_stiffness * MM:z.2f} N/mm, F = {imbalance_N:zg} N, lambda 0",
-                           ncols=3, figsize=(14.0, 4.4))
+fig, axs = plotting.figure(
+    "B11.4",
+    note=f"{rpm:zg} rpm, k_c = {one.cutting_stiffness * MM:z.2f} N/mm, F = {imbalance_N:zg} N, lambda 0",
+    ncols=3,
+    figsize=(14.0, 4.4),
+)
 end = res.first_contact or res.tau_stop
 res.plot_trajectory(axs[0], 0.0, end)
 res.plot_growth(axs[1], pred.growth_per_rev)
 n = pred.lip_lobes
-res.plot_spectrum(axs[2], marks={"predicted whirl": pred.whirl_frequency / pred.spindle_frequency,
-                                 f"-(n - 1), n = {n:z.2f}": -(n - 1.0), f"n + 1": n + 1.0})
+res.plot_spectrum(
+    axs[2],
+    marks={
+        "predicted whirl": pred.whirl_frequency / pred.spindle_frequency,
+        f"-(n - 1), n = {n:z.2f}": -(n - 1.0),
+        "n + 1": n + 1.0,
+    },
+)
 plotting.save(fig)
 print(f"first contact at revolution {res.first_contact / one.tau_per_rev:z.2f}" if res.first_contact else "no contact")
 rec.set("detailed", {"prediction": pred.to_record(), "run": res.to_record()})
@@ -251,8 +287,13 @@ speeds = [1000.0, 3000.0, 10000.0]
 print(f"{'C_pd [N]':>9s} {'mu_f':>5s} | " + " | ".join(f"{r:z6.0f} rpm: k_c,crit  n/lip" for r in speeds))
 sens = {}
 for cpd, muf in ((0.0, 0.0), (500.0, 0.0), (500.0, 0.25), (2000.0, 0.25)):
-    b = regen.stability_boundary(base.replace(process_damping=cpd, flank_friction=muf), speeds, regen.studies.KC_GRID, 4)
-    print(f"{cpd:z9.0f} {muf:z5.2f} | " + " | ".join(f"{c * MM:z18.1f} {n:z6.2f}" for c, n in zip(b.critical, b.lip_lobes)))
+    b = regen.stability_boundary(
+        base.replace(process_damping=cpd, flank_friction=muf), speeds, regen.studies.KC_GRID, 4
+    )
+    print(
+        f"{cpd:z9.0f} {muf:z5.2f} | "
+        + " | ".join(f"{c * MM:z18.1f} {n:z6.2f}" for c, n in zip(b.critical, b.lip_lobes))
+    )
     sens[f"{cpd:zg} N, mu_f {muf:zg}"] = b.to_record()
 rec.set("rubbing_sensitivity", sens)
 
@@ -263,35 +304,57 @@ rec.set("rubbing_sensitivity", sens)
 # per lip, odd (or doubled) in the hole. They agree only where that gives three.
 
 # %%
-fig, ax = plotting.figure("B11.5", note=f"F = {imbalance_N:zg} N; regenerative at {kc_factor:zg} x the critical k_c", figsize=(8.5, 5.0))
+fig, ax = plotting.figure(
+    "B11.5", note=f"F = {imbalance_N:zg} N; regenerative at {kc_factor:zg} x the critical k_c", figsize=(8.5, 5.0)
+)
 cmp.plot_lobes(ax, bound)
 plotting.save(fig)
-three = bound.rpm[ok & (bound.hole_lobes == 3)]
-span = f"{three.min():z.0f}-{three.max():z.0f} rpm" if three.size else "no speed of the boundary"
-print(f"the regenerative model predicts a three-lobed hole at {span} (of the {ok.sum()} boundary speeds {rpm_min:zg}-{rpm_max:zg})")
+i3 = np.flatnonzero(ok & (bound.hole_lobes == 3))  # the band's edges lie between neighbouring boundary speeds
+three, R = bound.rpm[i3], [f"{x:z.0f}" for x in bound.rpm]
+lo = f"({R[i3[0] - 1]}..{R[i3[0]]})" if i3.size and i3[0] > 0 else f"(<= {R[0]})"
+hi = f"({R[i3[-1]]}..{R[i3[-1] + 1]})" if i3.size and i3[-1] < len(R) - 1 else f"(>= {R[-1]})"
+span = f"{lo}-{hi} rpm" if i3.size else "no speed of the boundary"
+gaps = "" if not i3.size or np.all(np.diff(i3) == 1) else " (not at every speed between)"
+print(
+    f"the regenerative model predicts a three-lobed hole at {span}{gaps}: {i3.size} of the {ok.sum()} boundary speeds"
+)
 rec.set("three_lobe_speeds", three.tolist())
 
 # %% [markdown]
 # ## Chapter 4's three lobes, re-read (discrepancy 4.11)
+# The thesis: "force imbalance and amplitude modulation factor are major contributors in the formation of three
+# lobed holes" (4.6.6.1) and "modulated forcing excitation is responsible for the lobed holes" (7.1 III), with three
+# lobes at 100–1000 rpm (4.6.6.1). In its model that is an input: λ = 0 cuts a round hole. The regenerative model
+# cuts lobed holes with λ = 0; its count is set by the speed (the free drill's whirl over the spindle's frequency).
 
 # %%
 low = [r for r in cmp.rows if r.rpm <= 1000.0]
-rec.claims([
-    report.Claim(
-        "4.6-three-lobes-from-the-force", "4.6.1, 4.6.6",
-        "three-lobed holes at 100-1000 rpm",
-        "thesis model: " + ", ".join(f"{r.rpm:z.0f} rpm {r.thesis.lobes} lobes (lambda {lam:zg}), round at lambda 0" for r in low if r.thesis)
-        + "; regenerative model (lambda 0): " + ", ".join(f"{r.rpm:z.0f} rpm {r.regen.lobes} lobes cut, {r.linear.hole_lobes} predicted" for r in low),
-        all(r.regen.lobes == 3 for r in low),
-    ),
-    report.Claim(
-        "4.6-lobes-need-the-modulation", "4.2, eqs 4.18/4.19",
-        "the drill's dynamics cut three-lobed holes",
-        f"with lambda = 0 the thesis model's holes are round (RON < 1 nm) at every speed compared; the regenerative "
-        f"model cuts three lobes only at {span}",
-        any(r.thesis_round is not None and r.thesis_round.ron_lsc >= regen.studies.ROUND for r in cmp.rows),
-    ),
-])
+lobed = [r for r in cmp.rows if r.regen.lobes >= 2]
+round0 = sum(r.thesis_round is not None and r.thesis_round.ron_lsc < regen.studies.ROUND for r in cmp.rows)
+rec.claims(
+    [
+        report.Claim(
+            "11-lobes-need-the-modulation",
+            "4.6.6.1, 7.1 III",
+            "modulated forcing excitation is responsible for the lobed holes",
+            f"thesis model: round (RON < 1 nm) at lambda 0 at {round0} of {len(cmp.rows)} speeds; regenerative model "
+            "(lambda 0): lobed at " + ", ".join(f"{r.rpm:z.0f} rpm ({r.regen.lobes})" for r in lobed),
+            not lobed,
+        ),
+        report.Claim(
+            "11-three-lobes-100-1000",
+            "4.6.6.1",
+            "three-lobed holes at 100-1000 rpm",
+            "thesis model (lambda "
+            + f"{lam:zg}): "
+            + ", ".join(f"{r.rpm:z.0f} rpm {r.thesis.lobes}" for r in low if r.thesis)
+            + "; regenerative model (lambda 0): "
+            + ", ".join(f"{r.rpm:z.0f} rpm {r.regen.lobes} cut, {r.linear.hole_lobes} predicted" for r in low)
+            + f"; it predicts three lobes only at {span}",
+            all(r.regen.lobes == 3 for r in low),
+        ),
+    ]
+)
 
 # %%
 rec.summary()
