@@ -234,6 +234,7 @@ COST_S = {
     "ch09_regime_maps": 13,
     "ch10_fluted_section": 13,
     "ch08_two_plane": 11,
+    "ch11_regenerative": 7,
     "ch02_static_bending": 10,
     "ch06_torsional_vibration": 9,
     "ch03_modal": 6,

@@ -93,6 +93,7 @@ CHAPTER_TITLES = {
     8: "Beyond the thesis: the two-plane model",
     9: "Beyond the thesis: regime maps",
     10: "Beyond the thesis: a real fluted section",
+    11: "Beyond the thesis: the regenerative drill (lobed holes as an output)",
 }
 _STEM = re.compile(r"^ch(\d{2})((?:_\d{2})*)_")
 
