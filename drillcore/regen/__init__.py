@@ -67,6 +67,7 @@ stability in the frequency domain): its title only.
 """
 
 from .chart import RegenChart, StabilityBoundary, stability_boundary, stability_chart
+from .integrate import DEFAULT_TOL, R_LIMIT, simulate, simulate_reference
 from .linear import (
     FRAMES,
     LinearStability,
@@ -92,7 +93,6 @@ from .params import (
     lip_cutting_stiffness,
 )
 from .results import RegenResult, WhirlSpectrum
-from .simulate import DEFAULT_TOL, R_LIMIT, simulate, simulate_reference
 from .studies import LinearCheck, MechanismComparison, MechanismRow, compare_mechanisms, linear_checks
 
 __all__ = [

@@ -26,9 +26,9 @@ import numpy as np
 from .. import orbit
 from ..params import MM, require_int, require_positive
 from .chart import stability_boundary, values
+from .integrate import simulate
 from .linear import LinearStability, stability
 from .params import RegenParams
-from .simulate import simulate
 
 __all__ = [
     "LinearCheck",
