@@ -301,7 +301,8 @@ rec.set("rubbing_sensitivity", sens)
 # ## B11.5 — where the two mechanisms agree
 # The lobe count against the speed: the thesis model's is its force's modulation order at every speed (3 with λ > 0,
 # round at λ = 0); the regenerative model's follows the free drill's frequency over the spindle's, n ≈ √a ω_n/Ω + 1
-# per lip, odd (or doubled) in the hole. They agree only where that gives three.
+# per lip, odd (or doubled) in the hole. They agree only where that gives three. Fujii et al. report odd polygons;
+# here the hole is odd where n per lip lies within 0.744 of an odd number and twice an even number elsewhere.
 
 # %%
 fig, ax = plotting.figure(
@@ -319,6 +320,9 @@ print(
     f"the regenerative model predicts a three-lobed hole at {span}{gaps}: {i3.size} of the {ok.sum()} boundary speeds"
 )
 rec.set("three_lobe_speeds", three.tolist())
+odd = np.mean(bound.hole_lobes[ok] % 2 == 1)  # Fujii et al. Part 2: "the odd number polygon"
+print(f"odd lobe counts at {odd:z.0%} of the boundary speeds (the others twice an even n per lip)")
+rec.set("odd_share", float(odd))
 
 # %% [markdown]
 # ## Chapter 4's three lobes, re-read (discrepancy 4.11)
