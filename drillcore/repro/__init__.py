@@ -3,6 +3,7 @@ record, the one figure style and save path, and the catalogue that joins them in
 
     thesis     the thesis's figure list and stated numbers (package data in repro/data/)
     specs      every notebook's papermill parameters, with the thesis's values as defaults
+    parameters the kinds of papermill parameter (Param and its constructors) the specs are made of
     runs       a notebook run: parameters checked once; the thesis run vs your run (build/runs/)
     report     results records (build/results/*.json), thesis checks and claims
     plotting   the one style and the one figure-saving path
@@ -23,6 +24,7 @@ from importlib import import_module
 _SUBMODULES = (
     "thesis",
     "specs",
+    "parameters",
     "runs",
     "report",
     "plotting",
