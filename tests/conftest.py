@@ -198,6 +198,7 @@ CHAPTERS = (
     "ch06_torsional_vibration",
     "ch08_two_plane",
     "ch10_fluted_section",
+    "ch11_regenerative",
 )
 #: extra parameters that keep the runs short (chapter 4 at its single case; its figure cases run at 2 N below)
 EXTRA = {"ch04_orbit": dict(cases="single")}

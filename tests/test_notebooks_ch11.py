@@ -9,7 +9,7 @@ import numpy as np
 import papermill as pm
 import pytest
 
-from drillcore import orbit, regen
+from drillcore import Drill, lumped, orbit, regen
 from drillcore.params import MM
 from drillcore.repro import runs
 
@@ -115,3 +115,20 @@ def test_run_at_other_parameters(run_notebook):
     crit = regen.stability_boundary(base.replace(lam=0.0), [6000.0], regen.studies.KC_GRID, 4).critical[0]
     assert d["rpm"] == 6000.0 and d["cutting_stiffness"] == pytest.approx(1.5 * crit, rel=1e-9)
     assert math.isfinite(d["growth_per_rev"]) and d["growth_per_rev"] > 0.0
+
+
+@pytest.mark.notebook
+def test_run_at_the_10_mm_drill(own_drill_runs):
+    """The shared own-drill run (tests/conftest.py): alpha, k and omega_n from the 10 mm drill's lumped model
+    (section 4.5, drillcore.lumped), the lips at its radius, no thesis claims."""
+    rec, status, _ = own_drill_runs[2][(STEM, "own10mm")]
+    p = rec["values"]["params"]
+    lp = lumped.lumped_parameters(Drill.from_thesis_units(80.0, 45.0, 10.0, 1.5))
+    for key, ref in lp.to_record().items():
+        got = rec["values"]["lumped"][key]
+        assert got == (pytest.approx(ref, rel=1e-12) if isinstance(ref, float) else ref), key
+    for key, ref in (("alpha", lp.alpha), ("k", lp.k), ("omega_n", lp.omega_n)):
+        assert p[f"orbit_{key}"] == pytest.approx(ref, rel=1e-9), key
+    assert p["lip_radius"] == pytest.approx(5e-3, rel=1e-12)
+    assert p["cutting_stiffness"] == pytest.approx(regen.lip_cutting_stiffness(10e-3), rel=1e-12)
+    assert "claims" not in rec

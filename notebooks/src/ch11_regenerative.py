@@ -8,7 +8,8 @@
 # drill's position now and half a revolution ago, and that delay can make the centred drill unstable.
 #
 # **The model** (`drillcore.regen`, its docstring has the derivation). The thesis's drill, eqs 4.40/4.41, exactly
-# (ξ, α, k, δ, μ, ω_n of Table 4.1, the wall law H(r−1) b(1+iμ)(1−1/r)z), plus the force of the two lips.
+# (ξ, α, k, δ, μ, ω_n of Table 4.1 — at a drill of your own α, k, ω_n of its lumped model, section 4.5 — and the wall
+# law H(r−1) b(1+iμ)(1−1/r)z), plus the force of the two lips.
 # Lip 1 along e^{iθ}, θ = ρτ + φ + 90° (section 4.2), lip 2 opposite; a lateral displacement changes lip 1's radial
 # engagement by h = Re[(z(τ) − z(τ − τ_d)) e^{−iθ}], τ_d = π/ρ, lip 2's by −h, and each lip's force is
 # −(K_r + iK_t) h e_lip. Summed over the two lips (both push alike):
@@ -42,20 +43,32 @@
 
 # %% tags=["parameters"]
 run_name = ""  # your run's name: outputs go to build/runs/<run_name>/ (empty: the thesis run, or automatic)
+drill_file = ""  # a drill file (drills/<name>.toml): its values set the drill parameters (tools/nb.py run --drill)
+# the drill: alpha, k and omega_n follow from it (section 4.5, drillcore.lumped) at a drill not the thesis's
+length_mm = 96.0  # fluted length L
+pitch_mm = 56.0  # flute pitch P
+diameter_mm = 13.0  # drill diameter D (lip radius D/2, lip length)
+web_mm = 2.0  # web thickness b
+E_GPa = 210.0  # Young's modulus
+Izz_m4 = None  # weak principal second moment; None: 8.0e-12 (thesis) at 13 x 2 mm, else the strip's
+Iyy_m4 = None  # strong principal second moment; None: 357e-12 (thesis) at 13 x 2 mm, else the strip's
+section_kind = "strip"  # the section: "strip" (the thesis), "circular" or "straight-lip" (fluted, drillcore.fluted)
+nu = 0.3  # Poisson's ratio
+density_kg_per_m3 = 7850.0  # steel
+kt_Nm_per_rad = None  # torsional stiffness K_t; None: measured (chapter 5) at a tested diameter, else the ch-5 fit
+point_angle_deg = 118.0  # point angle 2 kappa
 rpm = 3000.0  # spindle speed of the detailed time-domain case (B11.4)
 imbalance_N = 0.2  # imbalance force (eqs 4.18/4.19; fig 4.6)
 lam = 1.0  # the thesis model's force modulation (the regenerative runs use 0)
 delta_mm = 0.04  # radial clearance (Table 4.1)
 mu = 0.25  # friction coefficient at the wall (Table 4.1)
 xi = 0.07  # damping ratio (Table 4.1)
-alpha = 200.0  # stiffness ratio K_w / K_d (Table 4.1)
-k_N_per_mm = 129.9  # equivalent stiffness k (Table 4.1)
-omega_n_rad_per_s = None  # time scale; None: Table 4.1's 2000
-diameter_mm = 13.0  # drill diameter D (lip radius D/2, lip length)
+alpha = None  # stiffness ratio K_w / K_d; None: Table 4.1's 200 at the thesis drill, else derived from the drill
+k_N_per_mm = None  # equivalent stiffness k; None: Table 4.1's 129.9 at the thesis drill, else derived
+omega_n_rad_per_s = None  # time scale; None: Table 4.1's 2000 at the thesis drill, else derived
 feed_mm_per_rev = 0.2  # feed per revolution (chapter 6)
 kc1_N_per_mm2 = 1350.0  # specific cutting force of Kienzle at a 1 mm chip (chapter 6)
 mc = 0.21  # Kienzle's exponent (chapter 6)
-point_angle_deg = 118.0  # point angle 2 kappa
 cutting_stiffness_N_per_mm = None  # a lip's cutting stiffness k_c; None: from the four lines above and D
 r_n = 0.5  # edge-normal over tangential specific force (assumed), giving K_t over K_r
 process_damping_N = 0.0  # the flank's rubbing force per unit slope of a lip's path
@@ -80,15 +93,21 @@ import math
 
 import numpy as np
 
-from drillcore import delay, orbit, regen
+from drillcore import delay, lumped, orbit, regen
 from drillcore.params import MM
 from drillcore.repro import plotting, report
 
 plotting.use_style()
 rec = report.Record(run.stem, run=run)
-drill = orbit.OrbitParams.from_thesis_units(
-    rpm, imbalance_N, lam, delta_mm, mu, xi, alpha, k_N_per_mm, omega_n_rad_per_s or 2000.0
-)
+derived, source = dict(alpha=200.0, k_N_per_mm=129.9, omega_n_rad_per_s=2000.0), "Table 4.1"
+if run.own_drill:  # section 4.5 for your drill, the one chain (drillcore.lumped), as chapters 4 and 9 do
+    lp = lumped.lumped_parameters(run.drill(), kt_Nm_per_rad)
+    derived, source = dict(alpha=lp.alpha, k_N_per_mm=lp.k * MM, omega_n_rad_per_s=lp.omega_n), "your drill (4.5)"
+    rec.set("lumped", lp.to_record())
+given = dict(alpha=alpha, k_N_per_mm=k_N_per_mm, omega_n_rad_per_s=omega_n_rad_per_s)
+sim = {n: derived[n] if v is None else v for n, v in given.items()}
+drill = orbit.OrbitParams.from_thesis_units(rpm, imbalance_N, lam, delta_mm, mu, xi, **sim)
+print(", ".join(f"{n} = {v:z.5g}" for n, v in sim.items()), f"({source} where not given)")
 D, kappa = diameter_mm * MM, math.radians(point_angle_deg) / 2.0
 kc_est = regen.lip_cutting_stiffness(D, feed_mm_per_rev * MM, kc1_N_per_mm2 * 1e6, mc, 2.0 * kappa)
 kc = kc_est if cutting_stiffness_N_per_mm is None else cutting_stiffness_N_per_mm / MM
