@@ -164,6 +164,11 @@ ROWS = (
         "unbounded window of the rpm × force map at 1 N [rpm]",
         lambda r: _range(_get(r, "ch09_regime_maps", "unbounded_window_rpm")),
     ),
+    (
+        "11",
+        "boundary speeds where the regenerative drill cuts three lobes [rpm]",
+        lambda r: _range(_get(r, "ch11_regenerative", "three_lobe_speeds")),
+    ),
     ("7", "the thesis's conclusions", _conclusions),
 )
 
