@@ -286,7 +286,12 @@ def write_run_report(name: str) -> Path:
     """build/runs/<name>/REPORT.md: your drill chapter by chapter beside the thesis drill
     (:func:`drillcore.repro.drill_report.drill_report`)."""
     path = runs.runs_dir() / name / "REPORT.md"
-    path.write_text(drill_report.drill_report([name, "thesis"]), encoding="utf-8")
+    thesis = any(runs.thesis_results_dir().glob("*.json"))
+    text = drill_report.drill_report([name, drill_report.THESIS] if thesis else [name])
+    if not thesis:  # a fresh clone: the thesis run has not been made yet
+        text += "\n(The thesis drill's column appears once the thesis run exists: `make figures`, then "
+        text += f"`tools/report.py --runs {name} thesis`.)\n"
+    path.write_text(text, encoding="utf-8")
     return path
 
 
