@@ -123,7 +123,7 @@ ch4.warn_outside_table(rpm, imbalance_N, lam)
 kts = torsion.drill_torsional_stiffness(diameter_mm, kt_Nm_per_rad)
 given = {"alpha": alpha, "k_N_per_mm": k_N_per_mm, "omega_n_rad_per_s": omega_n_rad_per_s}
 try:
-    der = orbit.derived_parameters(drill, kt=kts.kt)  # the drill's material gives the mass per length
+    der = orbit.derived_parameters(drill, kt=kt_Nm_per_rad)  # K_t as kts (its note kept); m from the material
 except ValueError as e:
     if any(v is None for v in given.values()):
         raise

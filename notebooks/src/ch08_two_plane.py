@@ -120,7 +120,7 @@ rec.set_all(check)
 # chapter 4's parameters of both models (section 4.5), printed below; here so that a drill whose K_w = K_t/r^2 - K_d
 # is not positive (no lumped model) stops before the figures, with the inputs to change
 r_lip = drill.diameter / 2.0  # the lips reach the drill's radius D/2
-pair = lumped.model_pair(drill, kt_drill.kt, phase, f1_single_Hz=check.f_chapter3[0], f1_two_Hz=check.f_ritz[0])
+pair = lumped.model_pair(drill, kt_Nm_per_rad, phase, f1_single_Hz=check.f_chapter3[0], f1_two_Hz=check.f_ritz[0])
 
 # %% [markdown]
 # The thesis's own numbers come out of the single-plane switch (the thesis drill at Φ = 0…135°, figs 2.6–2.9);
