@@ -16,7 +16,7 @@ import json
 import sys
 
 from drillcore import regimes
-from drillcore.regimes.claims import SINGLE_RUN_RPM
+from drillcore.repro.ch09_claims import SINGLE_RUN_RPM
 
 
 def sample():
