@@ -278,7 +278,7 @@ def harmonic_tip_response(
 
 
 def harmonic_response(
-    drill: Drill, mass_per_length, freq_Hz, phase=0.0, force=1.0, n: int = 201, method: str = "shooting"
+    drill: Drill, mass_per_length, freq_Hz, phase=0.0, force=1.0, *, n: int = 201, method: str = "shooting"
 ):
     """(x [m], Y(x) [m]): the forced deflection along the drill at one forcing frequency."""
     m = require_positive("mass_per_length", mass_per_length)
@@ -396,7 +396,7 @@ class Sweep:
 
 
 def harmonic_sweep(
-    drill: Drill, mass_per_length, f_max_Hz, n: int = 1201, phase=0.0, force=1.0, f_min_Hz=0.0, refine: bool = True
+    drill: Drill, mass_per_length, f_max_Hz, phase=0.0, force=1.0, *, n: int = 1201, f_min_Hz=0.0, refine: bool = True
 ) -> Sweep:
     """Tip response on ``n`` evenly spaced forcing frequencies in [f_min, f_max] and its peaks.
 
