@@ -185,3 +185,14 @@ def test_one_set_of_flags_describes_one_drill_in_every_chapter():
     with pytest.warns(DeprecationWarning, match="density_kg_m3 is now called density_kg_per_m3"):
         specs.check_parameters("ch03_modal", {"density_kg_m3": 7800})
     assert specs.unused_parameters("ch01_introduction", {"density_kg_m3": 7800}) == ["density_kg_m3"]
+
+
+def test_the_process_goes_where_a_chapter_takes_it(isolated, tmp_path):
+    path = write(tmp_path, 'name = "fast"\n[drill]\ndiameter_mm = 10\nweb_mm = 1.5\n[process]\nrpm = 3000\nlam = 0\n')
+    ch04 = runs.start("ch04_orbit", drill_file=str(path), cases="single")
+    assert (ch04["rpm"], ch04["lam"], ch04.name) == (3000.0, 0.0, "fast")
+    ch02 = runs.start("ch02_static_bending", drill_file=str(path))
+    assert {"rpm", "lam"} <= set(ch02.unused)
+    bad = write(tmp_path, "[process]\nlam = -1\n", "bad.toml")
+    with pytest.raises(ValueError, match=r"\[process\] lam = -1: must be >= 0"):
+        drills.read_drill_file(bad)

@@ -142,12 +142,14 @@ class _Reader:
                 self.fail("", f"unknown key {key!r}; allowed: {allowed}")
         return out
 
-    def number(self, table: str, key: str, value, gt=None, lt=None):
+    def number(self, table: str, key: str, value, gt=None, lt=None, ge=None):
         where = f"[{table}] {key} = {value!r}: "
         if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
             self.fail(where, "must be a finite number")
         if gt is not None and not value > gt:
             self.fail(where, f"must be > {gt:g}")
+        if ge is not None and not value >= ge:
+            self.fail(where, f"must be >= {ge:g}")
         if lt is not None and not value < lt:
             self.fail(where, f"must be < {lt:g}")
         return float(value)
@@ -273,7 +275,7 @@ def read_drill_file(path) -> DrillFile:
 
     # the process
     for k, v in t["process"].items():
-        params[k] = r.number("process", k, v, gt=0 if k != "lam" else -1e-300)
+        params[k] = r.number("process", k, v, ge=0) if k == "lam" else r.number("process", k, v, gt=0)
     return DrillFile(name, str(path), description, params, section, kt_source, tuple(assumptions))
 
 
