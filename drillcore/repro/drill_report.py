@@ -83,6 +83,11 @@ def _speeds(records: dict) -> str:
         windows = f"whirl {windows} rpm" if windows else "no whirl"
         last = g.get("last_contact_rpm")
         last = "never touches" if last is None or last == "nan" else f"last contact {_g(last, 3)} rpm"
+        sens = g.get("sensitive_rpm", [])
+        if sens:  # edges next to these move with the arithmetic: the ch10 table prints them as swept speeds
+            windows += (
+                f" (edges fuzzy: rounding-sensitive {min(a for a, _ in sens):z.0f}–{max(b for _, b in sens):z.0f} rpm)"
+            )
         out.append(f"{name}: {windows}; {last}")
     return "<br>".join(out) or "—"
 
