@@ -31,7 +31,22 @@ import math
 
 import numpy as np
 
-from ..numerics import dop853 as _dop
+from ..numerics.dop853_step import (
+    E3,
+    E5,
+    NS,
+    A,
+    B,
+    C,
+    D,
+    dense_output,
+    error_norm,
+    poly,
+    rejected_step,
+    stage_sum,
+    step_factor,
+    weighted_sum,
+)
 
 try:  # pragma: no cover - the except branch runs only where numba cannot be imported
     import numba
@@ -39,14 +54,6 @@ except ImportError:  # pragma: no cover
     numba = None
 
 __all__ = ["A", "C", "B", "E3", "E5", "D", "NS", "N_PAR", "available", "acc", "history", "run", "STATUS"]
-
-A = np.ascontiguousarray(_dop.A, dtype=np.float64)
-C = np.ascontiguousarray(_dop.C, dtype=np.float64)
-B = np.ascontiguousarray(_dop.B, dtype=np.float64)
-E3 = np.ascontiguousarray(_dop.E3, dtype=np.float64)
-E5 = np.ascontiguousarray(_dop.E5, dtype=np.float64)
-D = np.ascontiguousarray(_dop.D, dtype=np.float64)
-NS = _dop.N_STAGES
 
 #: the parameter array: xi, a, rho, lam, c0 (the force phasor F/(k delta) e^{i phi}), b (1 + i mu), K, G, theta0,
 #: tau_d, wall (1: on), t_start, the history's z, h_max
@@ -61,17 +68,6 @@ def available() -> bool:
     return numba is not None
 
 
-def _poly(F, k, x):
-    y = F[k, 6] * x
-    y = (y + F[k, 5]) * (1 - x)
-    y = (y + F[k, 4]) * x
-    y = (y + F[k, 3]) * (1 - x)
-    y = (y + F[k, 2]) * x
-    y = (y + F[k, 1]) * (1 - x)
-    y = (y + F[k, 0]) * x
-    return y
-
-
 def _history(s, t0s, hs, z0s, Fz, n, kp, t_start, z_hist):
     """(z(s), index of the step it lies in) for s in the past: the history before t_start, else the recorded step
     whose start is the last <= s, searched from the index ``kp`` of the previous call."""
@@ -84,7 +80,7 @@ def _history(s, t0s, hs, z0s, Fz, n, kp, t_start, z_hist):
     while kp + 1 < n and t0s[kp + 1] <= s:
         kp += 1
     x = (s - t0s[kp]) / hs[kp]
-    return z0s[kp] + _poly(Fz, kp, x), kp
+    return z0s[kp] + poly(Fz, kp, x), kp
 
 
 def _acc(t, z, v, zd, contact, par):
@@ -165,23 +161,13 @@ def _run(
         Kz[0] = v
         Kv[0] = az
         for s in range(1, NS):
-            dz = 0j
-            dv = 0j
-            for j in range(s):
-                c = A[s, j]
-                if c != 0.0:
-                    dz += c * Kz[j]
-                    dv += c * Kv[j]
+            dz, dv = stage_sum(A, s, Kz, Kv)
             zs = z + hh * dz
             vs = v + hh * dv
             zd, kp = _history(t + C[s] * hh - tau_d, rec_t0, rec_h, rec_z, rec_Fz, n_rec, kp, t_start, z_hist)
             Kz[s] = vs
             Kv[s] = _acc(t + C[s] * hh, zs, vs, zd, contact, par)
-        dz = 0j
-        dv = 0j
-        for j in range(NS):
-            dz += B[j] * Kz[j]
-            dv += B[j] * Kv[j]
+        dz, dv = weighted_sum(B, NS, Kz, Kv)
         zn = z + hh * dz
         vn = v + hh * dv
         zd, kp = _history(t + hh - tau_d, rec_t0, rec_h, rec_z, rec_Fz, n_rec, kp, t_start, z_hist)
@@ -190,65 +176,28 @@ def _run(
         Kv[NS] = an
         sz = tol + tol * max(abs(z), abs(zn))
         sv = tol + tol * max(abs(v), abs(vn))
-        e5z = 0j
-        e5v = 0j
-        e3z = 0j
-        e3v = 0j
-        for j in range(NS + 1):
-            e5z += E5[j] * Kz[j]
-            e5v += E5[j] * Kv[j]
-            e3z += E3[j] * Kz[j]
-            e3v += E3[j] * Kv[j]
-        n5 = (abs(e5z) / sz) ** 2 + (abs(e5v) / sv) ** 2
-        n3 = (abs(e3z) / sz) ** 2 + (abs(e3v) / sv) ** 2
-        err = 0.0 if (n5 == 0.0 and n3 == 0.0) else abs(hh) * n5 / np.sqrt((n5 + 0.01 * n3) * 2.0)
+        err = error_norm(E5, E3, Kz, Kv, NS + 1, hh, sz, sv)
         if err > 1.0:
             n_rej += 1
-            h = hh * max(0.2, 0.9 * err ** (-1.0 / 8.0))
+            h = rejected_step(hh, err)
             rejected = True
             continue
-        fac = 10.0 if err == 0.0 else min(10.0, 0.9 * err ** (-1.0 / 8.0))
-        if rejected:
-            fac = min(1.0, fac)
-            rejected = False
-        h_next = hh * fac
+        h_next = hh * step_factor(err, rejected)
+        rejected = False
         for s in range(NS + 1, 16):  # the continuous extension's extra stages
-            dz = 0j
-            dv = 0j
-            for j in range(s):
-                c = A[s, j]
-                if c != 0.0:
-                    dz += c * Kz[j]
-                    dv += c * Kv[j]
+            dz, dv = stage_sum(A, s, Kz, Kv)
             zs = z + hh * dz
             vs = v + hh * dv
             zd, kp = _history(t + C[s] * hh - tau_d, rec_t0, rec_h, rec_z, rec_Fz, n_rec, kp, t_start, z_hist)
             Kz[s] = vs
             Kv[s] = _acc(t + C[s] * hh, zs, vs, zd, contact, par)
         k = n_rec
-        Dz = zn - z
-        Dv = vn - v
-        rec_Fz[k, 0] = Dz
-        rec_Fz[k, 1] = hh * Kz[0] - Dz
-        rec_Fz[k, 2] = 2.0 * Dz - hh * (Kz[NS] + Kz[0])
-        rec_Fv[k, 0] = Dv
-        rec_Fv[k, 1] = hh * Kv[0] - Dv
-        rec_Fv[k, 2] = 2.0 * Dv - hh * (Kv[NS] + Kv[0])
-        for i in range(4):
-            sz_ = 0j
-            sv_ = 0j
-            for j in range(16):
-                c = D[i, j]
-                if c != 0.0:
-                    sz_ += c * Kz[j]
-                    sv_ += c * Kv[j]
-            rec_Fz[k, 3 + i] = hh * sz_
-            rec_Fv[k, 3 + i] = hh * sv_
+        dense_output(rec_Fz, rec_Fv, k, zn - z, vn - v, Kz, Kv, hh, D, NS)
         # a wall crossing inside this step: free -> |z| > 1, contact -> |z| < 1
         icross = -1
         if wall:
             for i in range(1, N_CHECK + 1):
-                w = z + _poly(rec_Fz, k, i / N_CHECK)
+                w = z + poly(rec_Fz, k, i / N_CHECK)
                 g = w.real * w.real + w.imag * w.imag - 1.0
                 if (contact and g < 0.0) or (not contact and g > 0.0):
                     icross = i
@@ -264,7 +213,7 @@ def _run(
                 mid = 0.5 * (lo + hi)
                 if mid <= lo or mid >= hi:
                     break
-                w = z + _poly(rec_Fz, k, mid)
+                w = z + poly(rec_Fz, k, mid)
                 g = w.real * w.real + w.imag * w.imag - 1.0
                 if (contact and g < 0.0) or (not contact and g > 0.0):
                     hi = mid
@@ -278,8 +227,8 @@ def _run(
             rec_t1[k] = t + xr * hh
             n_rec += 1
             n_acc += 1
-            z = z + _poly(rec_Fz, k, xr)
-            v = v + _poly(rec_Fv, k, xr)
+            z = z + poly(rec_Fz, k, xr)
+            v = v + poly(rec_Fv, k, xr)
             t = t + xr * hh
             contact = not contact
             events[n_ev] = t
@@ -317,7 +266,6 @@ def _run(
 #: the same functions in Python (the compiled ones are numba's versions of them)
 acc, history = _acc, _history
 if numba is not None:  # pragma: no cover
-    _poly = numba.njit(cache=True, inline="always")(_poly)
     _history = numba.njit(cache=True)(_history)
     _acc = numba.njit(cache=True)(_acc)
     run = numba.njit(cache=True)(_run)
