@@ -29,6 +29,7 @@ __all__ = [
     "SPECS",
     "DRILL_PARAMETERS",
     "DRILL_FIELDS",
+    "LUMPED_PARAMETERS",
     "DRILL_FILE",
     "FLUTE_FORMS",
     "aliases",
@@ -110,6 +111,32 @@ DRILL_PARAMETERS = {
 #: Drill's: it is the torsional stiffness a chapter gives it)
 DRILL_FIELDS = tuple(n for n in DRILL_PARAMETERS if n not in ("kt_Nm_per_rad", "section_kind"))
 
+#: the orbit's alpha, k and omega_n (section 4.5), one meaning in every chapter that takes them (4, 11): Table 4.1's
+#: at the thesis drill, derived from the drill (drillcore.lumped) at any other
+LUMPED_PARAMETERS = {
+    "alpha": number(
+        "alpha",
+        None,
+        gt=0,
+        none=True,
+        doc="stiffness ratio K_w/K_d; None: Table 4.1's 200 at the thesis drill, derived from the drill otherwise",
+    ),
+    "k_N_per_mm": number(
+        "k_N_per_mm",
+        None,
+        gt=0,
+        none=True,
+        doc="equivalent stiffness k [N/mm]; None: Table 4.1's 129.9 at the thesis drill, derived otherwise",
+    ),
+    "omega_n_rad_per_s": number(
+        "omega_n_rad_per_s",
+        None,
+        gt=0,
+        none=True,
+        doc="time scale omega_n [rad/s]; None: Table 4.1's 2000 at the thesis drill, derived otherwise",
+    ),
+}
+
 
 def _drill(*names, **changed) -> tuple[Param, ...]:
     """The drill parameters ``names`` (with thesis defaults changed where a chapter's differ)."""
@@ -169,33 +196,9 @@ SPECS: dict[str, tuple[Param, ...]] = {
         ),
         flag("show_inline", True, neutral=True, doc="show every figure inline too (display only)"),
         number("xi", 0.07, ge=0, lt=1, doc="damping ratio (Table 4.1)"),
-        number(
-            "alpha",
-            None,
-            gt=0,
-            none=True,
-            doc="stiffness ratio K_w/K_d; None: Table 4.1's 200 at the thesis drill, derived from the drill otherwise",
-        ),
-        renamed(
-            number(
-                "k_N_per_mm",
-                None,
-                gt=0,
-                none=True,
-                doc="equivalent stiffness k [N/mm]; None: Table 4.1's 129.9 at the thesis drill, derived otherwise",
-            ),
-            "k_N_mm",
-        ),
-        renamed(
-            number(
-                "omega_n_rad_per_s",
-                None,
-                gt=0,
-                none=True,
-                doc="time scale omega_n [rad/s]; None: Table 4.1's 2000 at the thesis drill, derived otherwise",
-            ),
-            "omega_n_rad_s",
-        ),
+        LUMPED_PARAMETERS["alpha"],
+        renamed(LUMPED_PARAMETERS["k_N_per_mm"], "k_N_mm"),
+        renamed(LUMPED_PARAMETERS["omega_n_rad_per_s"], "omega_n_rad_s"),
         number("delta_mm", 0.04, gt=0, doc="radial clearance [mm]"),
         number("mu", 0.25, ge=0, doc="friction coefficient at the wall"),
         number("phi_rad", 0.0, doc="phase of the rotating force [rad]"),
@@ -342,27 +345,7 @@ SPECS: dict[str, tuple[Param, ...]] = {
         number("delta_mm", 0.04, gt=0, doc="radial clearance [mm] (Table 4.1)"),
         number("mu", 0.25, ge=0, doc="friction coefficient at the wall (Table 4.1)"),
         number("xi", 0.07, gt=0, lt=1, doc="damping ratio (Table 4.1)"),
-        number(
-            "alpha",
-            None,
-            gt=0,
-            none=True,
-            doc="stiffness ratio K_w/K_d; None: Table 4.1's 200 at the thesis drill, derived from the drill otherwise",
-        ),
-        number(
-            "k_N_per_mm",
-            None,
-            gt=0,
-            none=True,
-            doc="equivalent stiffness k [N/mm]; None: Table 4.1's 129.9 at the thesis drill, derived otherwise",
-        ),
-        number(
-            "omega_n_rad_per_s",
-            None,
-            gt=0,
-            none=True,
-            doc="time scale omega_n [rad/s]; None: Table 4.1's 2000 at the thesis drill, derived otherwise",
-        ),
+        *LUMPED_PARAMETERS.values(),
         number("feed_mm_per_rev", 0.2, gt=0, doc="feed per revolution [mm] (the lips' chip, chapter 6's 0.2)"),
         number("kc1_N_per_mm2", 1350.0, gt=0, doc="Kienzle's specific cutting force at h = 1 mm [N/mm^2] (chapter 6)"),
         number("mc", 0.21, ge=0, lt=1, doc="Kienzle's chip-thickness exponent (chapter 6)"),
