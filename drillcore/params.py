@@ -21,6 +21,7 @@ __all__ = [
     "to_deg",
     "rpm_to_rad_s",
     "require_finite",
+    "require_complex",
     "require_positive",
     "require_nonnegative",
     "require_choice",
@@ -75,6 +76,20 @@ def require_finite(name: str, value) -> float:
     if not math.isfinite(v):
         raise ValueError(f"{name} must be a finite real number, got {value!r}")
     return v
+
+
+def require_complex(name: str, value) -> complex:
+    """Return ``value`` as a finite complex number, or raise ``ValueError`` naming ``name`` (a bool or a text is
+    not one)."""
+    if isinstance(value, (bool, np.bool_, str, bytes)):
+        raise ValueError(f"{name} must be a finite complex number, got {value!r}")
+    try:
+        c = complex(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a finite complex number, got {value!r}") from None
+    if not (math.isfinite(c.real) and math.isfinite(c.imag)):
+        raise ValueError(f"{name} must be a finite complex number, got {value!r}")
+    return c
 
 
 def require_positive(name: str, value, allow_inf: bool = False) -> float:

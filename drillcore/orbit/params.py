@@ -21,6 +21,7 @@ from ..lumped import LumpedParameters, lumped_parameters
 from ..params import (
     MM,
     Drill,
+    require_complex,
     require_finite,
     require_nonnegative,
     require_positive,
@@ -211,18 +212,6 @@ class OrbitParams:
         return f"N = {self.rpm:zg} rpm, F = {self.force:zg} N, lambda = {self.lam:zg}"
 
 
-def _complex(name: str, value) -> complex:
-    if isinstance(value, (bool, np.bool_, str, bytes)):
-        raise ValueError(f"{name} must be a finite complex number, got {value!r}")
-    try:
-        c = complex(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a finite complex number, got {value!r}") from None
-    if not (math.isfinite(c.real) and math.isfinite(c.imag)):
-        raise ValueError(f"{name} must be a finite complex number, got {value!r}")
-    return c
-
-
 @dataclass(frozen=True)
 class OrbitState:
     """A state of the drill tip to start an orbit from (non-dimensional, eqs 4.25-4.28): the time ``tau`` >= 0,
@@ -244,7 +233,7 @@ class OrbitState:
         tau = require_finite("tau", self.tau)
         if tau < 0.0:
             raise ValueError(f"tau must be >= 0, got {self.tau!r}")
-        z, v = _complex("z", self.z), _complex("v", self.v)
+        z, v = require_complex("z", self.z), require_complex("v", self.v)
         r = abs(z)
         if self.in_contact is None:
             inside = r > 1.0 or (r == 1.0 and (z.conjugate() * v).real > 0.0)

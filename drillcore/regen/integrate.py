@@ -12,12 +12,11 @@ from __future__ import annotations
 
 import bisect
 import cmath
-import math
 
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from ..params import require_finite, require_positive
+from ..params import require_complex, require_finite, require_positive
 from . import kernel
 from .params import RegenParams
 from .results import RegenResult
@@ -26,18 +25,6 @@ __all__ = ["parameter_array", "simulate", "simulate_reference", "DEFAULT_TOL", "
 
 DEFAULT_TOL = 1e-10  #: the local error tolerance of the DOP853 steps (relative and absolute, in clearances)
 R_LIMIT = 50.0  #: the run stops as unbounded when |z| passes this many clearances (as drillcore.orbit.simulate)
-
-
-def _complex(name: str, value) -> complex:
-    if isinstance(value, (bool, np.bool_, str, bytes)):
-        raise ValueError(f"{name} must be a finite complex number, got {value!r}")
-    try:
-        c = complex(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a finite complex number, got {value!r}") from None
-    if not (math.isfinite(c.real) and math.isfinite(c.imag)):
-        raise ValueError(f"{name} must be a finite complex number, got {value!r}")
-    return c
 
 
 def parameter_array(p: RegenParams, wall: bool, tau_start: float, history: complex) -> np.ndarray:
@@ -58,8 +45,8 @@ def parameter_array(p: RegenParams, wall: bool, tau_start: float, history: compl
 
 
 def _start(z0, v0, history, tau_start, r_limit, tol):
-    z0, v0 = _complex("z0", z0), _complex("v0", v0)
-    history = z0 if history is None else _complex("history", history)
+    z0, v0 = require_complex("z0", z0), require_complex("v0", v0)
+    history = z0 if history is None else require_complex("history", history)
     tau_start = require_finite("tau_start", tau_start)
     if tau_start < 0.0:
         raise ValueError(f"tau_start must be >= 0, got {tau_start!r}")
