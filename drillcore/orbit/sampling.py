@@ -15,6 +15,8 @@ import math
 
 import numpy as np
 
+from ..numerics.dop853_step import poly
+
 try:  # pragma: no cover - the except branch runs only where numba cannot be imported
     import numba
 except ImportError:  # pragma: no cover
@@ -49,24 +51,12 @@ def _free_eval(m, t, t0, c1, c2):
     return z + k1 + k2, v + s1 * k1 + m[13] * k2
 
 
-def _horner(F, k, x):
-    """DOP853's continuous extension of step k at fraction x (Hairer's ``contd8``, as
-    :func:`drillcore.orbit.model.dense_poly`), without the step's start value."""
-    y = F[k, 6] * x
-    y = (y + F[k, 5]) * (1 - x)
-    y = (y + F[k, 4]) * x
-    y = (y + F[k, 3]) * (1 - x)
-    y = (y + F[k, 2]) * x
-    y = (y + F[k, 1]) * (1 - x)
-    return (y + F[k, 0]) * x
-
-
 def _piece_value(m, rec, k, t):
     """(z, z') of piece k of the record at t."""
     if rec[0][k] == 0:
         return _free_eval(m, t, rec[1][k], rec[4][k], rec[5][k])
     x = (t - rec[1][k]) / rec[3][k]
-    return rec[4][k] + _horner(rec[6], k, x), rec[5][k] + _horner(rec[7], k, x)
+    return rec[4][k] + poly(rec[6], k, x), rec[5][k] + poly(rec[7], k, x)
 
 
 def _evaluate_sorted(m, rec, n, t, z, v):
@@ -111,8 +101,8 @@ def _evaluate_grid(m, rec, n, t, z, v):
         if kind[k] == 1:
             for ii in range(i, j):
                 x = (t[ii] - t0s[k]) / hs[k]
-                z[ii] = a[k] + _horner(Fz, k, x)
-                v[ii] = b[k] + _horner(Fv, k, x)
+                z[ii] = a[k] + poly(Fz, k, x)
+                v[ii] = b[k] + poly(Fv, k, x)
         elif j - i < 8:
             for ii in range(i, j):
                 z[ii], v[ii] = _free_eval(m, t[ii], t0s[k], a[k], b[k])
@@ -156,10 +146,9 @@ def _evaluate_at(m, rec, n, t, z, v):
 
 if numba is not None:  # pragma: no cover
     _free_eval = numba.njit(cache=True, inline="always")(_free_eval)
-    _horner = numba.njit(cache=True, inline="always")(_horner)
     _piece_value = numba.njit(cache=True, inline="always")(_piece_value)
     _evaluate_sorted = numba.njit(cache=True)(_evaluate_sorted)
     _evaluate_grid = numba.njit(cache=True)(_evaluate_grid)
     _evaluate_at = numba.njit(cache=True)(_evaluate_at)
-free_eval, horner, piece_value = _free_eval, _horner, _piece_value
+free_eval, horner, piece_value = _free_eval, poly, _piece_value  # horner: DOP853's continuous extension
 evaluate_sorted, evaluate_grid, evaluate_at = _evaluate_sorted, _evaluate_grid, _evaluate_at
