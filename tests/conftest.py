@@ -44,6 +44,17 @@ def project_runs() -> set[str]:
 
 
 @pytest.fixture
+def isolated(tmp_path, monkeypatch):
+    """Thesis-run and your-run folders inside tmp_path; no run current before or after."""
+    monkeypatch.setenv("DRILLCORE_FIGURES", str(tmp_path / "thesis" / "figures"))
+    monkeypatch.setenv("DRILLCORE_RESULTS", str(tmp_path / "thesis" / "results"))
+    monkeypatch.setenv("DRILLCORE_RUNS", str(tmp_path / "runs"))
+    runs.forget_current()
+    yield tmp_path
+    runs.forget_current()
+
+
+@pytest.fixture
 def results():
     """results('ch02_static_bending') -> the notebook's results record (dict)."""
 

@@ -15,16 +15,6 @@ from drillcore.repro import drill_report, drills, report, runs, specs
 DRILLS = ROOT / "drills"
 
 
-@pytest.fixture
-def isolated(tmp_path, monkeypatch):
-    monkeypatch.setenv("DRILLCORE_FIGURES", str(tmp_path / "thesis" / "figures"))
-    monkeypatch.setenv("DRILLCORE_RESULTS", str(tmp_path / "thesis" / "results"))
-    monkeypatch.setenv("DRILLCORE_RUNS", str(tmp_path / "runs"))
-    runs.forget_current()
-    yield tmp_path
-    runs.forget_current()
-
-
 def write(tmp_path, text, name="my.toml"):
     path = tmp_path / name
     path.write_text(text, encoding="utf-8")

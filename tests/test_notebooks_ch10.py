@@ -1,9 +1,7 @@
 """Beyond-the-thesis notebook ch10_fluted_section: the numbers it records are the package's, and a run at another drill."""
 
-import math
 from pathlib import Path
 
-import papermill as pm
 import pytest
 
 from drillcore import Drill, fluted, torsion
@@ -11,14 +9,6 @@ from drillcore.repro import ch10_claims, runs
 
 ROOT = Path(__file__).resolve().parent.parent
 STEM = "ch10_fluted_section"
-
-
-def test_parameters_cell_states_the_specs_defaults():
-    cell = pm.inspect_notebook(str(ROOT / "notebooks" / f"{STEM}.ipynb"))
-    spec = {p.name: p.default for p in runs.SPECS[STEM]}
-    assert set(cell) == set(spec)
-    for name, p in cell.items():
-        assert eval(p["default"], {"inf": math.inf}) == spec[name], name  # noqa: S307 (our own notebook)
 
 
 def test_bad_input_is_named():

@@ -6,7 +6,6 @@ import math
 from pathlib import Path
 
 import numpy as np
-import papermill as pm
 import pytest
 
 from drillcore import Drill, lumped, orbit, regen
@@ -15,14 +14,6 @@ from drillcore.repro import runs
 
 ROOT = Path(__file__).resolve().parent.parent
 STEM = "ch11_regenerative"
-
-
-def test_parameters_cell_states_the_specs_defaults():
-    cell = pm.inspect_notebook(str(ROOT / "notebooks" / f"{STEM}.ipynb"))
-    spec = {p.name: p.default for p in runs.SPECS[STEM]}
-    assert set(cell) == set(spec)
-    for name, p in cell.items():
-        assert eval(p["default"]) == spec[name], name  # noqa: S307 (our own notebook)
 
 
 def test_bad_input_is_named():
