@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..numerics.axes import axes_or_new
 from ..params import require_choice, require_int
 from .semidiscretization import DEFAULT_STEPS, ORDERS, monodromy, spectral_radius
 from .system import as_system
@@ -68,10 +69,7 @@ class StabilityChart:
     def plot(self, ax=None, xlabel="p", ylabel="q", color="0.85"):
         """Shade the unstable cells (rho >= 1) in ``color`` and draw the contour rho = 1, p across and q up, on
         ``ax`` (a new figure when None). Returns ``ax``."""
-        if ax is None:
-            import matplotlib.pyplot as plt
-
-            ax = plt.figure().add_subplot()
+        ax = axes_or_new(ax)
         from matplotlib.colors import ListedColormap
 
         P, Q = np.meshgrid(self.p_values, self.q_values, indexing="ij")
@@ -146,10 +144,7 @@ class StabilityBoundary:
     def plot(self, ax=None, xlabel="p", ylabel="q", chart=True, **kwargs):
         """Draw the crossings on ``ax`` (a new figure when None): stable -> unstable as q grows as filled dots,
         the reverse as open ones, over the scan's chart (with ``chart``). ``kwargs`` go to ``ax.plot``."""
-        if ax is None:
-            import matplotlib.pyplot as plt
-
-            ax = plt.figure().add_subplot()
+        ax = axes_or_new(ax)
         if chart:
             self.chart.plot(ax, xlabel, ylabel)
         color, ms = kwargs.pop("color", "C3"), kwargs.pop("ms", 4)

@@ -31,6 +31,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.linalg
 
+from ..numerics.axes import axes_or_new
 from ..params import require_choice, require_int
 from .system import DelaySystem
 
@@ -223,10 +224,7 @@ class Monodromy:
     def plot(self, ax=None, color="C0", **kwargs):
         """Draw the multipliers in the complex plane with the unit circle (the stability limit) on ``ax`` (a new
         figure when None), the dominant one ringed; ``kwargs`` go to the scatter. Returns ``ax``."""
-        if ax is None:
-            import matplotlib.pyplot as plt
-
-            ax = plt.figure().add_subplot()
+        ax = axes_or_new(ax)
         th = np.linspace(0.0, 2.0 * math.pi, 361)
         ax.plot(np.cos(th), np.sin(th), color="0.5", lw=0.8, ls="--")
         ax.scatter(self.multipliers.real, self.multipliers.imag, s=kwargs.pop("s", 12), color=color, **kwargs)

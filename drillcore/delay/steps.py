@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from ..numerics.axes import axes_or_new
 from ..params import require_int, require_positive
 from .system import DelaySystem, as_system
 
@@ -57,10 +58,7 @@ class Trajectory:
     def plot(self, ax=None, coordinates=(0,), **kwargs):
         """Draw x_i(t) for i in ``coordinates`` on ``ax`` (a new figure when None); ``kwargs`` go to
         ``ax.plot``. Returns ``ax``."""
-        if ax is None:
-            import matplotlib.pyplot as plt
-
-            ax = plt.figure().add_subplot()
+        ax = axes_or_new(ax)
         for i in coordinates:
             ax.plot(self.t, self.x[:, i], label=f"x_{i}", **kwargs)
         ax.set_xlabel("t [s]")

@@ -286,10 +286,7 @@ class SpeedRegimeTable:
         of the classes present."""
         from matplotlib.patches import Patch
 
-        if ax is None:
-            import matplotlib.pyplot as plt
-
-            ax = plt.figure().add_subplot()
+        ax = axes_or_new(ax)
         rename = rename or {}
         for k, g in enumerate(self.regimes):
             g.plot(ax, y=-k)

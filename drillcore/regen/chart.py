@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq
 
+from ..numerics.axes import axes_or_new
 from ..params import MM, require_int
 from .linear import LinearStability, default_steps, stability
 from .params import RegenParams
@@ -80,10 +81,7 @@ class RegenChart:
         """Unstable cells coloured by the hole's predicted lobes (odd: the two lips agree; even or > ``max_lobes``
         grey), stable cells white, the contour rho_s = 1, speed across and k_c [N/mm] up (both logarithmic);
         ``marks`` {label: k_c [N/m]} draws horizontal lines. Returns ``ax``."""
-        if ax is None:
-            import matplotlib.pyplot as plt
-
-            ax = plt.figure().add_subplot()
+        ax = axes_or_new(ax)
         from matplotlib.colors import BoundaryNorm, ListedColormap
 
         odd = np.arange(1, max_lobes + 1, 2)
@@ -162,10 +160,7 @@ class StabilityBoundary:
 
     def plot(self, ax=None, **kwargs):
         """The critical k_c [N/mm] against the speed on ``ax`` (log-log). Returns ``ax``."""
-        if ax is None:
-            import matplotlib.pyplot as plt
-
-            ax = plt.figure().add_subplot()
+        ax = axes_or_new(ax)
         ax.plot(self.rpm, self.critical * MM, kwargs.pop("color", "k"), **kwargs)
         ax.set_xscale("log")
         ax.set_yscale("log")
@@ -178,10 +173,7 @@ class StabilityBoundary:
         kinematic lines (n - 1) N/60 (backward) and (n + 1) N/60 (forward) for the odd ``lobes`` n, and the free
         drill's natural frequency ``free_Hz`` (dotted), on log-log axes (the kinematic lines parallel). Returns
         ``ax``."""
-        if ax is None:
-            import matplotlib.pyplot as plt
-
-            ax = plt.figure().add_subplot()
+        ax = axes_or_new(ax)
         f = self.whirl_frequency / (2.0 * math.pi)
         rev = self.rpm / 60.0
         top = 1.3 * np.nanmax(np.abs(f)) if np.isfinite(f).any() else 1.0

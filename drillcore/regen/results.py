@@ -16,6 +16,7 @@ from functools import cached_property
 import numpy as np
 
 from .. import orbit
+from ..numerics.axes import axes_or_new
 from ..orbit import engine as orbit_engine
 from ..orbit import sampling
 from .params import RegenParams
@@ -180,10 +181,7 @@ class RegenResult:
     def plot_trajectory(self, ax=None, tau0: float | None = None, tau1: float | None = None, n: int = 20001, **kwargs):
         """The centre's orbit x = X/delta, y = Y/delta over [tau0, tau1] (default: the whole run) with the wall
         r = 1 on ``ax`` (a new figure when None). Returns ``ax``."""
-        if ax is None:
-            import matplotlib.pyplot as plt
-
-            ax = plt.figure().add_subplot()
+        ax = axes_or_new(ax)
         t = np.linspace(self.tau_start if tau0 is None else tau0, self.tau_stop if tau1 is None else tau1, n)
         z, _ = self.evaluate(t)
         ax.plot(z.real, z.imag, lw=kwargs.pop("lw", 0.6), **kwargs)
@@ -196,10 +194,7 @@ class RegenResult:
         """ln of the largest |z| in each half revolution against the revolutions, the wall (ln 1 = 0) and, with
         ``predicted`` (ln growth per revolution), the line of that slope through the first contact's half
         revolution (or the last). Returns ``ax``."""
-        if ax is None:
-            import matplotlib.pyplot as plt
-
-            ax = plt.figure().add_subplot()
+        ax = axes_or_new(ax)
         p = self.params
         k = int((self.tau_stop - self.tau_start) // p.tau_d)
         mid = self.tau_start + (np.arange(k) + 0.5) * p.tau_d
@@ -222,10 +217,7 @@ class RegenResult:
         """|Z(omega)| of z over [tau0, tau1] (default: the revolution before the first contact) against omega/Omega
         (signed: > 0 forward), growth removed as in :meth:`whirl_spectrum`; ``marks`` {label: omega/Omega} draws
         vertical lines. Returns ``ax``."""
-        if ax is None:
-            import matplotlib.pyplot as plt
-
-            ax = plt.figure().add_subplot()
+        ax = axes_or_new(ax)
         p = self.params
         if tau0 is None:
             h = self.hole()

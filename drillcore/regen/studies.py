@@ -24,6 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import orbit
+from ..numerics.axes import axes_or_new
 from ..params import MM, require_int, require_positive
 from .chart import stability_boundary, values
 from .integrate import simulate
@@ -165,10 +166,7 @@ class MechanismComparison:
         round, drawn at 0), the regenerative model's cut in the time domain (red dots) and, from ``boundary``
         (:class:`~drillcore.regen.StabilityBoundary`), predicted at the onset (line: the hole's dominant harmonic;
         thin: n per lip). Returns ``ax``."""
-        if ax is None:
-            import matplotlib.pyplot as plt
-
-            ax = plt.figure().add_subplot()
+        ax = axes_or_new(ax)
         if boundary is not None:
             ok = np.isfinite(boundary.critical)
             ax.plot(
