@@ -41,13 +41,10 @@ from pathlib import Path
 
 from ..params import MM, Drill
 from ..standards import STANDARDS, standard_drill
+from .parameters import same_value
 from .specs import DRILL_FIELDS, DRILL_PARAMETERS, FLUTE_FORMS, as_typed
 
 __all__ = ["SECTION_KINDS", "KT_SOURCES", "DrillFile", "read_drill_file", "drill_of"]
-
-
-def _same(a, b) -> bool:
-    return a == b or (isinstance(a, float) and isinstance(b, float) and math.isclose(a, b, rel_tol=1e-12))
 
 
 SECTION_KINDS = ("strip", "fluted", "given")
@@ -90,7 +87,9 @@ class DrillFile:
     @property
     def is_thesis(self) -> bool:
         """Every parameter it sets is the thesis drill's (section 2.3): running it is the thesis run."""
-        return all(n in DRILL_PARAMETERS and _same(v, DRILL_PARAMETERS[n].default) for n, v in self.parameters.items())
+        return all(
+            n in DRILL_PARAMETERS and same_value(v, DRILL_PARAMETERS[n].default) for n, v in self.parameters.items()
+        )
 
     def to_record(self) -> dict:
         return {

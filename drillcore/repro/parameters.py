@@ -12,7 +12,19 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Param", "number", "integer", "flag", "choice", "text", "table", "as_typed", "renamed"]
+__all__ = [
+    "Param",
+    "number",
+    "integer",
+    "flag",
+    "choice",
+    "text",
+    "table",
+    "as_typed",
+    "renamed",
+    "SAME_RTOL",
+    "same_value",
+]
 
 _KINDS = ("number", "integer", "flag", "choice", "text", "table")
 
@@ -181,3 +193,22 @@ def table(name, default, **kw) -> Param:
 def renamed(p: Param, *old: str) -> Param:
     """``p`` still accepting its old names ``old`` (with a DeprecationWarning, for one release)."""
     return dataclasses.replace(p, aliases=p.aliases + old)
+
+
+#: two parameter values within this relative distance are the same value: 0.2 typed and 0.2 computed as
+#: 1 - 0.8, or a value read back from a record, are one parameter, whatever the last bits of the arithmetic
+SAME_RTOL = 1e-12
+
+
+def same_value(a, b) -> bool:
+    """Whether parameter value ``a`` is ``b`` (the thesis's): numbers within :data:`SAME_RTOL` of each other
+    (relative), lists and tuples element by element, anything else by ``==`` (a bool is not a number here)."""
+    if isinstance(a, (list, tuple)) and isinstance(b, (list, tuple)):
+        return len(a) == len(b) and all(same_value(x, y) for x, y in zip(a, b))
+    numbers = [isinstance(x, (int, float)) and not isinstance(x, bool) for x in (a, b)]
+    if all(numbers):
+        a, b = float(a), float(b)
+        return a == b or abs(a - b) <= SAME_RTOL * max(abs(a), abs(b))
+    if any(numbers) and any(isinstance(x, bool) for x in (a, b)):
+        return False
+    return a == b

@@ -43,6 +43,7 @@ from pathlib import Path
 
 from ..params import Drill
 from .drills import DrillFile, drill_of, read_drill_file
+from .parameters import SAME_RTOL, same_value
 from .specs import DRILL_PARAMETERS, SPECS, Param, aliases, as_typed, check_parameters, unused_parameters
 
 __all__ = [
@@ -109,25 +110,6 @@ def _locked(path: Path):
             yield
         finally:
             fcntl.flock(f, fcntl.LOCK_UN)
-
-
-#: two parameter values within this relative distance are the same value: 0.2 typed and 0.2 computed as
-#: 1 - 0.8, or a value read back from a record, are one parameter, whatever the last bits of the arithmetic
-SAME_RTOL = 1e-12
-
-
-def same_value(a, b) -> bool:
-    """Whether parameter value ``a`` is ``b`` (the thesis's): numbers within :data:`SAME_RTOL` of each other
-    (relative), lists and tuples element by element, anything else by ``==`` (a bool is not a number here)."""
-    if isinstance(a, (list, tuple)) and isinstance(b, (list, tuple)):
-        return len(a) == len(b) and all(same_value(x, y) for x, y in zip(a, b))
-    numbers = [isinstance(x, (int, float)) and not isinstance(x, bool) for x in (a, b)]
-    if all(numbers):
-        a, b = float(a), float(b)
-        return a == b or abs(a - b) <= SAME_RTOL * max(abs(a), abs(b))
-    if any(numbers) and any(isinstance(x, bool) for x in (a, b)):
-        return False
-    return a == b
 
 
 def _hash(values: dict) -> str:
