@@ -402,12 +402,13 @@ def cmd_run_drill(path: str, jobs=None) -> None:
     shutil.rmtree(stage, ignore_errors=True)
     os.environ["DRILLCORE_RUNS"] = str(stage_root)  # every kernel writes its run there
     print(df.table(), flush=True)
-    params = {"run_name": df.name, "drill_file": _rel(Path(path))}  # the project's drills/ by their relative path
+    rel = runs.project_path
+    params = {"run_name": df.name, "drill_file": rel(Path(path))}  # the project's drills/ by their relative path
     t0 = time.perf_counter()
     failed = run_waves(chapters, jobs, stage / "notebooks", False, params, lambda stem, log: _figures_of(stage, stem))
     del os.environ["DRILLCORE_RUNS"]
     if failed:
-        sys.exit(f"failed: {', '.join(failed)}; {_rel(final)}/ is unchanged (this run's outputs are in {_rel(stage)}/)")
+        sys.exit(f"failed: {', '.join(failed)}; {rel(final)}/ is unchanged (this run's outputs are in {rel(stage)}/)")
     old = stage_root / f"previous-{df.name}"
     shutil.rmtree(old, ignore_errors=True)
     if final.exists():
@@ -422,8 +423,8 @@ def cmd_run_drill(path: str, jobs=None) -> None:
     out = report_tool.write_run_report(df.name)
     page = gallery_tool.write_run_gallery(df.name)
     print(
-        f"your drill '{df.name}': {_rel(final)}/ in {time.perf_counter() - t0:z.0f} s; report {_rel(out)}, "
-        f"gallery {_rel(page)}"
+        f"your drill '{df.name}': {rel(final)}/ in {time.perf_counter() - t0:z.0f} s; report {rel(out)}, "
+        f"gallery {rel(page)}"
     )
 
 
@@ -432,13 +433,6 @@ def _figures_of(stage: Path, stem: str) -> list:
     status = stage / "status.json"
     data = json.loads(status.read_text(encoding="utf-8")) if status.is_file() else {}
     return data.get(stem, {}).get("figures", [])
-
-
-def _rel(path: Path) -> str:
-    try:
-        return str(path.resolve().relative_to(ROOT))
-    except ValueError:
-        return str(path)
 
 
 def _compared_text(cell, patterns) -> dict:

@@ -55,6 +55,7 @@ __all__ = [
     "Run",
     "start",
     "same_value",
+    "project_path",
     "SAME_RTOL",
     "current",
     "forget_current",
@@ -185,7 +186,7 @@ class Run:
                 f"thesis run: figures -> figures/, record -> build/results/{self.stem}.json "
                 "(your runs go to build/runs/<run_name>/)"
             )
-        rel = _rel(self.folder)
+        rel = project_path(self.folder)
         return f"your run '{self.name}': figures -> {rel}/figures/, record -> {rel}/results/{self.stem}.json"
 
     def banner(self) -> str:
@@ -246,7 +247,8 @@ def _show(v) -> str:
     return as_typed(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else repr(v)
 
 
-def _rel(path: Path) -> str:
+def project_path(path: Path) -> str:
+    """``path`` as the project prints it: relative to the checkout when inside it, else as it is."""
     try:
         return str(path.resolve().relative_to(project_root().resolve()))
     except ValueError:
