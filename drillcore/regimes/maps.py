@@ -77,7 +77,8 @@ def standard_maps(
     def axis(values, thesis):
         return np.union1d(values, [thesis])
 
-    own = {} if drill is None else lumped_parameters(drill, kt, "single-plane").orbit_fields()
+    single = lumped_parameters(THESIS_DRILL if drill is None else drill, kt, "single-plane")
+    own = {} if drill is None else single.orbit_fields()  # at the thesis drill: Table 4.1
     case = OrbitParams(force=1.0, lam=1.0, **own)  # the speed sweep's case; Table 4.1 (or the drill's) for the rest
     force = axis(np.geomspace(0.1, 3.0, n_force), case.force)
     force_m = axis(np.geomspace(0.1, 3.0, n_model), case.force)
@@ -96,7 +97,7 @@ def standard_maps(
         ),
         "rpm_force_single": (
             {"rpm": rpm, "force": force_m},
-            stiffness_base("single-plane", drill, kt=kt, lam=1.0),
+            OrbitParams.from_lumped(single, lam=1.0),  # as stiffness_base("single-plane", drill, kt=kt)
             "rpm x force, single-plane K_d, omega_n",
         ),
         "rpm_force_two": (
