@@ -33,6 +33,7 @@ __all__ = [
     "rejected_step",
     "step_factor",
     "dense_output",
+    "record_step",
     "poly",
 ]
 
@@ -117,6 +118,17 @@ def dense_output(Fz, Fv, k, Dz, Dv, Kz, Kv, hh, D, ns):
         Fv[k, 3 + i] = hh * sv
 
 
+def record_step(t0s, hs, zs, vs, t1s, k, t, hh, z, v, t1):
+    """Row ``k`` of a step record (the layout :mod:`drillcore.orbit.sampling` reads): the step's start ``t``, its
+    length ``hh``, the start state (``z``, ``v``) and where it ends, ``t1`` (t + hh, or earlier when cut at a
+    switch); its continuous extension is :func:`dense_output`'s row ``k``."""
+    t0s[k] = t
+    hs[k] = hh
+    zs[k] = z
+    vs[k] = v
+    t1s[k] = t1
+
+
 def poly(F, k, x):
     """The continuous extension of step ``k`` at the fraction ``x`` of the step: its value minus the step's start."""
     y = F[k, 6] * x
@@ -136,4 +148,5 @@ if numba is not None:  # pragma: no cover
     rejected_step = numba.njit(cache=True, inline="always")(rejected_step)
     step_factor = numba.njit(cache=True, inline="always")(step_factor)
     dense_output = numba.njit(cache=True, inline="always")(dense_output)
+    record_step = numba.njit(cache=True, inline="always")(record_step)
     poly = numba.njit(cache=True, inline="always")(poly)

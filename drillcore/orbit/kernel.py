@@ -23,6 +23,7 @@ from ..numerics.dop853_step import (
     dense_output,
     error_norm,
     poly,
+    record_step,
     rejected_step,
     stage_sum,
     step_factor,
@@ -141,21 +142,13 @@ def _contact(
                     else:
                         hi = mid
                 xr = 0.5 * (lo + hi)
-            rec_t[k] = t
-            rec_h[k] = hh
-            rec_z[k] = z
-            rec_v[k] = v
-            rec_t1[k] = t + xr * hh
+            record_step(rec_t, rec_h, rec_z, rec_v, rec_t1, k, t, hh, z, v, t + xr * hh)
             n_rec += 1
             n_acc += 1
             ze = z + poly(rec_Fz, k, xr)
             ve = v + poly(rec_Fv, k, xr)
             return t + xr * hh, ze, ve, 1, h_next, n_rec, n_acc, n_rej
-        rec_t[k] = t
-        rec_h[k] = hh
-        rec_z[k] = z
-        rec_v[k] = v
-        rec_t1[k] = t + hh
+        record_step(rec_t, rec_h, rec_z, rec_v, rec_t1, k, t, hh, z, v, t + hh)
         n_rec += 1
         n_acc += 1
         first = False

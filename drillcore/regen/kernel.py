@@ -42,6 +42,7 @@ from ..numerics.dop853_step import (
     dense_output,
     error_norm,
     poly,
+    record_step,
     rejected_step,
     stage_sum,
     step_factor,
@@ -220,11 +221,7 @@ def _run(
                 else:
                     lo = mid
             xr = hi
-            rec_t0[k] = t
-            rec_h[k] = hh
-            rec_z[k] = z
-            rec_v[k] = v
-            rec_t1[k] = t + xr * hh
+            record_step(rec_t0, rec_h, rec_z, rec_v, rec_t1, k, t, hh, z, v, t + xr * hh)
             n_rec += 1
             n_acc += 1
             z = z + poly(rec_Fz, k, xr)
@@ -238,11 +235,7 @@ def _run(
             zd, kp = _history(t - tau_d, rec_t0, rec_h, rec_z, rec_Fz, n_rec, kp, t_start, z_hist)
             az = _acc(t, z, v, zd, contact, par)
             continue
-        rec_t0[k] = t
-        rec_h[k] = hh
-        rec_z[k] = z
-        rec_v[k] = v
-        rec_t1[k] = t + hh
+        record_step(rec_t0, rec_h, rec_z, rec_v, rec_t1, k, t, hh, z, v, t + hh)
         n_rec += 1
         n_acc += 1
         first = False
