@@ -94,17 +94,20 @@ def _tested(p: OrbitParams, o: ClassifyOptions, one) -> Regime:
     other = one(p, po)
     t1 = min(run.t1, other.t1)
     t = np.linspace(run.t0, t1, max(2, int(math.ceil((t1 - run.t0) / sample_step(p))) + 1))
-    inside = np.abs(run.z(t)) <= 2.0  # beyond two clearances an unbounded orbit is only growing
-    apart = float(np.max(np.abs(run.z(t[inside]) - other.z(t[inside])))) if inside.any() else 0.0
+    z = run.z(t)
+    inside = np.abs(z) <= 2.0  # beyond two clearances an unbounded orbit is only growing
+    apart = float(np.max(np.abs(z[inside] - other.z(t[inside])))) if inside.any() else 0.0
     return verdict(run.regime, label, other.regime, apart / PERTURBATION)
 
 
 def perturbed_options(o: ClassifyOptions) -> tuple:
     """(label, ClassifyOptions) of the run that tests a verdict: the start moved by ``PERTURBATION`` clearances
-    at 45 degrees (it is not tested again)."""
+    at 45 degrees. It is not tested again, and a non-periodic run is not rerun at tol/10 (``sensitivity``
+    off): :func:`verdict` reads its contact class and lobes, which that rerun does not change, never its
+    ``chaotic`` flag."""
     start = OrbitState() if o.initial is None else o.initial
     shifted = OrbitState(start.tau, start.z + PERTURBATION * complex(math.sqrt(0.5), math.sqrt(0.5)), start.v)
-    return f"z0 + {PERTURBATION:.0e}", dataclasses.replace(o, initial=shifted, perturbations=False)
+    return f"z0 + {PERTURBATION:.0e}", dataclasses.replace(o, initial=shifted, perturbations=False, sensitivity=False)
 
 
 def verdict(nominal: Regime, label: str, other: Regime, amplification: float) -> Regime:
