@@ -6,6 +6,7 @@ import json
 import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from drillcore import orbit, regimes
@@ -165,3 +166,19 @@ def test_the_verdict_of_a_perturbed_run():
     assert (v.contact, v.lobes, v.variants) == (r.contact, regimes.LOBES_SENSITIVE, "a: intermittent 5, apart x3e+00")
     same = regimes.verdict(r, "a", r, 30.0)
     assert same == dataclasses.replace(r, variants="a: intermittent 3, apart x3e+01", amplification=30.0)
+
+
+@pytest.mark.parametrize(
+    "rpm,force,near",
+    [(764.63043791634, 0.7164328042739126, True), (3269.5533371816055, 0.5990074713484289, True), (1000.0, 0.3, False)],
+)
+def test_a_free_orbit_near_the_wall_is_tested_as_if_every_sample_were_read(rpm, force, near):
+    """A free orbit that comes within NEAR_WALL of the wall (in its window, or only in its start-up at 3270 rpm) is
+    tested by a perturbed run; the compiled measurement reads its samples only up to where the closed-form bound
+    leaves the wall clear, and decides as every sample from the start to the window's end would."""
+    p = BASE.replace(rpm=rpm, force=force)
+    m = steady.measure_compiled(p, steady.ClassifyOptions())
+    dt = steady.sample_step(p)
+    z = m.z(m.t0 + np.arange(int(math.ceil((m.t1 - m.t0) / dt)) + 1) * dt)
+    assert m.regime.contact == "free" and m.touched is near
+    assert (float(np.max(np.abs(z))) > 1.0 - steady.NEAR_WALL) is near
