@@ -52,6 +52,7 @@ __all__ = [
     "model_array",
     "particular_bound",
     "free_state",
+    "free_horizon",
     "find_contact",
     "new_record",
     "advance",
@@ -236,21 +237,32 @@ def _dgval(m, t, t0, c1, c2):
     return 2.0 * (z.real * v.real + z.imag * v.imag)
 
 
+def _free_horizon(m, t0, c1, c2, level):
+    """The tau after which the free flight (c1, c2) from t0 stays below |z| = level: in free flight
+    |z| <= P_max + (|c1| + |c2|) e^{-xi (tau - t0)} (:func:`particular_bound`), below ``level`` from
+    t0 + ln((|c1| + |c2|) / (level - P_max)) / xi on (xi > 0, as OrbitParams requires); t0 when it is below from
+    the start, inf when P_max is not below ``level``."""
+    gap = level - m[16].real
+    amp = abs(c1) + abs(c2)
+    if gap <= 0.0:
+        return math.inf
+    return t0 if amp < gap else t0 + math.log(amp / gap) / m[0].real
+
+
 def _find_contact(m, t0, t_end, c1, c2, roots, ts, gs, dgs, data, info):
     """First tau in (t0, t_end] where the free flight (c1, c2) from t0 reaches r = 1: (found, tau, error).
 
     :meth:`drillcore.orbit.RegionModel.find_contact` step for step (scan chunks of 32, 128, ... 8192 samples
     dt_scan apart, crossings and maxima of r bracketed, the start on the wall handled alike), and stopped as
-    soon as the bound P_max + (|c1| + |c2|) e^{-xi (tau - t0)} of |z| is below 1 (no crossing can follow)."""
+    soon as the bound P_max + (|c1| + |c2|) e^{-xi (tau - t0)} of |z| is below 1 (:func:`free_horizon`: no
+    crossing can follow)."""
     _set_data(data, m, t0, c1, c2)
     dt = m[14].real
-    pmax = m[16].real
-    amp = abs(c1) + abs(c2)
-    xi = m[0].real
+    clear = _free_horizon(m, t0, c1, c2, 1.0)
     start = t0
     n = 32
     while start < t_end:
-        if pmax + amp * math.exp(-xi * (start - t0)) < 1.0:
+        if start >= clear:
             return False, 0.0, 0
         k = 0
         for i in range(n + 1):
@@ -471,9 +483,11 @@ if numba is not None:  # pragma: no cover
     _set_data = numba.njit(cache=True)(_set_data)
     _gval = numba.njit(cache=True)(_gval)
     _dgval = numba.njit(cache=True)(_dgval)
+    _free_horizon = numba.njit(cache=True)(_free_horizon)
     _find_contact = numba.njit(cache=True)(_find_contact)
     _grow = numba.njit(cache=True)(_grow)
     _grow_events = numba.njit(cache=True)(_grow_events)
     _advance = numba.njit(cache=True)(_advance)
     _new_record = numba.njit(cache=True)(_new_record)
 free_state, find_contact, advance, new_record = _free_state, _find_contact, _advance, _new_record
+free_horizon = _free_horizon

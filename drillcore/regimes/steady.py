@@ -458,22 +458,12 @@ def measure_compiled(p: OrbitParams, o: ClassifyOptions) -> Measured:
     z_of = _sampler(m, rec, int(S[7]))
     touched = int(S[8]) > 0
     if not touched:  # a free orbit: how close to the wall did it come, start-up included?
+        # samples past the closed form's horizon of 1 - NEAR_WALL (its first piece's c1, c2) cannot decide it
+        clear = engine.free_horizon(m, tau0, rec[4][0], rec[5][0], 1.0 - NEAR_WALL)
         t = tau0 + np.arange(int(math.ceil((t1 - tau0) / dt)) + 1) * dt
-        touched = _near_wall(z_of(t[t <= _wall_horizon(m, rec, tau0)]))
+        touched = _near_wall(z_of(t[t <= clear]))
     reg = _measured(p, o, t0 - tau0, t1 - t0, cf, max_r, whirl, ratio, orbit.hole_metrics(prof), period, chaotic)
     return Measured(reg, touched, tau0, t1, z_of)
-
-
-def _wall_horizon(m, rec, tau0: float) -> float:
-    """The tau after which a free orbit from tau0 (its first piece's c1, c2) stays ``NEAR_WALL`` clear of the
-    wall: |z| <= P_max + (|c1| + |c2|) e^{-xi (tau - tau0)} (:func:`drillcore.orbit.engine.particular_bound`),
-    below 1 - NEAR_WALL from there on; inf when P_max is not (or undamped). Samples beyond it cannot decide
-    :func:`_near_wall`, so it reads the samples before it only (the same verdict, exactly)."""
-    gap = 1.0 - NEAR_WALL - m[16].real
-    amp = abs(rec[4][0]) + abs(rec[5][0])
-    if gap <= 0.0 or m[0].real <= 0.0:
-        return math.inf
-    return tau0 if amp < gap else tau0 + math.log(amp / gap) / m[0].real
 
 
 def _sampler(m, rec, n):
